@@ -16,64 +16,20 @@
 #include <string>
 #include <vector>
 
-#include "mcu/hal/gpio.hpp"
-#include "servo_fw/control_table.hpp"  // the AX-12 board (the build's -I) as ::board
-#include "io_fw/control_table.hpp"     // io_fw's one board, as io_fw::board
-
-// The other boards' constants, each in its own namespace (their includes are
-// already in, so only their constants land there).
-namespace regmap_rx28 {
-#include "servo_fw/boards/rx28/board.hpp"
-}
-namespace regmap_rx64 {
-#include "servo_fw/boards/rx64/board.hpp"
-}
+#include "tools/device_tables.hpp"
 
 namespace regmap {
 
-struct Row {
-  unsigned address;
-  const char* name;
-  unsigned size;
-  uint8_t flags;
-  long initial;
-  long min;
-  long max;
-  const char* initial_text;
-};
-
-// The .def expanded once per board: `board::` resolves to the board's namespace.
-#define REGMAP_ROW(address, name, size, access, area, initial, min, max) \
-  {address, #name, size, static_cast<uint8_t>(access | area), static_cast<long>(initial), min, max, #initial},
-namespace ax12 {
-namespace board = ::board;
-#include "tools/regmap_servo_rows.inc"
-}  // namespace ax12
-namespace rx28 {
-namespace board = ::regmap_rx28::board;
-#include "tools/regmap_servo_rows.inc"
-}  // namespace rx28
-namespace rx64 {
-namespace board = ::regmap_rx64::board;
-#include "tools/regmap_servo_rows.inc"
-}  // namespace rx64
+using devtab::Row;
+namespace ax12 = devtab::ax12;
+namespace rx28 = devtab::rx28;
+namespace rx64 = devtab::rx64;
 namespace io {
-using namespace dxl::def;
-using io_fw::kAnalogIn;
-using io_fw::kDigitalIn;
-using io_fw::kFirmwareVersion;
-using io_fw::kModelNumber;
-const Row kRows[] = {
-#define DXL_REGISTER REGMAP_ROW
-#include "io_fw/control_table.def"
-#undef DXL_REGISTER
-};
+using devtab::io::kRows;
 constexpr size_t kRowCount = sizeof kRows / sizeof kRows[0];
 }  // namespace io
-#undef REGMAP_ROW
 
 constexpr size_t kRowCount = sizeof ax12::kRows / sizeof ax12::kRows[0];
-static_assert(sizeof rx28::kRows == sizeof ax12::kRows && sizeof rx64::kRows == sizeof ax12::kRows, "one table");
 
 // One line per register, keyed by name (e-manual wording where it has one).
 const std::map<std::string, std::string>& meanings() {

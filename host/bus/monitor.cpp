@@ -202,17 +202,13 @@ void Monitor::feed(Assembly& a, const Bus::Frame& frame) {
   if (a.bytes.size() >= 4 && a.bytes.size() == 4u + a.bytes[3]) packet_done(a);
 }
 
-void Monitor::packet_done(Assembly& a) {
-  const std::vector<uint8_t>& p = a.bytes;
+std::string packet_text(const uint8_t* p, std::size_t size, bool instruction) {
   uint8_t id = p[2];
   uint8_t code = p[4];
-  const uint8_t* params = p.data() + 5;
-  std::size_t count = p.size() - 6;
-  uint8_t want = dxl::packet_checksum(p.data(), static_cast<uint8_t>(p.size() - 1));
-  uint8_t got = p.back();
+  const uint8_t* params = p + 5;
+  std::size_t count = size - 6;
   std::string text;
-  if (a.instruction) {
-    ++counters_.instructions;
+  if (instruction) {
     text = "id=" + std::to_string(id) + " " + instruction_name(code);
     if (code == dxl::kRead && count == 2) {
       text += " addr=" + std::to_string(params[0]) + " len=" + std::to_string(params[1]);
@@ -231,17 +227,24 @@ void Monitor::packet_done(Assembly& a) {
       text += " " + hex_bytes(params, count);
     }
   } else {
-    ++counters_.statuses;
     text = "status id=" + std::to_string(id) + " err=" + error_text(code);
     if (count > 0) text += " " + hex_bytes(params, count);
   }
+  uint8_t want = dxl::packet_checksum(p, static_cast<uint8_t>(size - 1));
+  uint8_t got = p[size - 1];
   if (got != want) {
-    ++counters_.checksum_errors;
     char b[40];
     std::snprintf(b, sizeof b, " BAD_CHECKSUM chk=0x%02X want=0x%02X", got, want);
     text += b;
   }
-  line(a.start, a.instruction ? "->" : "<-", text);
+  return text;
+}
+
+void Monitor::packet_done(Assembly& a) {
+  const std::vector<uint8_t>& p = a.bytes;
+  ++(a.instruction ? counters_.instructions : counters_.statuses);
+  if (p.back() != dxl::packet_checksum(p.data(), static_cast<uint8_t>(p.size() - 1))) ++counters_.checksum_errors;
+  line(a.start, a.instruction ? "->" : "<-", packet_text(p.data(), p.size(), a.instruction));
   a.bytes.clear();
 }
 

@@ -40,6 +40,9 @@ std::string error_text(uint8_t error);
 // The bits in words for people (the dxl tool): "range error, checksum
 // error"; "" for 0.
 std::string error_names_long(uint8_t error);
+// One whole packet (FF FF ID LEN ... CHK, `size` = LEN + 4) as the monitor
+// prints it, an instruction or a status; a wrong checksum is named.
+std::string packet_text(const uint8_t* packet, std::size_t size, bool instruction);
 
 class Monitor {
  public:

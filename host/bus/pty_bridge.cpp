@@ -1,4 +1,5 @@
 #include "pty_bridge.hpp"
+#include "serial_port.hpp"
 
 #include <errno.h>
 #include <fcntl.h>
@@ -10,6 +11,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 
 #include "realtime.hpp"
@@ -82,6 +84,7 @@ bool PtyBridge::open(std::string* error) {
   t.c_cc[VMIN] = 1;
   t.c_cc[VTIME] = 0;
   if (tcsetattr(fd_, TCSANOW, &t) != 0) return fail("tcsetattr");
+  client_speed_ = static_cast<unsigned>(cfgetospeed(&t));
   path_ = name;
   connected_ = false;
   return true;
@@ -141,7 +144,25 @@ void PtyBridge::pump_input() {
     break;  // EAGAIN: all read
   }
   if (got) last_activity_ = scheduler_.now();
+  if (got) follow_client_speed();
   if (got && !transmitting_) send_next();
+}
+
+// A USB2Dynamixel talks at the rate its host program sets: so does the
+// bridge, once a client sets a termios speed (the pty's termios are the
+// slave's). Until then, and for speeds that are no Dynamixel rate (within
+// 3 %), the bridge keeps its own.
+void PtyBridge::follow_client_speed() {
+  termios t;
+  if (tcgetattr(fd_, &t) != 0) return;
+  unsigned speed = static_cast<unsigned>(cfgetospeed(&t));
+  if (speed == client_speed_) return;
+  client_speed_ = speed;
+  uint32_t baud = 0;
+  if (!termios_baud(speed, baud)) return;
+  long n = std::lround(2000000.0 / baud) - 1;
+  if (n < 0 || n > 254 || std::fabs(2000000.0 / (n + 1) - baud) > 0.03 * baud) return;
+  set_baud(static_cast<uint8_t>(n));
 }
 
 void PtyBridge::send_next() {

@@ -3,9 +3,9 @@
 // tool or a terminal program can talk to the simulated devices.
 //
 // Bytes a client writes to /dev/pts/N go out on the bus as frames at the
-// adapter's baud (the pty's termios speed means nothing, so the baud is a
-// parameter). Bytes devices send come back to the client. Like the adapter,
-// the bridge turns its receiver off while it transmits: no echo. Frames
+// adapter's baud: a parameter, until a client sets a termios speed on the
+// pty, which the bridge then follows as an adapter follows its host program.
+// Bytes devices send come back to the client. Like the adapter, the bridge turns its receiver off while it transmits: no echo. Frames
 // garbled on the wire (collisions, wrong baud) are dropped and counted.
 //
 // The bridge knows nothing about what is on the bus. run_pty_bridge() is
@@ -74,12 +74,14 @@ class PtyBridge final : public SerialEndpoint {
 
  private:
   void send_next();
+  void follow_client_speed();
   bool check_hangup();  // true while no client has the slave side open
 
   Scheduler& scheduler_;
   SerialLine& line_;
   Time bit_time_;
   int fd_ = -1;
+  unsigned client_speed_ = 0;  // the termios speed last seen on the pty
   std::string path_;
   bool connected_ = false;
   std::deque<uint8_t> to_send_;

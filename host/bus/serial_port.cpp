@@ -72,6 +72,16 @@ bool termios_speed(uint32_t baud, unsigned& speed) {
   return false;
 }
 
+bool termios_baud(unsigned speed, uint32_t& baud) {
+  for (const Speed& s : kSpeeds) {
+    if (static_cast<unsigned>(s.constant) == speed) {
+      baud = s.baud;
+      return true;
+    }
+  }
+  return false;
+}
+
 std::string termios_speeds_list() {
   std::string s;
   for (const Speed& sp : kSpeeds) {

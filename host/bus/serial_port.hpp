@@ -10,6 +10,8 @@ namespace host {
 // The termios speed constant of `baud` (B1000000 for 1000000), or false
 // when the OS has none for it.
 bool termios_speed(uint32_t baud, unsigned& speed);
+// The rate of a termios speed constant, or false when it is none of ours.
+bool termios_baud(unsigned speed, uint32_t& baud);
 // The rates termios_speed() knows, for messages: "9600 19200 ...".
 std::string termios_speeds_list();
 

@@ -5,54 +5,28 @@
 // images in simavr. The servos must be found, answer as an AX-12 would, and
 // one under torque must reach a goal position written to it.
 //
-// The binaries come from FUMANOID_HOST_DIR (default build/host) and the AVR
-// images from FUMANOID_AVR_DIR (default build/avr); the tests run from the
-// repository's root, after `make test` has built robot_sim.
-#include <fcntl.h>
+// The programs run as children (tests/support/child_process.hpp).
 #include <gtest/gtest.h>
-#include <poll.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/stat.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
-#include <fstream>
-#include <sstream>
 #include <string>
-#include <thread>
 #include <vector>
 
+#include "support/child_process.hpp"
 #include "support/dxl_e_manual_client.hpp"
-
-extern char** environ;
 
 namespace {
 
+using child::avr_dir;
+using child::describe_status;
 using emanual::Bytes;
 using Clock = std::chrono::steady_clock;
 using std::chrono::milliseconds;
 
 // AX-12 control table addresses (e-manual).
 constexpr uint8_t kModelNumber = 0, kTorqueEnable = 24, kGoalPosition = 30, kPresentPosition = 36;
-
-std::string env_or(const char* name, const char* fallback) {
-  const char* v = std::getenv(name);
-  return v && *v ? v : fallback;
-}
-std::string host_dir() { return env_or("FUMANOID_HOST_DIR", "build/host"); }
-std::string avr_dir() { return env_or("FUMANOID_AVR_DIR", "build/avr"); }
-std::string robot_sim_path() { return host_dir() + "/robot_sim"; }
-
-std::string describe_status(int status) {
-  if (WIFEXITED(status)) return "exit code " + std::to_string(WEXITSTATUS(status));
-  if (WIFSIGNALED(status)) return std::string("killed by signal ") + strsignal(WTERMSIG(status));
-  return "status " + std::to_string(status);
-}
 
 std::string hex(const Bytes& b) {
   std::string s;
@@ -63,173 +37,6 @@ std::string hex(const Bytes& b) {
   }
   return s.empty() ? "(nothing)" : s;
 }
-
-// robot_sim in a child process: stdout on a pipe (the test reads the pty
-// line from it), stderr into a temporary file (printed when a test fails).
-class RobotSim {
- public:
-  RobotSim() = default;
-  RobotSim(const RobotSim&) = delete;
-  RobotSim& operator=(const RobotSim&) = delete;
-  ~RobotSim() {
-    if (pid_ > 0) {
-      kill(pid_, SIGKILL);
-      int status = 0;
-      waitpid(pid_, &status, 0);
-    }
-    if (out_ >= 0) ::close(out_);
-    if (!err_path_.empty()) std::remove(err_path_.c_str());
-  }
-
-  // Starts `robot_sim args...`; false with the reason in `error`.
-  bool start(const std::vector<std::string>& args, std::string& error) {
-    std::string binary = robot_sim_path();
-    if (access(binary.c_str(), X_OK) != 0) {
-      error = binary + " is missing (build it with `make host`, or set FUMANOID_HOST_DIR)";
-      return false;
-    }
-    char err_template[] = "/tmp/robot_sim_stderr_XXXXXX";
-    int err_fd = mkstemp(err_template);
-    if (err_fd < 0) {
-      error = std::string("mkstemp: ") + strerror(errno);
-      return false;
-    }
-    err_path_ = err_template;
-    int pipe_fds[2];
-    if (pipe2(pipe_fds, O_CLOEXEC) != 0) {
-      ::close(err_fd);
-      error = std::string("pipe2: ") + strerror(errno);
-      return false;
-    }
-    std::vector<std::string> all = {binary};
-    all.insert(all.end(), args.begin(), args.end());
-    std::vector<char*> argv;
-    for (std::string& a : all) argv.push_back(&a[0]);
-    argv.push_back(nullptr);
-    command_line_.clear();
-    for (const std::string& a : all) command_line_ += (command_line_.empty() ? "" : " ") + a;
-
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-    posix_spawn_file_actions_adddup2(&actions, pipe_fds[1], 1);
-    posix_spawn_file_actions_adddup2(&actions, err_fd, 2);
-    // The child gets default signal handling whatever the test runner set.
-    posix_spawnattr_t attr;
-    posix_spawnattr_init(&attr);
-    sigset_t defaults, none;
-    sigemptyset(&defaults);
-    sigaddset(&defaults, SIGTERM);
-    sigaddset(&defaults, SIGINT);
-    sigaddset(&defaults, SIGPIPE);
-    sigemptyset(&none);
-    posix_spawnattr_setsigdefault(&attr, &defaults);
-    posix_spawnattr_setsigmask(&attr, &none);
-    posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETSIGMASK);
-    int r = posix_spawn(&pid_, binary.c_str(), &actions, &attr, argv.data(), environ);
-    posix_spawnattr_destroy(&attr);
-    posix_spawn_file_actions_destroy(&actions);
-    ::close(pipe_fds[1]);
-    ::close(err_fd);
-    if (r != 0) {
-      pid_ = -1;
-      ::close(pipe_fds[0]);
-      error = "posix_spawn " + binary + ": " + strerror(r);
-      return false;
-    }
-    out_ = pipe_fds[0];
-    return true;
-  }
-
-  // Reads stdout until a line "pty: /dev/pts/N"; empty, with the reason in
-  // `error`, if it does not come within `timeout` or the process ends first.
-  std::string wait_for_pty(milliseconds timeout, std::string& error) {
-    Clock::time_point deadline = Clock::now() + timeout;
-    for (;;) {
-      std::size_t nl;
-      while ((nl = stdout_.find('\n', scanned_)) != std::string::npos) {
-        std::string line = stdout_.substr(scanned_, nl - scanned_);
-        scanned_ = nl + 1;
-        if (line.rfind("pty: ", 0) == 0) return line.substr(5);
-      }
-      auto left = std::chrono::duration_cast<milliseconds>(deadline - Clock::now()).count();
-      if (left <= 0) {
-        error = "no 'pty: ' line on robot_sim's stdout within " + std::to_string(timeout.count()) + " ms";
-        return "";
-      }
-      pollfd p{out_, POLLIN, 0};
-      int n = poll(&p, 1, static_cast<int>(left));
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) continue;  // the deadline check above ends it
-      if (!read_stdout_once()) {
-        int status = 0;
-        std::string how = wait_for_exit(milliseconds(2000), status) ? describe_status(status) : "stdout closed";
-        error = "robot_sim ended (" + how + ") before printing a 'pty: ' line";
-        return "";
-      }
-    }
-  }
-
-  // Waits for the process to end; false if it is still running after `timeout`.
-  bool wait_for_exit(milliseconds timeout, int& status) {
-    if (pid_ <= 0) {
-      status = status_;
-      return true;
-    }
-    Clock::time_point deadline = Clock::now() + timeout;
-    for (;;) {
-      pid_t r = waitpid(pid_, &status, WNOHANG);
-      if (r == pid_) {
-        pid_ = -1;
-        status_ = status;
-        drain_stdout();
-        return true;
-      }
-      if (Clock::now() >= deadline) return false;
-      std::this_thread::sleep_for(milliseconds(5));
-    }
-  }
-
-  void signal(int sig) {
-    if (pid_ > 0) kill(pid_, sig);
-  }
-  bool running() const { return pid_ > 0; }
-
-  const std::string& command_line() const { return command_line_; }
-  const std::string& stdout_text() const { return stdout_; }
-  std::string stderr_text() const {
-    std::ifstream f(err_path_);
-    std::stringstream s;
-    s << f.rdbuf();
-    return s.str();
-  }
-
- private:
-  bool read_stdout_once() {
-    char buffer[4096];
-    ssize_t n;
-    do n = ::read(out_, buffer, sizeof buffer);
-    while (n < 0 && errno == EINTR);
-    if (n <= 0) return false;
-    stdout_.append(buffer, static_cast<std::size_t>(n));
-    return true;
-  }
-  void drain_stdout() {
-    if (out_ < 0) return;
-    for (;;) {
-      pollfd p{out_, POLLIN, 0};
-      if (poll(&p, 1, 100) <= 0 || !read_stdout_once()) break;
-    }
-  }
-
-  pid_t pid_ = -1;
-  int status_ = 0;
-  int out_ = -1;
-  std::string err_path_;
-  std::string stdout_;
-  std::size_t scanned_ = 0;
-  std::string command_line_;
-};
 
 // --- the end-to-end test, once per backend ----------------------------------
 
@@ -271,7 +78,7 @@ class RobotSimPty : public ::testing::TestWithParam<Backend> {
     return s.parameters[0] | s.parameters[1] << 8;
   }
 
-  RobotSim sim;
+  child::ChildProcess sim;
 };
 
 TEST_P(RobotSimPty, AnEManualClientFindsTheServosAndOneUnderTorqueReachesItsGoal) {
@@ -283,7 +90,7 @@ TEST_P(RobotSimPty, AnEManualClientFindsTheServosAndOneUnderTorqueReachesItsGoal
     args.insert(args.end(), {"--avr-dir", avr_dir()});
   }
   std::string error;
-  ASSERT_TRUE(sim.start(args, error)) << error;
+  ASSERT_TRUE(sim.start_robot_sim(args, error)) << error;
   std::string path = sim.wait_for_pty(milliseconds(10000), error);
   ASSERT_FALSE(path.empty()) << error;
   ASSERT_EQ(path.rfind("/dev/pts/", 0), 0u) << "pty line names '" << path << "'";
@@ -386,9 +193,9 @@ struct Outcome {
 
 Outcome run_robot_sim(const std::vector<std::string>& args) {
   Outcome run;
-  RobotSim sim;
+  child::ChildProcess sim;
   std::string error;
-  if (!sim.start(args, error)) {
+  if (!sim.start_robot_sim(args, error)) {
     ADD_FAILURE() << error;
     return run;
   }
