@@ -10,17 +10,20 @@ SIM_ROBOT := $(BUILD)/host/robot_sim --world field --robot fumanoid2009 --seed 1
 SIM_QUIET := grep -av '^Loaded\|^skipping'
 
 sim: deps
-	@$(MAKE) --no-print-directory -j$(JOBS) avr host
+	@$(MAKE) --no-print-directory -j$(JOBS) avr host $(BUILD)/host/robot_view
 	@rm -rf $(SIM_DIR) && mkdir -p $(SIM_DIR)/stand $(SIM_DIR)/simavr $(SIM_DIR)/bench
 	$(SIM_ROBOT) --script stand --duration 5 \
 	  --summary $(SIM_DIR)/stand/summary.json --log $(SIM_DIR)/stand/log.csv --plot $(SIM_DIR)/stand
 	$(SIM_ROBOT) --script scripted --duration 20 --push 19:0.3,0,0 \
-	  --summary $(SIM_DIR)/summary.json --log $(SIM_DIR)/log.csv --plot $(SIM_DIR) --monitor $(SIM_DIR)/bus.log
+	  --summary $(SIM_DIR)/summary.json --log $(SIM_DIR)/log.csv --plot $(SIM_DIR) --monitor $(SIM_DIR)/bus.log \
+	  --scene $(SIM_DIR)/run.scene
+	$(BUILD)/host/robot_view --scene $(SIM_DIR)/run.scene --at 12 --png $(SIM_DIR)/view.png
 	$(SIM_ROBOT) --backend simavr --avr-dir $(AVR_DIR) --script scripted --duration 20 \
 	  --summary $(SIM_DIR)/simavr/summary.json --log $(SIM_DIR)/simavr/log.csv --plot $(SIM_DIR)/simavr | $(SIM_QUIET)
 	$(BUILD)/host/robot_sim --world bench $(SIM_DEVICES) --duration 10 --seed 1 \
 	  --summary $(SIM_DIR)/bench/summary.json --log $(SIM_DIR)/bench/log.csv --plot $(SIM_DIR)/bench
 	@echo "sim: report in $(SIM_DIR)/: summary.json, log.csv, bus.log, trunk.png, com.png, contacts.png,"
+	@echo "     view.png (the robot on one leg, 12 s; build/host/robot_view --scene $(SIM_DIR)/run.scene for more),"
 	@echo "     joints.png (the scripted sequence); stand/, simavr/ (every device in simavr), bench/ likewise"
 
 .PHONY: sim

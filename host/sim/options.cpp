@@ -26,6 +26,7 @@ const char* usage() {
          "  --log FILE.csv            one row per control step\n"
          "  --plot DIR                PNG plots of the log (gnuplot)\n"
          "  --monitor FILE            every packet on the bus, decoded\n"
+         "  --scene FILE              every body and the ball at 50 Hz, for robot_view (field)\n"
          "  --help\n";
 }
 
@@ -192,6 +193,8 @@ bool parse_options(int argc, const char* const* argv, Options& o, bool& help, st
       if (!value(o.plot_dir)) return false;
     } else if (arg == "--monitor") {
       if (!value(o.monitor_path)) return false;
+    } else if (arg == "--scene") {
+      if (!value(o.scene_path)) return false;
     } else {
       error = "unknown option '" + arg + "'";
       return false;
@@ -218,6 +221,10 @@ bool parse_options(int argc, const char* const* argv, Options& o, bool& help, st
   }
   if (!o.pushes.empty()) {
     error = "--push needs a robot (--world field)";
+    return false;
+  }
+  if (!o.scene_path.empty()) {
+    error = "--scene needs a robot (--world field)";
     return false;
   }
   if (o.devices.empty()) {

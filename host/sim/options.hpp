@@ -37,6 +37,7 @@ struct Options {
   std::string log_path;            // --log FILE.csv
   std::string plot_dir;            // --plot DIR
   std::string monitor_path;        // --monitor FILE: every packet on the bus, decoded
+  std::string scene_path;          // --scene FILE: every body's pose, for tools/robot_view
   std::string avr_dir = "build/avr";  // where --backend simavr finds the images
 };
 

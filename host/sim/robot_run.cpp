@@ -13,6 +13,7 @@
 #include "host/sim/robot_rig.hpp"
 #include "host/sim/report.hpp"
 #include "host/sim/robot_script.hpp"
+#include "host/view/scene_log.hpp"
 #include "host/world/robot_world.hpp"
 
 namespace host {
@@ -74,6 +75,11 @@ int run_robot(const Options& o, RobotRunResult* result) {
     std::fprintf(stderr, "robot_sim: %s\n", error.c_str());
     return 1;
   }
+  view::SceneLogWriter scene;
+  if (!o.scene_path.empty() && !scene.open(o.scene_path, rig->model(), error)) {
+    std::fprintf(stderr, "robot_sim: %s\n", error.c_str());
+    return 1;
+  }
 
   RobotRunResult r;
   world::Pose start_pose = robot.trunk_pose();
@@ -101,6 +107,11 @@ int run_robot(const Options& o, RobotRunResult* result) {
     if (reading.feet_answered) {
       ++r.foot_contact_samples;
       if (reading.feet_contact != contacts) ++r.foot_contact_mismatches;
+    }
+    if (scene.is_open() && std::lround(t / RobotScript::kPeriodS) % 2 == 0) {  // 50 Hz
+      double ball[3];
+      world.field().ball_position(ball);
+      scene.write(t, robot, ball);
     }
     if (log.is_open()) {
       double yaw = std::atan2(trunk.rotation[3], trunk.rotation[0]) * kDeg;

@@ -21,12 +21,25 @@ std::vector<LineSegment> FieldGeometry::lines() const {
   return l;
 }
 
+std::vector<FieldGeometry::Box> FieldGeometry::goal_boxes() const {
+  std::vector<Box> boxes;
+  for (double s : {1.0, -1.0}) {
+    bool yellow = s > 0;
+    double x = s * (length / 2 + post_diameter / 2), d = post_diameter, hw = goal_width / 2;
+    for (double side : {-1.0, 1.0})
+      boxes.push_back(Box{{x, side * (hw + d / 2), goal_height / 2}, {d, d, goal_height}, yellow});
+    boxes.push_back(Box{{x, 0, goal_height + d / 2}, {d, goal_width + 2 * d, d}, yellow});
+    boxes.push_back(Box{{s * (length / 2 + goal_depth), 0, 0.2}, {0.02, goal_width, 0.4}, yellow});  // the 40 cm wall
+  }
+  return boxes;
+}
+
 Field::Field(Physics& physics, const FieldGeometry& geometry, double ball_x, double ball_y)
     : physics_(physics), geometry_(geometry) {
   physics_.add_ground();
-  add_goal(1.0);   // yellow
-  add_goal(-1.0);  // blue
   const FieldGeometry& g = geometry_;
+  for (const FieldGeometry::Box& b : g.goal_boxes())  // yellow at +x, blue at -x
+    add_static_box(b.centre[0], b.centre[1], b.centre[2], b.size[0], b.size[1], b.size[2]);
   for (double s : {-1.0, 1.0}) {
     dGeomID pole = dCreateCylinder(physics_.space(), g.pole_diameter / 2, g.pole_height);
     dGeomSetPosition(pole, 0, s * (g.width / 2 + g.pole_offset), g.pole_height / 2);
@@ -49,14 +62,6 @@ void Field::add_static_box(double x, double y, double z, double sx, double sy, d
 }
 
 // Two posts, the crossbar and the back wall, behind the goal line at x_sign x 3 m.
-void Field::add_goal(double s) {
-  const FieldGeometry& g = geometry_;
-  double x = s * (g.length / 2 + g.post_diameter / 2), d = g.post_diameter, hw = g.goal_width / 2;
-  for (double side : {-1.0, 1.0}) add_static_box(x, side * (hw + d / 2), g.goal_height / 2, d, d, g.goal_height);
-  add_static_box(x, 0, g.goal_height + d / 2, d, g.goal_width + 2 * d, d);
-  add_static_box(s * (g.length / 2 + g.goal_depth), 0, 0.2, 0.02, g.goal_width, 0.4);  // the 40 cm goal wall
-}
-
 void Field::ball_position(double out[3]) const {
   const dReal* p = dBodyGetPosition(ball_);
   for (int i = 0; i < 3; ++i) out[i] = p[i];

@@ -30,6 +30,13 @@ struct FieldGeometry {
   double pole_diameter = 0.2, pole_height = 0.6, pole_offset = 0.3;  // beyond the touch line
   double ball_diameter = 0.065, ball_mass_kg = 0.057;
   std::vector<LineSegment> lines() const;  // straight lines; the circle is centre_circle_diameter
+  // The goals' solid parts (posts, crossbar, the 40 cm back wall) as boxes:
+  // the ODE field, the camera's rays and the viewer all take them from here.
+  struct Box {
+    double centre[3], size[3];
+    bool yellow;  // the yellow goal (+x), else the blue one
+  };
+  std::vector<Box> goal_boxes() const;
 };
 
 class Field {
@@ -44,7 +51,6 @@ class Field {
   void after_step();
 
  private:
-  void add_goal(double x_sign);
   void add_static_box(double x, double y, double z, double sx, double sy, double sz);
 
   Physics& physics_;

@@ -41,16 +41,12 @@ FieldRaycast::FieldRaycast(const FieldGeometry& geometry, const double ball_cent
     : g_(geometry), lines_(geometry.lines()) {
   for (int i = 0; i < 3; ++i) ball_[i] = ball_centre[i];
   const FieldGeometry& g = g_;
-  auto add_box = [&](double x, double y, double z, double sx, double sy, double sz, uint8_t object) {
-    boxes_.push_back(Box{{x - sx / 2, y - sy / 2, z - sz / 2}, {x + sx / 2, y + sy / 2, z + sz / 2}, object});
-  };
-  // The goals exactly as Field::add_goal places its boxes.
-  for (double s : {1.0, -1.0}) {
-    uint8_t object = s > 0 ? vision_fw::kYellow : vision_fw::kBlue;
-    double x = s * (g.length / 2 + g.post_diameter / 2), d = g.post_diameter, hw = g.goal_width / 2;
-    for (double side : {-1.0, 1.0}) add_box(x, side * (hw + d / 2), g.goal_height / 2, d, d, g.goal_height, object);
-    add_box(x, 0, g.goal_height + d / 2, d, g.goal_width + 2 * d, d, object);
-    add_box(s * (g.length / 2 + g.goal_depth), 0, 0.2, 0.02, g.goal_width, 0.4, object);
+  // The goals exactly as the ODE field has them.
+  for (const FieldGeometry::Box& b : g.goal_boxes()) {
+    Box box;
+    for (int i = 0; i < 3; ++i) box.lo[i] = b.centre[i] - b.size[i] / 2, box.hi[i] = b.centre[i] + b.size[i] / 2;
+    box.object = b.yellow ? vision_fw::kYellow : vision_fw::kBlue;
+    boxes_.push_back(box);
   }
   double py = g.width / 2 + g.pole_offset;
   poles_.push_back(Pole{0, py, {vision_fw::kYellow, vision_fw::kBlue, vision_fw::kYellow}});
