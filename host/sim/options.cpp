@@ -20,7 +20,8 @@ const char* usage() {
          "  --duration S              simulated seconds (default 10)\n"
          "  --seed N                  seed of every random model (default 1)\n"
          "  --baud BPS                bus rate: 2000000/(n+1) for a baud register n (default 1000000)\n"
-         "  --pty                     no script: a pseudo-terminal acts as a USB2Dynamixel adapter;\n"
+         "  --pty                     no script: a pseudo-terminal acts as a USB2Dynamixel adapter\n"
+         "                            (on the bench's bus, or the robot's in the CM5's place);\n"
          "                            prints 'pty: /dev/pts/N' and runs at wall-clock pace\n"
          "  --summary FILE.json       sim_time_s, wall_time_s, real_time_factor, ...\n"
          "  --log FILE.csv            one row per control step\n"
@@ -211,10 +212,6 @@ bool parse_options(int argc, const char* const* argv, Options& o, bool& help, st
     if (o.robot.empty()) o.robot = "fumanoid2009";
     if (!o.devices.empty()) {
       error = "--device is for the bench: on the field the robot brings its own servos";
-      return false;
-    }
-    if (o.pty) {
-      error = "--pty runs the bench only so far";
       return false;
     }
     return true;

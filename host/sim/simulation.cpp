@@ -14,6 +14,7 @@
 #include "host/sim/bench_script.hpp"
 #include "host/sim/provision.hpp"
 #include "host/sim/report.hpp"
+#include "host/sim/robot_pty.hpp"
 #include "host/sim/robot_run.hpp"
 #include "host/sim/servo_images.hpp"
 #include "host/simavr/avr_chip.hpp"
@@ -43,7 +44,7 @@ std::unique_ptr<mcu::host::Chip> make_chip(const Options& o, const DeviceSpec& d
 }  // namespace
 
 int run_simulation(const Options& o) {
-  if (o.world == "field") return run_robot(o);
+  if (o.world == "field") return o.pty ? run_robot_pty(o) : run_robot(o);
   Scheduler scheduler;
   Bus bus(scheduler);
   std::vector<std::unique_ptr<mcu::host::Chip>> chips;

@@ -11,6 +11,8 @@
 
 #include <chrono>
 #include <cstdio>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -26,7 +28,7 @@ using Clock = std::chrono::steady_clock;
 using std::chrono::milliseconds;
 
 // AX-12 control table addresses (e-manual).
-constexpr uint8_t kModelNumber = 0, kTorqueEnable = 24, kGoalPosition = 30, kPresentPosition = 36;
+constexpr uint8_t kModelNumber = 0, kTorqueOffMode = 19, kTorqueEnable = 24, kGoalPosition = 30, kPresentPosition = 36;
 
 std::string hex(const Bytes& b) {
   std::string s;
@@ -183,6 +185,81 @@ TEST_P(RobotSimPty, AnEManualClientFindsTheServosAndOneUnderTorqueReachesItsGoal
 INSTANTIATE_TEST_SUITE_P(RobotSim, RobotSimPty,
                          ::testing::Values(Backend{"host", milliseconds(50)}, Backend{"simavr", milliseconds(100)}),
                          [](const ::testing::TestParamInfo<Backend>& info) { return std::string(info.param.name); });
+
+// --- the robot on the field, with the pty in the CM5's place -----------------
+
+// The summary's "fell" field, or -1 when the file has none.
+int summary_fell(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream s;
+  s << f.rdbuf();
+  std::string text = s.str();
+  std::size_t at = text.find("\"fell\": ");
+  if (at == std::string::npos) return -1;
+  return text.compare(at + 8, 4, "true") == 0 ? 1 : 0;
+}
+
+// Runs the 2009 robot for `seconds` of wall time with a client on its bus
+// and a push; `torque` says whether the client turns every servo's torque on. The
+// client must find all 22 servos and both IO boards. Returns the summary's
+// fell (1, 0; -1 when missing).
+int robot_on_the_pty(bool torque, double seconds) {
+  child::ChildProcess sim;
+  std::string error, summary = "/tmp/robot_sim_pty_field_" + std::to_string(getpid()) + ".json";
+  // A push from behind at 1.5 s (0.3 N s, as make sim's): braced, the robot takes it.
+  if (!sim.start_robot_sim({"--robot", "fumanoid2009", "--pty", "--duration", std::to_string(seconds), "--push",
+                            "1.5:0.3,0,0", "--summary", summary},
+                           error)) {
+    ADD_FAILURE() << error;
+    return -1;
+  }
+  std::string path = sim.wait_for_pty(milliseconds(10000), error);
+  if (path.empty()) {
+    ADD_FAILURE() << error << "\n" << sim.stderr_text();
+    return -1;
+  }
+  emanual::Port port(path);
+  std::vector<int> ids;
+  for (int id = 1; id <= 22; ++id) ids.push_back(id);
+  ids.push_back(100);
+  ids.push_back(101);
+  for (int id : ids) {
+    // Each device needs a few ms to boot: up to 5 tries 20 ms apart.
+    emanual::StatusPacket s = emanual::transact(port, emanual::instruction_packet(id, emanual::PING, {}),
+                                                milliseconds(20), 5);
+    EXPECT_TRUE(s.complete && s.checksum_ok && s.id == id) << "ID " << id << " did not answer: " << hex(s.raw);
+  }
+  // Broadcast, never answered: torque on at every servo at once; or off
+  // and free-wheeling (servo_fw's torque_off_mode at 19: 1), so the
+  // shorted motors' braking does not hold the robot up.
+  if (torque)
+    port.write(emanual::instruction_packet(emanual::BROADCAST_ID, emanual::WRITE_DATA, {kTorqueEnable, 1}));
+  else
+    port.write(emanual::instruction_packet(emanual::BROADCAST_ID, emanual::WRITE_DATA, {kTorqueOffMode, 1}));
+  // The IMU board (ID 100) reads the trunk upright: pitch at 44, 0.01 deg.
+  emanual::StatusPacket pitch =
+      emanual::transact(port, emanual::instruction_packet(100, emanual::READ_DATA, {44, 2}), milliseconds(20));
+  EXPECT_TRUE(pitch.complete && pitch.parameters.size() == 2) << hex(pitch.raw);
+  if (pitch.parameters.size() == 2) {
+    int16_t cdeg = static_cast<int16_t>(pitch.parameters[0] | pitch.parameters[1] << 8);
+    EXPECT_LT(std::abs(cdeg), 500) << "pitch " << cdeg / 100.0 << " deg at the start";
+  }
+  int status = 0;
+  if (!sim.wait_for_exit(milliseconds(static_cast<long>(seconds * 1000) + 10000), status)) {
+    ADD_FAILURE() << "robot_sim did not end after its --duration";
+    sim.signal(SIGKILL);
+    sim.wait_for_exit(milliseconds(2000), status);
+  }
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << describe_status(status) << sim.stderr_text();
+  int fell = summary_fell(summary);
+  std::remove(summary.c_str());
+  return fell;
+}
+
+TEST(RobotSimPtyField, AClientOnTheRobotsBusFindsEveryDeviceAndItsTorqueHoldsTheRobotUp) {
+  EXPECT_EQ(robot_on_the_pty(true, 3.5), 0) << "with torque on it takes the push";
+  EXPECT_EQ(robot_on_the_pty(false, 3.5), 1) << "free-wheeling it falls under it";
+}
 
 // --- the command line --------------------------------------------------------
 

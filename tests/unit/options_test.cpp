@@ -70,7 +70,7 @@ TEST(Options, BadArgumentsGetAnErrorNamingThem) {
       {"--world", "field", "--device", "servo:1"},
       {"--world", "bench", "--robot", "fumanoid2009"},
       {"--push", "1:0,0,0"},  // no robot on the bench
-      {"--world", "field", "--pty"},
+      {"--world", "bench", "--scene", "run.scene"},  // no robot on the bench
       {"--duration", "0"},
       {"--duration", "nan"},
       {"--seed", "1.5"},
