@@ -1,6 +1,7 @@
 #include "numeric_ik.hpp"
 
 #include "kin_math.hpp"
+#include "search_ik.hpp"
 
 namespace walk {
 
@@ -34,9 +35,11 @@ bool solve_spd(Real a[kDim][kDim], Real b[kDim]) {
   return true;
 }
 
+}  // namespace
+
 // The hip-ankle distance a target asks for, to report unreachable targets.
 template <typename Real>
-bool reachable(Side side, const Pose<Real>& target, const LegGeometry& g) {
+bool leg_reaches(Side side, const Pose<Real>& target, const LegGeometry& g) {
   const Real s = side == Side::kLeft ? Real(1) : Real(-1);
   Real d2 = 0;
   for (uint8_t i = 0; i < 3; ++i) {
@@ -48,7 +51,15 @@ bool reachable(Side side, const Pose<Real>& target, const LegGeometry& g) {
   return knee_from_distance(km::sqrt(d2), g, knee);
 }
 
-}  // namespace
+template <typename Real>
+bool pose_converged(const Pose<Real>& current, const Pose<Real>& target, const NumericIkOptions<Real>& options,
+                    NumericIkResult<Real>& result) {
+  Real e[6];
+  pose_error(current, target, e);
+  result.position_error_m = km::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+  result.orientation_error_rad = km::sqrt(e[3] * e[3] + e[4] * e[4] + e[5] * e[5]);
+  return result.position_error_m <= options.tolerance_m && result.orientation_error_rad <= options.tolerance_rad;
+}
 
 template <typename Real>
 void leg_jacobian(Side side, const Real q[kLegJoints], Real jacobian[6][kLegJoints], const LegGeometry& g) {
@@ -134,10 +145,13 @@ template <typename Real>
 NumericIkResult<Real> numeric_ik(NumericMethod method, Side side, const Pose<Real>& target, Real q[kLegJoints],
                                  const NumericIkOptions<Real>& options, const LegGeometry& g) {
   NumericIkResult<Real> result{IkStatus::kNotConverged, 0, 0, 0, 0};
-  if (!reachable(side, target, g)) {
+  if (!leg_reaches(side, target, g)) {
     result.status = IkStatus::kUnreachable;
     return result;
   }
+  if (method == NumericMethod::kGradientDescent) return gradient_descent_ik(side, target, q, options, g);
+  if (method == NumericMethod::kStochastic) return stochastic_ik(side, target, q, options, g);
+  const Real damping = method == NumericMethod::kPseudoInverse ? Real(0) : options.damping;
   const Real weight[6] = {Real(kMmPerM), Real(kMmPerM), Real(kMmPerM), options.orientation_weight,
                           options.orientation_weight, options.orientation_weight};
   for (;;) {
@@ -185,7 +199,7 @@ NumericIkResult<Real> numeric_ik(NumericMethod method, Side side, const Pose<Rea
         for (uint8_t k = 0; k < 6; ++k) {
           Real v = 0;
           for (uint8_t c = 0; c < kLegJoints; ++c) v += jac[r][c] * jac[k][c];
-          a[r][k] = v + (r == k ? options.damping * options.damping : Real(0));
+          a[r][k] = v + (r == k ? damping * damping : Real(0));
         }
       }
       if (!solve_spd(a, y)) return result;
@@ -205,6 +219,9 @@ NumericIkResult<Real> numeric_ik(NumericMethod method, Side side, const Pose<Rea
 #define WALK_NUMERIC_INSTANTIATE(Real)                                                                  \
   template void leg_jacobian<Real>(Side, const Real*, Real (*)[kLegJoints], const LegGeometry&);         \
   template void pose_error<Real>(const Pose<Real>&, const Pose<Real>&, Real*);                           \
+  template bool leg_reaches<Real>(Side, const Pose<Real>&, const LegGeometry&);                          \
+  template bool pose_converged<Real>(const Pose<Real>&, const Pose<Real>&, const NumericIkOptions<Real>&, \
+                                     NumericIkResult<Real>&);                                            \
   template NumericIkResult<Real> numeric_ik<Real>(NumericMethod, Side, const Pose<Real>&, Real*,         \
                                                   const NumericIkOptions<Real>&, const LegGeometry&);
 WALK_NUMERIC_INSTANTIATE(float)

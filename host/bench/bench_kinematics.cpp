@@ -7,7 +7,10 @@
 //   kin.<method>_iterations, _us      the numeric methods (6.3) from the
 //                                     walking crouch to the same poses, to
 //                                     1e-5 m and 1e-4 rad: mean iterations and
-//                                     mean time per solve
+//                                     mean time per solve; pseudo_inverse is the
+//                                     damped one, pseudo_inverse_undamped eq. 6.19
+//                                     as printed, gradient_descent 6.3.1,
+//                                     stochastic algorithm 1 (6.3.2)
 //
 // Prints `RESULT <name> <value> <unit> <limit|null>` lines; other lines are notes.
 #include <chrono>
@@ -95,7 +98,10 @@ int main() {
     const char* name;
     uint16_t cap;
   } methods[] = {{walk::NumericMethod::kDampedPseudoInverse, "pseudo_inverse", 100},
-                 {walk::NumericMethod::kJacobianTranspose, "jacobian_transpose", 20000}};
+                 {walk::NumericMethod::kJacobianTranspose, "jacobian_transpose", 20000},
+                 {walk::NumericMethod::kPseudoInverse, "pseudo_inverse_undamped", 100},
+                 {walk::NumericMethod::kGradientDescent, "gradient_descent", 20000},
+                 {walk::NumericMethod::kStochastic, "stochastic", 60000}};
   const int kSolves = 1024;
   for (const Method& m : methods) {
     walk::NumericIkOptions<double> options;
