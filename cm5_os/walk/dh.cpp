@@ -164,5 +164,6 @@ void leg_fk(Side side, const Real q[kLegJoints], Pose<Real>& out, const LegGeome
   template void leg_fk<Real>(Side, const Real*, Pose<Real>&, const LegGeometry&);
 WALK_DH_INSTANTIATE(float)
 WALK_DH_INSTANTIATE(double)
+WALK_DH_INSTANTIATE(Fixed)  // fixed.hpp: the ATmega128 without float
 
 }  // namespace walk

@@ -1,9 +1,12 @@
 // The few math functions the kinematics needs, overloaded for float and
 // double so one template serves both: float on the ATmega128 (avr-libc's
 // double is 32 bit anyway), double on the host where the tests compare with
-// Eigen at 1e-9 m. Freestanding: <math.h> only, no <cmath>.
+// Eigen at 1e-9 m, and walk::Fixed (fixed.hpp, Q3.28) for the ATmega128
+// without float. Freestanding: <math.h> only, no <cmath>.
 #pragma once
 #include <math.h>
+
+#include "fixed.hpp"  // km:: for Fixed, declared before the templates use it
 
 namespace walk {
 namespace km {

@@ -88,5 +88,8 @@ template bool knee_from_distance<float>(float, const LegGeometry&, float&);
 template bool knee_from_distance<double>(double, const LegGeometry&, double&);
 template IkStatus pieper_leg<float>(Side, const Pose<float>&, float*, const LegGeometry&);
 template IkStatus pieper_leg<double>(Side, const Pose<double>&, double*, const LegGeometry&);
+// fixed.hpp: the ATmega128 without float
+template bool knee_from_distance<Fixed>(Fixed, const LegGeometry&, Fixed&);
+template IkStatus pieper_leg<Fixed>(Side, const Pose<Fixed>&, Fixed*, const LegGeometry&);
 
 }  // namespace walk

@@ -62,5 +62,6 @@ void pik_eq65(const Real parameters[kPikParameters], const Real s0[kPikJoints], 
   template void pik_eq65<Real>(const Real*, const Real*, Real*);
 WALK_PIK_INSTANTIATE(float)
 WALK_PIK_INSTANTIATE(double)
+WALK_PIK_INSTANTIATE(Fixed)  // fixed.hpp: the ATmega128 without float
 
 }  // namespace walk
