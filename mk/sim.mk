@@ -9,6 +9,15 @@ SIM_DEVICES := --device servo:1 --device servo:2:rx28 --device servo:3:rx64
 SIM_ROBOT := $(BUILD)/host/robot_sim --world field --robot fumanoid2009 --seed 1
 SIM_QUIET := grep -av '^Loaded\|^skipping'
 
+# make sim SCENARIO=frontal|walker|ode_walker|models: a model of the thesis's
+# analysis instead (host/analysis, tools/walking_models.cpp,
+# docs/walking_models.md): its PNG, CSV and JSON in build/sim/.
+MODEL_SCENARIOS := frontal walker ode_walker models
+ifneq ($(filter $(SCENARIO),$(MODEL_SCENARIOS)),)
+sim: deps
+	@$(MAKE) --no-print-directory -j$(JOBS) $(BUILD)/host/walking_models
+	$(BUILD)/host/walking_models $(if $(filter models,$(SCENARIO)),all,$(SCENARIO)) $(SIM_DIR)
+else
 sim: deps
 	@$(MAKE) --no-print-directory -j$(JOBS) avr host $(BUILD)/host/robot_view
 	@rm -rf $(SIM_DIR) && mkdir -p $(SIM_DIR)/stand $(SIM_DIR)/simavr $(SIM_DIR)/bench
@@ -25,5 +34,6 @@ sim: deps
 	@echo "sim: report in $(SIM_DIR)/: summary.json, log.csv, bus.log, trunk.png, com.png, contacts.png,"
 	@echo "     view.png (the robot on one leg, 12 s; build/host/robot_view --scene $(SIM_DIR)/run.scene for more),"
 	@echo "     joints.png (the scripted sequence); stand/, simavr/ (every device in simavr), bench/ likewise"
+endif
 
 .PHONY: sim
