@@ -109,6 +109,53 @@ TEST(KinematicsSearch, MethodsRankAsTheThesisSays) {
   EXPECT_LT(stochastic, gradient * (walk::kLegJoints + 1));  // FK calls: one a trial against at least 7
 }
 
+// Over the whole workspace (the servo ranges of robot_model.cpp, knee 0.05
+// to 2 rad), warm-started as a walking engine would be (the last cycle's
+// joints, here the truth 0.1 rad off on every joint): every method returns
+// to the pose. The Jacobian methods converge on every target; the two
+// searches, slow where the leg is nearly stretched (the evaluation's
+// valley along the knee is flat there), end within 0.1 mm of the ones they
+// miss within the cap. The joints are not compared with the truth here:
+// a target with the knee 0.077 rad from straight, warm-started 0.1 rad off
+// (past straight), brings the pseudo-inverses to the mirrored solution with
+// the knee bent backwards (-0.079 rad), the same pose; the solvers know no
+// joint limits yet (docs/kinematics.md). The crouch tests above compare
+// joints.
+TEST(KinematicsSearch, WarmStartedRoundTripsOverTheWholeWorkspace) {
+  std::uniform_real_distribution<double> u(0, 1);
+  const int kTargets = 25;
+  walk::NumericIkOptions<double> options;
+  options.max_iterations = 40000;
+  for (NumericMethod method : {NumericMethod::kJacobianTranspose, NumericMethod::kDampedPseudoInverse,
+                               NumericMethod::kPseudoInverse, NumericMethod::kGradientDescent,
+                               NumericMethod::kStochastic}) {
+    std::mt19937 rng(404);
+    auto in = [&](double lo, double hi) { return lo + (hi - lo) * u(rng); };
+    int converged = 0;
+    double worst_missed = 0;
+    for (int n = 0; n < kTargets; ++n) {
+      double truth[6] = {in(-0.8, 0.8), in(-0.4, 0.4), in(-1.2, 0.5), in(0.05, 2.0), in(-0.8, 0.8), in(-0.4, 0.4)};
+      double q[6];
+      for (int j = 0; j < 6; ++j) q[j] = truth[j] + (u(rng) < 0.5 ? -0.1 : 0.1);
+      Pose<double> target, reached;
+      walk::leg_fk(Side::kRight, truth, target);
+      walk::NumericIkResult<double> r = walk::numeric_ik(method, Side::kRight, target, q, options);
+      walk::leg_fk(Side::kRight, q, reached);
+      if (r.status == walk::IkStatus::kOk) {
+        ++converged;
+        EXPECT_LT(distance(reached, target), 1e-5 + 1e-12);
+      } else {
+        worst_missed = std::max(worst_missed, distance(reached, target));
+      }
+    }
+    std::printf("method %d over the workspace: %d/%d converged, the rest within %.3g m\n", static_cast<int>(method),
+                converged, kTargets, worst_missed);
+    const bool search = method == NumericMethod::kGradientDescent || method == NumericMethod::kStochastic;
+    EXPECT_GE(converged, search ? kTargets - 2 : kTargets) << static_cast<int>(method);
+    EXPECT_LT(worst_missed, 1e-4) << static_cast<int>(method);
+  }
+}
+
 TEST(KinematicsSearch, EvaluationWeighsMillimetresAndFiftyTimesTheAxes) {
   double q[6];
   walk::walking_crouch(q);
