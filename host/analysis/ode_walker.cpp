@@ -130,12 +130,12 @@ class Walker {
     return e;
   }
 
-  // The knee's slider towards `shortening` (m, 0 = full length).
-  void set_knee(int i, double shortening) {
-    const double pos = dJointGetSliderPosition(legs_[i].knee);
-    double speed = 100.0 * (shortening - pos);  // m/s, limited: a knee, not a piston
-    speed = speed > 0.5 ? 0.5 : (speed < -0.5 ? -0.5 : speed);
-    dJointSetSliderParam(legs_[i].knee, dParamVel, speed);
+  // The knee's slider to full length or fully shortened, at 0.5 m/s into
+  // its stop, which then holds it: a locked knee does no work when the foot
+  // lands (a servo still closing its last millimetre under the impact
+  // would push energy in).
+  void set_knee(int i, bool shortened) {
+    dJointSetSliderParam(legs_[i].knee, dParamVel, shortened ? -0.5 : 0.5);
     dJointSetSliderParam(legs_[i].knee, dParamFMax, 2000.0);  // rigid against an impact
   }
   // Equal and opposite torques about z.
@@ -273,8 +273,8 @@ OdeWalkerRun run_ode_walker(const OdeWalkerParameters& p, double duration_s) {
     // hip is past the stance foot, so the leg is at full length, its knee
     // locked, when it lands.
     if (!extending && psi > 0.3 * p.opening_rad / 2 && w.thigh_psi(swing) < -p.opening_rad / 2 + 0.05) extending = true;
-    w.set_knee(swing, extending ? 0.0 : -p.clearance_m);
-    w.set_knee(stance, 0.0);
+    w.set_knee(swing, !extending);
+    w.set_knee(stance, false);
     hold_swing(w, swing, stance, -p.opening_rad / 2);
     // The stance ankle's torque (7.17): on the shank, + pushes the hip forward.
     Walker::torque(w.leg(stance).shank, w.leg(stance).foot, -p.ankle_torque_nm);
@@ -333,8 +333,8 @@ AnkleWork ankle_torque_work(const OdeWalkerParameters& p, double from_rad, doubl
   double e0 = 0, psi0 = 0;
   bool measuring = false;
   for (int n = 0; n < static_cast<int>(3.0 / p.step_s); ++n) {
-    w.set_knee(1, -p.clearance_m);
-    w.set_knee(0, 0.0);
+    w.set_knee(1, true);
+    w.set_knee(0, false);
     hold_swing(w, 1, 0, w.thigh_psi(0) - p.opening_rad);
     if (measuring) Walker::torque(w.leg(0).shank, w.leg(0).foot, -p.ankle_torque_nm);
     w.step();

@@ -163,21 +163,25 @@ TEST(FrontalModel, DelayedAndPrematureHeelStrikes) {
 
 // ---- The ODE simulator of 5.2.3 ----
 
-// 7.4: without energy in, the heel strike's loss stops the walker within a
-// step or two; the first strike keeps about cos^2 alpha of the kinetic
-// energy (the legs' masses and the foot planes make it a little more).
+// 7.4: without energy in, each heel strike takes its share and nothing
+// gives it back: the walker slows step by step and stops. The first strike
+// (the swing leg locked, the foot landing flat) keeps cos^2 alpha of the
+// kinetic energy, as eq. 7.7 says for the massless legs.
 TEST(OdeWalker, HeelStrikeLossStopsItWithoutAnkleTorque) {
   OdeWalkerParameters p;
-  OdeWalkerRun r = run_ode_walker(p, 3.0);
+  OdeWalkerRun r = run_ode_walker(p, 5.0);
   EXPECT_FALSE(r.fell);
   EXPECT_TRUE(r.stopped);
-  ASSERT_GE(r.strikes.size(), 1u);
-  EXPECT_LE(r.strikes.size(), 2u);
+  ASSERT_GE(r.strikes.size(), 2u);
+  EXPECT_LE(r.strikes.size(), 10u);
+  for (std::size_t i = 1; i < r.strikes.size(); ++i)
+    EXPECT_LT(r.strikes[i].kinetic_before, r.strikes[i - 1].kinetic_before) << "strike " << i;
   const OdeHeelStrike& s = r.strikes.front();
   const double c2 = std::cos(s.opening_rad) * std::cos(s.opening_rad);
-  std::printf("ODE walker heel strike at alpha %.3f: kept %.3f of the kinetic energy, cos^2 alpha %.3f\n",
-              s.opening_rad, s.kinetic_after / s.kinetic_before, c2);
-  EXPECT_NEAR(s.kinetic_after / s.kinetic_before, c2, 0.1);
+  std::printf("ODE walker: %zu steps, stopped after %.2f m; first heel strike at alpha %.3f kept %.3f of the kinetic "
+              "energy, cos^2 alpha %.3f\n",
+              r.strikes.size(), r.walked_m, s.opening_rad, s.kinetic_after / s.kinetic_before, c2);
+  EXPECT_NEAR(s.kinetic_after / s.kinetic_before, c2, 0.05);
 }
 
 // 7.4.2: a constant stance-ankle torque pays the heel strike and the
@@ -188,7 +192,7 @@ TEST(OdeWalker, AnkleTorqueKeepsItWalking) {
   OdeWalkerRun r = run_ode_walker(p, 6.0);
   EXPECT_FALSE(r.fell);
   EXPECT_FALSE(r.stopped);
-  EXPECT_GT(r.walked_m, 2.0);
+  EXPECT_GT(r.walked_m, 1.8);  // 0.3 m/s and more
   ASSERT_GT(r.strikes.size(), 20u);
   double lo = 10, hi = 0;
   for (std::size_t i = r.strikes.size() - 10; i < r.strikes.size(); ++i) {
@@ -210,7 +214,7 @@ TEST(OdeWalker, AnkleTorqueWorkIsEq717AndTheFootFlipsBeyondEq719) {
     AnkleWork a = ankle_torque_work(p, -0.2, 0.2, 2.0);
     ASSERT_TRUE(a.reached) << tau;
     EXPECT_NEAR(a.energy_change_j, a.torque_work_j, 0.1 * std::fabs(a.torque_work_j)) << tau;
-    EXPECT_LT(a.largest_foot_tilt_rad, 0.1) << tau;  // flat (the soft contact lets it rock 0.03-0.05)
+    EXPECT_LT(a.largest_foot_tilt_rad, 0.05) << tau;  // flat (measured under 0.005)
   }
   OdeWalkerParameters p;
   p.ankle_torque_nm = 0.2;
@@ -220,7 +224,7 @@ TEST(OdeWalker, AnkleTorqueWorkIsEq717AndTheFootFlipsBeyondEq719) {
   AnkleWork fast = ankle_torque_work(p, -0.2, 0.2, 3.5);
   std::printf("tau 0.2 N m: foot tilt %.3f rad at 1.5 rad/s, %.3f rad at 3.5 rad/s\n", slow.largest_foot_tilt_rad,
               fast.largest_foot_tilt_rad);
-  EXPECT_LT(slow.largest_foot_tilt_rad, 0.1);
+  EXPECT_LT(slow.largest_foot_tilt_rad, 0.05);
   EXPECT_GT(fast.largest_foot_tilt_rad, 0.2);  // on its heel: the energy is no longer tau times the angle
 }
 
