@@ -72,7 +72,10 @@ Fixed sin_wrapped(int32_t r) {
 
 }  // namespace
 
-Fixed fixed_multiply(Fixed a, Fixed b) {
+// Out of line on purpose: inlined with a constant operand (LTO does),
+// avr-gcc 5.4 widens to its 64 x 64 multiply (__muldi3) instead of the
+// 32 x 32 -> 64 one (__mulsidi3).
+__attribute__((noinline)) Fixed fixed_multiply(Fixed a, Fixed b) {
   const int64_t product = static_cast<int64_t>(a.raw) * b.raw + (int64_t(1) << (Fixed::kFractionBits - 1));
   return Fixed::from_raw(static_cast<int32_t>(product >> Fixed::kFractionBits));
 }
@@ -150,7 +153,10 @@ Fixed sqrt(Fixed x) {
   // 1/sqrt(m): the chord through (1/4, 2) and (1, 1), 17 % at worst, then
   // y (3 - m y^2) / 2 four times (0.17 -> 0.04 -> 3e-3 -> 1e-5 -> 2e-10).
   Fixed y = Fixed(7.0 / 3) - mf * Fixed(4.0 / 3);
-  for (uint8_t i = 0; i < 4; ++i) y = y * (Fixed(3) - mf * (y * y)) / 2;
+  for (uint8_t i = 0; i < 4; ++i) {
+    const Fixed twice = y * (Fixed(3) - mf * (y * y));
+    y = Fixed::from_raw(twice.raw >> 1);  // y > 0: a shift, not avr-gcc's division
+  }
   const int32_t root = (mf * y).raw;  // sqrt(m)
   return Fixed::from_raw(k >= 0 ? shift_right(root, static_cast<uint8_t>(k)) : root * (int32_t(1) << -k));
 }
