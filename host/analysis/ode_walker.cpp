@@ -78,8 +78,8 @@ class Walker {
 
   // Sets the walker rotating about leg `stance`'s foot with rate (psi dot).
   void rotate_about_foot(int stance, double rate) {
-    const dReal* f = ankle_position(stance);
-    const double fx = f[0], fy = f[1] - kFootThickness;
+    const Point f = ankle_position(stance);
+    const double fx = f.x, fy = f.y - kFootThickness;
     auto set = [&](dBodyID b, bool spin) {
       const dReal* pos = dBodyGetPosition(b);
       // psi grows clockwise: v = omega x r with omega = -rate z.
@@ -94,17 +94,20 @@ class Walker {
     }
   }
 
-  const dReal* ankle_position(int i) const {
-    static dVector3 a;
+  struct Point {
+    double x, y;
+  };
+  Point ankle_position(int i) const {
+    dVector3 a;
     dJointGetHingeAnchor(ankles_[i], a);
-    return a;
+    return {a[0], a[1]};
   }
   double hip_x() const { return dBodyGetPosition(pelvis_)[0]; }
   double hip_y() const { return dBodyGetPosition(pelvis_)[1]; }
   // psi of leg i: the ankle-to-hip line from the vertical.
   double psi(int i) const {
-    const dReal* a = ankle_position(i);
-    return std::atan2(hip_x() - a[0], hip_y() - a[1]);
+    const Point a = ankle_position(i);
+    return std::atan2(hip_x() - a.x, hip_y() - a.y);
   }
   double leg_rate(int i) const { return -dBodyGetAngularVel(legs_[i].thigh)[2]; }
   double thigh_psi(int i) const { return -body_angle(legs_[i].thigh); }
