@@ -51,7 +51,7 @@ endef
 # servo_fw is the AX-12 build; the RX boards differ only in their board
 # header. io_fw is the IO board (thesis 3.2.6). vision_fw is the vision
 # module (thesis 10): its 4 KB colour LUT counts in its flash.
-FIRMWARES := servo_fw servo_fw_rx28 servo_fw_rx64 io_fw vision_fw cm5_os cm5_os_test walk_kin_test
+FIRMWARES := servo_fw servo_fw_rx28 servo_fw_rx64 io_fw vision_fw cm5_os cm5_os_test
 $(eval $(call atmega8_image,servo_fw,$(SERVO_SRC),-Iservo_fw -Iservo_fw/boards/ax12))
 $(eval $(call atmega8_image,servo_fw_rx28,$(SERVO_SRC),-Iservo_fw -Iservo_fw/boards/rx28))
 $(eval $(call atmega8_image,servo_fw_rx64,$(SERVO_SRC),-Iservo_fw -Iservo_fw/boards/rx64))
@@ -66,6 +66,7 @@ $(eval $(call atmega128_image,cm5_os,cm5_os/main.cpp $(CM5_OS_SRC),$(CM5_OS_INC)
 # ATmega128 for simavr (tests/avr/walk_kin_test, docs/kinematics.md).
 WALK_KIN_SRC := $(addprefix cm5_os/walk/,dh.cpp pieper.cpp pik.cpp fixed.cpp)
 $(eval $(call atmega128_image,walk_kin_test,$(wildcard tests/avr/walk_kin_test/*.cpp) $(WALK_KIN_SRC),-Icm5_os -Itests/avr/cm5_board -Itests/avr/walk_kin_test))
+FIRMWARES += walk_kin_test
 $(eval $(call atmega128_image,cm5_os_test,$(wildcard tests/avr/cm5_os_test/*.cpp) $(CM5_OS_SRC),$(CM5_OS_INC) -Itests/avr/cm5_os_test))
 
 define avr_image
