@@ -139,7 +139,7 @@ class Walker {
   // would push energy in).
   void set_knee(int i, bool shortened) {
     dJointSetSliderParam(legs_[i].knee, dParamVel, shortened ? -0.5 : 0.5);
-    dJointSetSliderParam(legs_[i].knee, dParamFMax, 2000.0);  // rigid against an impact
+    dJointSetSliderParam(legs_[i].knee, dParamFMax, 300.0);  // twice a landing's peak force
   }
   // Equal and opposite torques about z.
   static void torque(dBodyID on, dBodyID reaction, double tz) {
