@@ -27,6 +27,11 @@ HOST_LIB_SRC := $(filter-out host/bench/%,$(wildcard host/*/*.cpp))
 # cm5_os's walking code (the Motion layer's kinematics) is plain C++14 with
 # no HAL: it links into the host library as it is.
 WALK_SRC := $(wildcard cm5_os/walk/*.cpp)
+# cm5_os's kernel with its host port (os/host: threads as coroutines on the
+# simulated MCU, docs/cm5_os.md), C++14 as on the AVR. Parts of cm5_os that
+# run on both add their folders here.
+CM5_OS_HOST_SRC := $(wildcard cm5_os/os/*.cpp) $(wildcard cm5_os/os/host/*.cpp)
+CM5_OS_HOST_INC := -Icm5_os -Icm5_os/os/host -Icm5_os/boards/cm5
 
 # Firmware variants on the host: a board's build renames the firmware's
 # namespace so all of them link into one simulator (an RX-64 leg next to an
@@ -48,6 +53,10 @@ $(BUILD)/$(1)/obj/cm5_os/walk/%.o: cm5_os/walk/%.cpp mk/host.mk
 	@mkdir -p $$(@D)
 	@echo "  HOST $(1) $$<"
 	@$(HOST_CXX) $(FW_STD) $(HOST_WARN) $$($(1).flags) $(HOST_INC) -MMD -MP -c $$< -o $$@
+$(BUILD)/$(1)/obj/cm5_os/%.o: cm5_os/%.cpp mk/host.mk
+	@mkdir -p $$(@D)
+	@echo "  HOST $(1) $$<"
+	@$(HOST_CXX) $(FW_STD) $(HOST_WARN) $$($(1).flags) $(HOST_INC) $(CM5_OS_HOST_INC) -MMD -MP -c $$< -o $$@
 $(BUILD)/$(1)/obj/host/%.o: host/%.cpp mk/host.mk
 	@mkdir -p $$(@D)
 	@echo "  HOST $(1) $$<"
@@ -55,12 +64,13 @@ $(BUILD)/$(1)/obj/host/%.o: host/%.cpp mk/host.mk
 $(1).mcu_obj := $$(patsubst %.cpp,$(BUILD)/$(1)/obj/%.o,$(MCU_HOST_SRC))
 $(1).host_obj := $$(patsubst %.cpp,$(BUILD)/$(1)/obj/%.o,$(HOST_LIB_SRC))
 $(1).walk_obj := $$(patsubst %.cpp,$(BUILD)/$(1)/obj/%.o,$(WALK_SRC))
+$(1).cm5_obj := $$(patsubst %.cpp,$(BUILD)/$(1)/obj/%.o,$(CM5_OS_HOST_SRC))
 $(1).fw_obj :=
 $$(foreach v,$(HOST_FW_VARIANTS),$$(eval $$(call host_fw_rules,$(1),$$(v))))
-$(BUILD)/$(1)/libfumanoid.a: $$($(1).mcu_obj) $$($(1).host_obj) $$($(1).walk_obj) $$($(1).fw_obj)
+$(BUILD)/$(1)/libfumanoid.a: $$($(1).mcu_obj) $$($(1).host_obj) $$($(1).walk_obj) $$($(1).cm5_obj) $$($(1).fw_obj)
 	@rm -f $$@
 	@ar rcs $$@ $$^
--include $$($(1).mcu_obj:.o=.d) $$($(1).host_obj:.o=.d) $$($(1).walk_obj:.o=.d)
+-include $$($(1).mcu_obj:.o=.d) $$($(1).host_obj:.o=.d) $$($(1).walk_obj:.o=.d) $$($(1).cm5_obj:.o=.d)
 endef
 
 # $(call host_fw_rules,flavour,variant): the variant's sources with its board.

@@ -14,7 +14,7 @@ $(1).test_obj := $$(patsubst %.cpp,$(BUILD)/host-asan/obj/%.o,$$($(1).test_src))
 $(BUILD)/host-asan/obj/tests/$(1)/%.o: tests/$(1)/%.cpp
 	@mkdir -p $$(@D)
 	@echo "  TEST $$<"
-	@$(HOST_CXX) $(HOST_STD) $(HOST_WARN) $(host-asan.flags) $(HOST_INC) -Itests $(servo_fw.inc) $(SIMAVR_INC) $(EIGEN_INC) -MMD -MP -c $$< -o $$@
+	@$(HOST_CXX) $(HOST_STD) $(HOST_WARN) $(host-asan.flags) $(HOST_INC) -Itests $(servo_fw.inc) $(CM5_OS_HOST_INC) $(SIMAVR_INC) $(EIGEN_INC) -MMD -MP -c $$< -o $$@
 $(TEST_DIR)/$(1)_tests: $$($(1).test_obj) $(BUILD)/host-asan/libfumanoid.a
 	@mkdir -p $$(@D)
 	@echo "  LINK $$@"

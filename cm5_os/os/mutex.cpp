@@ -67,7 +67,7 @@ void leave_mutex_wait(Thread* t) {
 
 void lock(Mutex& mutex) {
   mcu::CriticalSection cs;
-  Thread* self = kernel::running;
+  Thread* self = kernel::k().running;
   if (mutex.owner == nullptr) {
     kernel::take(mutex, self);
     return;
@@ -81,13 +81,13 @@ void lock(Mutex& mutex) {
 bool try_lock(Mutex& mutex) {
   mcu::CriticalSection cs;
   if (mutex.owner != nullptr) return false;
-  kernel::take(mutex, kernel::running);
+  kernel::take(mutex, kernel::k().running);
   return true;
 }
 
 bool unlock(Mutex& mutex) {
   mcu::CriticalSection cs;
-  Thread* self = kernel::running;
+  Thread* self = kernel::k().running;
   if (mutex.owner != self) return false;
   Mutex** link = &self->held;
   while (*link != &mutex) link = &(*link)->next_held;

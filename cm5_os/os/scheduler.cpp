@@ -2,45 +2,20 @@
 // stack pool, picking the next thread, sleep, wake, assign, kill.
 #include "scheduler.hpp"
 
-#include <avr/interrupt.h>
-#include <avr/io.h>
-#include <avr/pgmspace.h>
-
-#include "context.hpp"
-#include "mcu/hal/system.hpp"
+#include "event.hpp"
 #include "idle.hpp"
 #include "kernel.hpp"
-#include "tick.hpp"
-
-extern "C" {
-__attribute__((used)) volatile uint8_t os_stack_overflows;
-__attribute__((used)) volatile uint32_t os_switches;
-}
+#include "mcu/hal/system.hpp"
 
 namespace os {
 namespace kernel {
 
-Thread threads[kMaxThreads];
-uint8_t thread_count;
-Thread* running;
-uint8_t running_id;
-uint8_t ready_at[kMaxPriority + 1];
-uint8_t ready_levels;
-
 namespace {
-uint8_t stack_pool[kStackPoolBytes];
-uint16_t pool_used;
-volatile uint16_t tick_count;
-uint8_t running_bit;  // 1 << running_id
-// Threads sleeping or in a timed wait, and a tick at or before the earliest
-// of their wake_at: the tick looks at them only when that tick has come.
-uint8_t timed_mask;
-uint16_t next_wake;
 
 static_assert(kMaxThreads <= 8 && kMaxPriority <= 7, "the masks are 8 bits");
 // A byte's lowest and highest set bit (0 for none), in flash: 512 bytes of
 // the 128 KB for a pick without loops.
-const uint8_t kLowestBit[256] PROGMEM = {
+const uint8_t kLowestBit[256] MCU_FLASH = {
     0, 0, 1, 0, 2, 0, 1, 0, 3, 0, 1, 0, 2, 0, 1, 0, 4, 0, 1, 0, 2, 0, 1, 0, 3, 0, 1, 0, 2, 0, 1, 0,
     5, 0, 1, 0, 2, 0, 1, 0, 3, 0, 1, 0, 2, 0, 1, 0, 4, 0, 1, 0, 2, 0, 1, 0, 3, 0, 1, 0, 2, 0, 1, 0,
     6, 0, 1, 0, 2, 0, 1, 0, 3, 0, 1, 0, 2, 0, 1, 0, 4, 0, 1, 0, 2, 0, 1, 0, 3, 0, 1, 0, 2, 0, 1, 0,
@@ -50,7 +25,7 @@ const uint8_t kLowestBit[256] PROGMEM = {
     6, 0, 1, 0, 2, 0, 1, 0, 3, 0, 1, 0, 2, 0, 1, 0, 4, 0, 1, 0, 2, 0, 1, 0, 3, 0, 1, 0, 2, 0, 1, 0,
     5, 0, 1, 0, 2, 0, 1, 0, 3, 0, 1, 0, 2, 0, 1, 0, 4, 0, 1, 0, 2, 0, 1, 0, 3, 0, 1, 0, 2, 0, 1, 0,
 };
-const uint8_t kHighestBit[256] PROGMEM = {
+const uint8_t kHighestBit[256] MCU_FLASH = {
     0, 0, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3, 3, 3, 3, 3, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4,
     5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5,
     6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6,
@@ -60,38 +35,38 @@ const uint8_t kHighestBit[256] PROGMEM = {
     7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7,
     7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7,
 };
-const uint8_t kBit[8] PROGMEM = {1, 2, 4, 8, 16, 32, 64, 128};
+const uint8_t kBit[8] MCU_FLASH = {1, 2, 4, 8, 16, 32, 64, 128};
 
-inline __attribute__((always_inline)) uint8_t lowest_bit_index(uint8_t m) { return pgm_read_byte(&kLowestBit[m]); }
-inline __attribute__((always_inline)) uint8_t highest_bit_index(uint8_t m) { return pgm_read_byte(&kHighestBit[m]); }
-inline __attribute__((always_inline)) uint8_t bit_of(uint8_t i) { return pgm_read_byte(&kBit[i]); }
+inline __attribute__((always_inline)) uint8_t lowest_bit_index(uint8_t m) { return mcu::flash_read(&kLowestBit[m]); }
+inline __attribute__((always_inline)) uint8_t highest_bit_index(uint8_t m) { return mcu::flash_read(&kHighestBit[m]); }
+inline __attribute__((always_inline)) uint8_t bit_of(uint8_t i) { return mcu::flash_read(&kBit[i]); }
 
 // Fixed priorities, round robin among equals: of the highest ready level,
 // the next thread after the running one in table order (cyclically) wins;
 // without rotation the running thread is kept unless beaten. The same
 // choice as a scan of the table from the running thread on.
-inline __attribute__((always_inline)) Thread* pick(bool rotate, uint8_t* to_bit) {
-  uint8_t top = ready_at[highest_bit_index(ready_levels)];  // never 0: idle is ready
-  if (!rotate && (top & running_bit)) {
-    *to_bit = running_bit;
-    return running;
+inline __attribute__((always_inline)) Thread* pick(Kernel& k, bool rotate, uint8_t* to_bit) {
+  uint8_t top = k.ready_at[highest_bit_index(k.ready_levels)];  // never 0: idle is ready
+  if (!rotate && (top & k.running_bit)) {
+    *to_bit = k.running_bit;
+    return k.running;
   }
   // Bits above the running one's: -(2 << i) in 8 bits (0 for i = 7).
-  uint8_t after = static_cast<uint8_t>(top & static_cast<uint8_t>(-static_cast<uint8_t>(running_bit << 1)));
+  uint8_t after = static_cast<uint8_t>(top & static_cast<uint8_t>(-static_cast<uint8_t>(k.running_bit << 1)));
   uint8_t m = after != 0 ? after : top;
   *to_bit = static_cast<uint8_t>(m & static_cast<uint8_t>(-m));
-  return &threads[lowest_bit_index(m)];
+  return &thread_table()[lowest_bit_index(m)];
 }
 
-void ready_add(uint8_t priority, uint8_t bit) {
-  ready_at[priority] = static_cast<uint8_t>(ready_at[priority] | bit);
-  ready_levels = static_cast<uint8_t>(ready_levels | bit_of(priority));
+void ready_add(Kernel& k, uint8_t priority, uint8_t bit) {
+  k.ready_at[priority] = static_cast<uint8_t>(k.ready_at[priority] | bit);
+  k.ready_levels = static_cast<uint8_t>(k.ready_levels | bit_of(priority));
 }
 
-void ready_remove(uint8_t priority, uint8_t bit) {
-  uint8_t left = static_cast<uint8_t>(ready_at[priority] & ~bit);
-  ready_at[priority] = left;
-  if (left == 0) ready_levels = static_cast<uint8_t>(ready_levels & ~bit_of(priority));
+void ready_remove(Kernel& k, uint8_t priority, uint8_t bit) {
+  uint8_t left = static_cast<uint8_t>(k.ready_at[priority] & ~bit);
+  k.ready_at[priority] = left;
+  if (left == 0) k.ready_levels = static_cast<uint8_t>(k.ready_levels & ~bit_of(priority));
 }
 
 void stop_overflowed(Thread* t) {
@@ -100,7 +75,7 @@ void stop_overflowed(Thread* t) {
   set_state(t, State::kStopped);
   t->waiting_on = nullptr;
   t->error = Error::kStackOverflow;
-  os_stack_overflows = static_cast<uint8_t>(os_stack_overflows + 1);
+  port::count_overflow();
 }
 
 void make_dormant(Thread* t) {
@@ -112,7 +87,7 @@ void make_dormant(Thread* t) {
 
 void start_task(Thread* t, Entry entry, void* arg) {
   paint(t);
-  t->sp = context::initial_frame(t->stack_bottom, t->stack_bytes, entry, arg);
+  t->sp = port::prepare_context(t->id, t->stack_bottom, t->stack_bytes, entry, arg);
   arm_canary(t);
   t->priority = t->base_priority;  // not ready yet (dormant or stopped): set_state files it
   t->error = Error::kNone;
@@ -124,10 +99,10 @@ void start_task(Thread* t, Entry entry, void* arg) {
 
 // The sleepers and timed waits whose tick has come; the earliest of the rest.
 // Only the timed set's threads are looked at, and only on a tick that is due.
-void wake_due(uint16_t now) {
+void wake_due(Kernel& k, uint16_t now) {
   uint16_t earliest = kMaxTimeout + 1;
-  for (uint8_t m = timed_mask; m != 0; m = static_cast<uint8_t>(m & (m - 1))) {
-    Thread* t = &threads[lowest_bit_index(m)];
+  for (uint8_t m = k.timed_mask; m != 0; m = static_cast<uint8_t>(m & (m - 1))) {
+    Thread* t = &thread_table()[lowest_bit_index(m)];
     int16_t left = static_cast<int16_t>(t->wake_at - now);
     if (left <= 0) {
       bool timeout = t->state == State::kWaitEvent;
@@ -137,103 +112,86 @@ void wake_due(uint16_t now) {
       earliest = static_cast<uint16_t>(left);
     }
   }
-  next_wake = static_cast<uint16_t>(now + earliest);
+  k.next_wake = static_cast<uint16_t>(now + earliest);
 }
 
 }  // namespace
 
-uint16_t now() { return tick_count; }
+uint16_t now() { return k().tick_count; }
 
 void set_state(Thread* t, State state) {
+  Kernel& k = kernel::k();
   uint8_t bit = bit_of(t->id);
-  timed_mask = static_cast<uint8_t>(timed_mask & ~bit);  // set_timed puts it back
+  k.timed_mask = static_cast<uint8_t>(k.timed_mask & ~bit);  // set_timed puts it back
   bool was_ready = t->state == State::kReady;
   t->state = state;
   if (state == State::kReady) {
-    if (!was_ready) ready_add(t->priority, bit);
+    if (!was_ready) ready_add(k, t->priority, bit);
   } else if (was_ready) {
-    ready_remove(t->priority, bit);
+    ready_remove(k, t->priority, bit);
   }
 }
 
 void set_priority(Thread* t, uint8_t priority) {
   if (t->priority == priority) return;
   if (t->state == State::kReady) {
+    Kernel& k = kernel::k();
     uint8_t bit = bit_of(t->id);
-    ready_remove(t->priority, bit);
-    ready_add(priority, bit);
+    ready_remove(k, t->priority, bit);
+    ready_add(k, priority, bit);
   }
   t->priority = priority;
 }
 
 void set_timed(Thread* t, uint16_t wake_at) {
+  Kernel& k = kernel::k();
   t->wake_at = wake_at;
-  if (timed_mask == 0 || static_cast<int16_t>(wake_at - next_wake) < 0) next_wake = wake_at;
-  timed_mask = static_cast<uint8_t>(timed_mask | bit_of(t->id));
+  if (k.timed_mask == 0 || static_cast<int16_t>(wake_at - k.next_wake) < 0) k.next_wake = wake_at;
+  k.timed_mask = static_cast<uint8_t>(k.timed_mask | bit_of(t->id));
 }
 
 // The stack check of the running thread (os/stack_check.cpp); the tick
 // runs it with interrupts on, a thread's kernel call in its section.
 void check_stack() {
-  Thread* t = running;
+  Thread* t = k().running;
   if (t->state != State::kStopped && !stack_ok(t)) stop_overflowed(t);
 }
 
-// os_switches + 1: 7 cycles unless a byte carries (the C version takes 20).
-inline __attribute__((always_inline)) void count_switch() {
-  asm volatile(
-      "lds __tmp_reg__, os_switches\n\t"
-      "inc __tmp_reg__\n\t"
-      "sts os_switches, __tmp_reg__\n\t"
-      "brne 1f\n\t"
-      "lds __tmp_reg__, os_switches+1\n\t"
-      "inc __tmp_reg__\n\t"
-      "sts os_switches+1, __tmp_reg__\n\t"
-      "brne 1f\n\t"
-      "lds __tmp_reg__, os_switches+2\n\t"
-      "inc __tmp_reg__\n\t"
-      "sts os_switches+2, __tmp_reg__\n\t"
-      "brne 1f\n\t"
-      "lds __tmp_reg__, os_switches+3\n\t"
-      "inc __tmp_reg__\n\t"
-      "sts os_switches+3, __tmp_reg__\n\t"
-      "1:\n\t" ::: "memory");
-}
-
 void switch_next(bool rotate) {
-  Thread* from = running;
+  Kernel& k = kernel::k();
+  Thread* from = k.running;
   uint8_t to_bit;
-  Thread* to = pick(rotate, &to_bit);
+  Thread* to = pick(k, rotate, &to_bit);
   if (to == from) return;
-  running = to;
-  running_id = to->id;
-  running_bit = to_bit;
-  count_switch();
-  if (from->state == State::kStopped || from->state == State::kDormant) os_context_load(to->sp);
-  os_context_switch(&from->sp, to->sp);
+  k.running = to;
+  k.running_id = to->id;
+  k.running_bit = to_bit;
+  port::count_switch();
+  if (from->state == State::kStopped || from->state == State::kDormant) port::load_context(to->sp, to->id);
+  port::switch_context(&from->sp, from->id, to->sp, to->id);
 }
 
 void reschedule(bool rotate) {
   check_stack();
   // Lets a pending interrupt in between the bookkeeping and the switch, so
-  // neither half keeps it waiting long (a thread calls with interrupts on;
-  // the AVR runs the instruction after sei, then the interrupt). simavr 1.6
-  // does not take an interrupt in so short a window (docs/cm5_os.md).
-  // A tick taken here may switch this thread out: it is consistent (ready,
-  // blocked or dead), and the pick below, when it runs again, still holds.
-  asm volatile("sei\n\tnop\n\tcli" ::: "memory");
+  // neither half keeps it waiting long (a thread calls with interrupts on).
+  // simavr 1.6 does not take an interrupt in so short a window (docs/cm5_os.md).
+  // An interrupt taken here may switch this thread out: it is consistent
+  // (ready, blocked or dead), and the pick below, when it runs again, still holds.
+  port::interrupt_window();
   switch_next(rotate);
 }
 
 bool block(State state, void* object, uint16_t timeout) {
-  Thread* t = running;
+  Kernel& k = kernel::k();
+  Thread* t = k.running;
   set_state(t, state);
   t->waiting_on = object;
   t->flags = 0;
   if (timeout != kForever) {
     if (timeout > kMaxTimeout) timeout = kMaxTimeout;
     t->flags = kTimed;
-    set_timed(t, static_cast<uint16_t>(tick_count + timeout));
+    set_timed(t, static_cast<uint16_t>(k.tick_count + timeout));
   }
   reschedule(false);
   return (t->flags & kTimedOut) == 0;
@@ -245,19 +203,50 @@ void unblock(Thread* t) {
   t->flags = 0;
 }
 
+// Among equal priorities the first after the running thread in table order
+// (cyclically), as the pick rotates: a mutex that equal threads take in
+// turn goes round them all, not back and forth between the first two.
 Thread* first_waiter(State state, const void* object) {
+  Kernel& k = kernel::k();
   Thread* best = nullptr;
-  for (uint8_t i = 0; i < thread_count; ++i) {
-    Thread* t = &threads[i];
+  uint8_t i = k.running_id;
+  for (uint8_t n = 0; n < k.thread_count; ++n) {
+    i = static_cast<uint8_t>(i + 1 == k.thread_count ? 0 : i + 1);
+    Thread* t = &thread_table()[i];
     if (t->state == state && t->waiting_on == object && (best == nullptr || t->priority > best->priority)) best = t;
   }
   return best;
 }
 
 void tick() {
-  uint16_t now = static_cast<uint16_t>(tick_count + 1);
-  tick_count = now;
-  if (timed_mask != 0 && static_cast<int16_t>(now - next_wake) >= 0) wake_due(now);
+  Kernel& k = kernel::k();
+  k.in_tick = 1;
+  uint16_t now = static_cast<uint16_t>(k.tick_count + 1);
+  k.tick_count = now;
+  if (k.timed_mask != 0 && static_cast<int16_t>(now - k.next_wake) >= 0) wake_due(k, now);
+}
+
+void tick_switch() {
+  Kernel& k = kernel::k();
+  k.in_tick = 0;
+  if (k.deferred_count != 0) apply_deferred();
+  switch_next(true);
+}
+
+bool apply_deferred() {
+  Kernel& k = kernel::k();
+  uint8_t n = k.deferred_count;
+  if (n == 0) return false;
+  for (uint8_t i = 0; i < n; ++i) signal_locked(*k.deferred[i]);
+  k.deferred_count = 0;
+  return true;
+}
+
+void isr_exit() {
+  Kernel& k = kernel::k();
+  if (k.in_tick || k.deferred_count == 0) return;  // the tick applies them at its switch
+  apply_deferred();
+  switch_next(false);
 }
 
 }  // namespace kernel
@@ -266,38 +255,43 @@ using namespace kernel;
 
 void init() {
   mcu::CriticalSection cs;
-  for (uint8_t i = 0; i < kMaxThreads; ++i) threads[i] = Thread();
-  thread_count = 0;
-  pool_used = 0;
-  for (uint8_t p = 0; p <= kMaxPriority; ++p) ready_at[p] = 0;
-  ready_levels = timed_mask = 0;
+  Kernel& k = kernel::k();
+  for (uint8_t i = 0; i < kMaxThreads; ++i) thread_table()[i] = Thread();
+  k.thread_count = 0;
+  k.pool_used = 0;
+  for (uint8_t p = 0; p <= kMaxPriority; ++p) k.ready_at[p] = 0;
+  k.ready_levels = k.timed_mask = 0;
+  k.in_tick = 0;
+  k.deferred_count = 0;
   create(&idle::run, nullptr, 1, kIdleStackBytes);
-  threads[0].base_priority = 0;
-  set_priority(&threads[0], 0);
-  running = &threads[0];
-  running_id = 0;
-  running_bit = 1;
+  thread_table()[0].base_priority = 0;
+  set_priority(&thread_table()[0], 0);
+  k.running = &thread_table()[0];
+  k.running_id = 0;
+  k.running_bit = 1;
 }
 
 ThreadId create(Entry entry, void* arg, uint8_t priority, uint16_t stack_bytes) {
   mcu::CriticalSection cs;
-  if (thread_count == kMaxThreads || priority == 0 || priority > kMaxPriority || stack_bytes < kMinStackBytes ||
-      stack_bytes > kStackPoolBytes - pool_used)
+  Kernel& k = kernel::k();
+  if (k.thread_count == kMaxThreads || priority == 0 || priority > kMaxPriority || stack_bytes < kMinStackBytes ||
+      stack_bytes > kStackPoolBytes - k.pool_used)
     return kNoThread;
-  Thread* t = &threads[thread_count];
-  t->id = thread_count;
-  t->stack_bottom = stack_pool + pool_used;
-  t->stack_bytes = stack_bytes;
-  pool_used = static_cast<uint16_t>(pool_used + stack_bytes);
+  Thread* t = &thread_table()[k.thread_count];
+  t->id = k.thread_count;
+  t->stack_bottom = k.stack_pool + static_cast<port::StackBytes>(k.pool_used) * port::kStackScale;
+  t->stack_bytes = static_cast<port::StackBytes>(static_cast<port::StackBytes>(stack_bytes) * port::kStackScale);
+  k.pool_used = static_cast<uint16_t>(k.pool_used + stack_bytes);
   t->base_priority = priority;
   start_task(t, entry, arg);
-  return thread_count++;
+  return k.thread_count++;
 }
 
 bool assign(ThreadId id, Entry entry, void* arg) {
   mcu::CriticalSection cs;
-  if (id >= thread_count || id == 0) return false;
-  Thread* t = &threads[id];
+  Kernel& k = kernel::k();
+  if (id >= k.thread_count || id == 0) return false;
+  Thread* t = &thread_table()[id];
   if (t->state != State::kDormant && t->state != State::kStopped) return false;
   start_task(t, entry, arg);
   reschedule(false);
@@ -305,13 +299,13 @@ bool assign(ThreadId id, Entry entry, void* arg) {
 }
 
 void start() {
-  cli();
-  tick::start();
-  Thread* first = &threads[lowest_bit_index(ready_at[highest_bit_index(ready_levels)])];  // the first of the highest
-  running = first;
-  running_id = first->id;
-  running_bit = bit_of(first->id);
-  os_context_load(first->sp);  // main()'s stack is left for good
+  port::interrupts_off();
+  Kernel& k = kernel::k();
+  Thread* first = &thread_table()[lowest_bit_index(k.ready_at[highest_bit_index(k.ready_levels)])];  // the first of the highest
+  k.running = first;
+  k.running_id = first->id;
+  k.running_bit = bit_of(first->id);
+  port::start(first->sp, first->id);  // main()'s stack is left for good (AVR)
 }
 
 void yield() {
@@ -321,48 +315,53 @@ void yield() {
 
 void sleep(uint16_t ticks) {
   mcu::CriticalSection cs;
+  Kernel& k = kernel::k();
   if (ticks == 0) {
     reschedule(true);
     return;
   }
   if (ticks > kMaxTimeout) ticks = kMaxTimeout;
-  set_state(running, State::kSleeping);
-  set_timed(running, static_cast<uint16_t>(tick_count + ticks));
+  set_state(k.running, State::kSleeping);
+  set_timed(k.running, static_cast<uint16_t>(k.tick_count + ticks));
   reschedule(false);
 }
 
 bool wake(ThreadId id) {
   mcu::CriticalSection cs;
-  if (id >= thread_count || threads[id].state != State::kSleeping) return false;
-  unblock(&threads[id]);
+  Kernel& k = kernel::k();
+  if (id >= k.thread_count || thread_table()[id].state != State::kSleeping) return false;
+  unblock(&thread_table()[id]);
   reschedule(false);
   return true;
 }
 
 void kill(ThreadId id) {
   mcu::CriticalSection cs;
-  if (id >= thread_count || id == 0) return;
-  Thread* t = &threads[id];
+  Kernel& k = kernel::k();
+  if (id >= k.thread_count || id == 0) return;
+  Thread* t = &thread_table()[id];
   if (t->state == State::kDormant) return;
   make_dormant(t);
   reschedule(false);  // the handed-over mutexes may have readied a higher thread
 }
 
-ThreadId current() { return running_id; }
+ThreadId current() { return k().running_id; }
 
 uint16_t ticks() {
   mcu::CriticalSection cs;
-  return tick_count;
+  return k().tick_count;
 }
 
-State state(ThreadId id) { return id < thread_count ? threads[id].state : State::kDormant; }
-Error error(ThreadId id) { return id < thread_count ? threads[id].error : Error::kNone; }
-uint8_t priority(ThreadId id) { return id < thread_count ? threads[id].priority : 0; }
+State state(ThreadId id) { return id < k().thread_count ? thread_table()[id].state : State::kDormant; }
+Error error(ThreadId id) { return id < k().thread_count ? thread_table()[id].error : Error::kNone; }
+uint8_t priority(ThreadId id) { return id < k().thread_count ? thread_table()[id].priority : 0; }
+uint8_t stack_overflows() { return port::stack_overflows(); }
+uint32_t switches() { return port::switches(); }
 
 }  // namespace os
 
 extern "C" __attribute__((used)) void os_thread_exit() {
-  cli();
+  os::port::interrupts_off();
   os::kill(os::current());
   for (;;) {
   }

@@ -28,8 +28,10 @@ void init();
 ThreadId create(Entry entry, void* arg, uint8_t priority, uint16_t stack_bytes);
 // Gives a dormant or stopped thread a new task on its own stack area.
 bool assign(ThreadId id, Entry entry, void* arg);
-// Starts the tick and the highest thread; never returns.
-[[noreturn]] void start();
+// Starts the tick and the highest thread. On the AVR it never returns
+// (main()'s stack is left for good); on the host it returns to the
+// simulator, which runs the threads from then on (os/host/os_port.hpp).
+void start();
 
 void yield();
 // Returns at the n-th tick from now (between n-1 and n ms later); 0 yields.
@@ -46,12 +48,20 @@ uint16_t ticks();
 State state(ThreadId id);
 Error error(ThreadId id);
 uint8_t priority(ThreadId id);
-// Lowest stack pointer seen at a switch, as bytes used of the thread's area.
+// Bytes of the thread's area written since its task started (the paint
+// overwritten), in target bytes on either backend.
 uint16_t stack_used(ThreadId id);
+// Stack overflows caught since reset; context switches done.
+uint8_t stack_overflows();
+uint32_t switches();
+// Times the idle thread woke from its sleep.
+uint32_t idle_sleeps();
+
+// Spends `us` microseconds of CPU time in the calling thread: a delay loop
+// on the AVR; on the host, where code takes no simulated time, the way a
+// thread's work takes time, and the only place besides the kernel calls
+// where the tick and the interrupts can preempt it (docs/cm5_os.md, The
+// host backend). A host thread that loops must call it or a kernel call.
+void busy(uint16_t us);
 
 }  // namespace os
-
-// For the RAM readers (tests, a debugger): overflows caught since reset, and
-// switches done.
-extern "C" volatile uint8_t os_stack_overflows;
-extern "C" volatile uint32_t os_switches;

@@ -1,8 +1,6 @@
 // Stack overflow detection: a canary at the bottom of each thread's area,
 // checked at every switch together with the stack pointer; a thread that
 // overflowed is stopped and reported (os::error, os_stack_overflows).
-#include <avr/io.h>
-
 #include "kernel.hpp"
 #include "scheduler.hpp"
 
@@ -12,7 +10,7 @@ namespace kernel {
 constexpr uint8_t kPaint = 0xA5;
 
 void paint(Thread* t) {
-  for (uint16_t i = 0; i < t->stack_bytes; ++i) t->stack_bottom[i] = kPaint;
+  for (port::StackBytes i = 0; i < t->stack_bytes; ++i) t->stack_bottom[i] = kPaint;
 }
 
 void arm_canary(Thread* t) {
@@ -27,18 +25,17 @@ void arm_canary(Thread* t) {
 // MPU; a deeper plunge is still caught, by the canary, after the fact).
 bool stack_ok(const Thread* t) {
   if (t->stack_bottom[0] != kCanaryLow || t->stack_bottom[1] != kCanaryHigh) return false;
-  const uint8_t* sp = reinterpret_cast<const uint8_t*>(SP);
-  return sp >= t->stack_bottom + kCanaryBytes + kPreemptionReserveBytes;
+  return port::stack_pointer() >= t->stack_bottom + kCanaryBytes + port::kReserveBytes;
 }
 
 }  // namespace kernel
 
 uint16_t stack_used(ThreadId id) {
-  if (id >= kernel::thread_count) return 0;
-  const Thread& t = kernel::threads[id];
-  uint16_t i = kCanaryBytes;
+  if (id >= kernel::k().thread_count) return 0;
+  const Thread& t = kernel::thread_table()[id];
+  port::StackBytes i = kCanaryBytes;
   while (i < t.stack_bytes && t.stack_bottom[i] == kernel::kPaint) ++i;
-  return static_cast<uint16_t>(t.stack_bytes - i);
+  return static_cast<uint16_t>((t.stack_bytes - i) / port::kStackScale);
 }
 
 }  // namespace os

@@ -1,7 +1,8 @@
 // The thread table's entry (thesis 4.1.2, fig. 4.3: the scheduler's static
-// table of threads, each with its own stack area). 18 bytes a thread.
+// table of threads, each with its own stack area). 18 bytes a thread on the AVR.
 #pragma once
 #include <stdint.h>
+#include "os_port.hpp"
 
 namespace os {
 
@@ -24,9 +25,9 @@ enum class Error : uint8_t {
 struct Thread {
   State state;            // first: the scheduler's scan reads these two
   uint8_t priority;       // effective: raised by priority inheritance
-  uint8_t* sp;            // saved stack pointer while switched out
+  uint8_t* sp;            // saved stack pointer while switched out (AVR)
   uint8_t* stack_bottom;  // lowest byte of the area: the canary
-  uint16_t stack_bytes;
+  port::StackBytes stack_bytes;  // of the area (the host's are port::kStackScale times larger)
   uint16_t wake_at;       // tick to wake at (kSleeping, timed kWaitEvent)
   void* waiting_on;       // the Event or Mutex while blocked
   Mutex* held;            // mutexes owned, linked through Mutex::next_held

@@ -73,8 +73,8 @@ void cm5_os() {
   result("cm5_os.preempt_switch_cycles", switches.values[kPreemptMinCycles], "cycles", "null");
   Cm5Run irq = cm5_run(kScenarioIrqLatency);
   result("cm5_os.irq_off_max_cycles", irq.values[kIrqLatencyMaxCycles], "cycles", "320");
-  uint16_t table = host::simavr::data_symbol_size(host::simavr::avr_image_dir() + "/cm5_os.elf", "os::kernel::threads");
-  if (table == 0) throw std::runtime_error("cm5_os: no os::kernel::threads");
+  uint16_t table = host::simavr::data_symbol_size(host::simavr::avr_image_dir() + "/cm5_os.elf", "mcu::port::Instance<os::kernel::ThreadTable>::object");
+  if (table == 0) throw std::runtime_error("cm5_os: no thread table (os::kernel::ThreadTable)");
   result("cm5_os.ram_per_thread_bytes", table / os::kMaxThreads + os::kMinStackBytes, "bytes", "null");
 }
 

@@ -329,6 +329,13 @@ void Mcu::frame_done(uint32_t epoch) {
   });
 }
 
+void Mcu::interrupt_after(Time delay, void (*isr)(uint32_t), uint32_t arg) {
+  uint32_t epoch = epoch_;
+  scheduler_.after(delay, [this, epoch, isr, arg] {
+    if (epoch == epoch_) interrupt([&] { isr(arg); });
+  });
+}
+
 // --- tick timer ---
 
 void Mcu::clock_start() {

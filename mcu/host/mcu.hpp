@@ -131,6 +131,10 @@ class Mcu final : public Chip, public SerialEndpoint {
   }
   PortRegisters& port(char name);
   void wake() { woken_ = true; }
+  // A timer interrupt `delay` from now: runs isr(arg) as this MCU's
+  // interrupt, then poll() if it called wake(); dropped at a reset.
+  // (cm5_os's host backend times a thread's CPU time with it.)
+  void interrupt_after(Time delay, void (*isr)(uint32_t), uint32_t arg);
 
  private:
   // Runs `body` as this MCU's interrupt, then one pass of its main loop.

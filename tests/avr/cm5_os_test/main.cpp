@@ -208,12 +208,22 @@ volatile os::ThreadId g_yield_from;
 volatile uint16_t g_busy_stamp;
 os::ThreadId g_ping[2];
 
+// Interrupts off from the stamp to the read after yield(): yield() keeps
+// SREG per thread, so the other ping, resumed inside its own yield(), reads
+// TCNT1 before any tick can preempt it. (Without that, a ping preempted
+// just after its yield() returned was resumed there by the tick's
+// epilogue: a mixed, shorter path, which the minimum picked up: the 185
+// cycles reported before.) Not in the latency scenario, which measures
+// what the kernel keeps interrupts off for.
 void ping(void*) {
+  const bool closed = report.scenario == kScenarioSwitchCycles;
   for (;;) {
+    if (closed) cli();
     g_yield_from = os::current();
     g_yield_stamp = now_counts();
     os::yield();
     uint16_t d = static_cast<uint16_t>(now_counts() - g_yield_stamp);
+    if (closed) sei();
     if (g_yield_from == os::current()) continue;  // the other one is dead: no switch
     keep_min_max(kYieldMinCycles, kYieldMaxCycles, d);
     report.value[kYieldSamples] = report.value[kYieldSamples] + 1;

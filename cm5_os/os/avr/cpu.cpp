@@ -1,14 +1,18 @@
+// What the CPU does when no thread has work, and busy work, on the AVR;
+// the counters the tests read from RAM.
 // The idle thread (thesis 4.1.2 leaves the CPU's idle time to it): the
 // lowest priority, always ready, it sleeps the CPU (idle mode: the timers
 // and USARTs run) until the next interrupt; the tick then schedules.
 // Sleeping with interrupts on cannot race: an interrupt that readies a
-// thread reschedules from its own handler (os/tick.cpp).
-#include "idle.hpp"
-
+// thread reschedules from its own handler (os/avr/tick.cpp, os/avr/isr.hpp).
 #include <avr/sleep.h>
 
+#include "os/idle.hpp"
+#include "os/scheduler.hpp"
+
 extern "C" {
-// Wake-ups of the idle thread, for the RAM readers.
+__attribute__((used)) volatile uint8_t os_stack_overflows;
+__attribute__((used)) volatile uint32_t os_switches;
 __attribute__((used)) volatile uint32_t os_idle_sleeps;
 }
 
@@ -26,4 +30,12 @@ void run(void*) {
 }
 
 }  // namespace idle
+
+// 16 cycles a turn at 16 MHz: 4 cycles of loop and 12 of padding.
+void busy(uint16_t us) {
+  for (; us != 0; --us) __builtin_avr_delay_cycles(12);
+}
+
+uint32_t idle_sleeps() { return os_idle_sleeps; }
+
 }  // namespace os

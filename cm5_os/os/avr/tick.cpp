@@ -4,7 +4,7 @@
 #include <avr/interrupt.h>
 #include <avr/io.h>
 
-#include "kernel.hpp"
+#include "os/kernel.hpp"
 #include "tick.hpp"
 
 namespace {
@@ -20,9 +20,17 @@ static_assert(kCounts == 250, "16 MHz / 64 / 1 kHz");
 // bookkeeping's frames do not count against the thread's reserve.
 extern "C" __attribute__((used)) void os_tick_check() { os::kernel::check_stack(); }
 extern "C" __attribute__((used)) void os_tick() { os::kernel::tick(); }
-extern "C" __attribute__((used)) void os_tick_switch() { os::kernel::switch_next(true); }
+extern "C" __attribute__((used)) void os_tick_switch() { os::kernel::tick_switch(); }
 
 namespace os {
+namespace port {
+
+void start(uint8_t* first_sp, uint8_t) {
+  tick::start();
+  os_context_load(first_sp);
+}
+
+}  // namespace port
 namespace tick {
 
 void start() {
@@ -59,6 +67,8 @@ ISR(TIMER3_COMPA_vect, ISR_NAKED) {
       "clr r1\n\t"
       "push r18\n\t push r19\n\t push r20\n\t push r21\n\t push r22\n\t push r23\n\t"
       "push r24\n\t push r25\n\t push r26\n\t push r27\n\t push r30\n\t push r31\n\t"
+      "ldi r24, 1\n\t"
+      "sts %[in_tick], r24\n\t" /* interrupts that signal now defer to os_tick_switch */
       "sei\n\t"
       "call os_tick_check\n\t"
       "call os_tick\n\t"
@@ -72,5 +82,5 @@ ISR(TIMER3_COMPA_vect, ISR_NAKED) {
       "pop r0\n\t"
       "out __SREG__, r0\n\t"
       "pop r0\n\t"
-      "reti\n\t" ::[rampz] "I"(_SFR_IO_ADDR(RAMPZ)));
+      "reti\n\t" ::[rampz] "I"(_SFR_IO_ADDR(RAMPZ)), [in_tick] "i"(&os::kernel::k().in_tick));
 }
