@@ -61,8 +61,9 @@ $(eval $(call atmega8_image,vision_fw,$(VISION_SRC),-Ivision_fw -Ivision_fw/boar
 # simavr (tests/avr/cm5_os_test: the scenario is read from port A at reset).
 # os/ is the portable kernel, os/avr its AVR port (os/host the host's, mk/host.mk).
 CM5_OS_SRC := $(wildcard cm5_os/os/*.cpp) $(wildcard cm5_os/os/avr/*.cpp)
+CM5_BUS_SRC := $(wildcard cm5_os/bus/*.cpp)
 CM5_OS_INC := -Icm5_os -Icm5_os/os/avr -Icm5_os/boards/cm5
-$(eval $(call atmega128_image,cm5_os,cm5_os/main.cpp $(CM5_OS_SRC),$(CM5_OS_INC)))
+$(eval $(call atmega128_image,cm5_os,cm5_os/main.cpp $(CM5_OS_SRC) $(CM5_BUS_SRC),$(CM5_OS_INC)))
 $(eval $(call atmega128_image,cm5_os_test,$(wildcard tests/avr/cm5_os_test/*.cpp) $(CM5_OS_SRC),$(CM5_OS_INC) -Itests/avr/cm5_os_test))
 
 define avr_image

@@ -14,7 +14,7 @@ constexpr uint16_t kTickHz = 1000;  // Timer3 compare A, os/tick.cpp
 // Every thread's stack is carved from one pool, in creation order, so an
 // overflow runs into the previously created thread's area.
 constexpr uint16_t kStackPoolBytes = 2048;
-constexpr uint16_t kIdleStackBytes = 80;
+constexpr uint16_t kIdleStackBytes = 128;  // with the bus: a tick with a receive interrupt on top (docs/cm5_os.md, RAM)
 // The canary: two bytes at the bottom (lowest address) of each stack.
 constexpr uint8_t kCanaryBytes = 2;
 constexpr uint8_t kCanaryLow = 0xC3;

@@ -47,6 +47,11 @@ struct Kernel {
   // Set while the tick's bookkeeping runs with interrupts on: an interrupt
   // then only queues its signals (deferred) for the tick to apply.
   volatile uint8_t in_tick;
+  // Set while an interrupt that ends in isr_exit() runs (the bus's bottom
+  // half, which waits for a burst's next byte with interrupts on): a tick
+  // taken inside it does not switch, isr_exit does.
+  uint8_t in_isr;
+  uint8_t switch_pending;
   uint8_t deferred_count;
   Event* deferred[kMaxDeferred];
   uint8_t deferred_lost;  // signals dropped because the queue was full
@@ -89,8 +94,8 @@ Thread* first_waiter(State state, const void* object);
 void tick();
 void tick_switch();
 // An interrupt's exit (interrupts off): applies the signals it deferred and
-// lets a thread they readied run. Not during the tick's bookkeeping (in_tick):
-// the tick applies them.
+// lets a thread they readied run, or the time slice of a tick taken inside
+// it. Not during the tick's bookkeeping (in_tick): the tick applies them.
 void isr_exit();
 // Applies the deferred signals; true if any.
 bool apply_deferred();

@@ -230,6 +230,10 @@ void tick_switch() {
   Kernel& k = kernel::k();
   k.in_tick = 0;
   if (k.deferred_count != 0) apply_deferred();
+  if (k.in_isr) {
+    k.switch_pending = 1;  // the interrupt under us switches at its exit
+    return;
+  }
   switch_next(true);
 }
 
@@ -244,9 +248,12 @@ bool apply_deferred() {
 
 void isr_exit() {
   Kernel& k = kernel::k();
-  if (k.in_tick || k.deferred_count == 0) return;  // the tick applies them at its switch
-  apply_deferred();
-  switch_next(false);
+  k.in_isr = 0;
+  if (k.in_tick) return;  // the tick applies them at its switch
+  bool rotate = k.switch_pending != 0;
+  if (!apply_deferred() && !rotate) return;
+  k.switch_pending = 0;
+  switch_next(rotate);
 }
 
 }  // namespace kernel
@@ -262,6 +269,8 @@ void init() {
   for (uint8_t p = 0; p <= kMaxPriority; ++p) k.ready_at[p] = 0;
   k.ready_levels = k.timed_mask = 0;
   k.in_tick = 0;
+  k.in_isr = 0;
+  k.switch_pending = 0;
   k.deferred_count = 0;
   create(&idle::run, nullptr, 1, kIdleStackBytes);
   thread_table()[0].base_priority = 0;
@@ -355,6 +364,7 @@ uint16_t ticks() {
 State state(ThreadId id) { return id < k().thread_count ? thread_table()[id].state : State::kDormant; }
 Error error(ThreadId id) { return id < k().thread_count ? thread_table()[id].error : Error::kNone; }
 uint8_t priority(ThreadId id) { return id < k().thread_count ? thread_table()[id].priority : 0; }
+uint16_t us_into_tick() { return port::us_into_tick(); }
 uint8_t stack_overflows() { return port::stack_overflows(); }
 uint32_t switches() { return port::switches(); }
 

@@ -45,6 +45,9 @@ void kill(ThreadId id);
 
 ThreadId current();
 uint16_t ticks();
+// Microseconds since the current tick began (0-999): time finer than the
+// tick, for a thread that plans around an instant (bus/master.cpp).
+uint16_t us_into_tick();
 State state(ThreadId id);
 Error error(ThreadId id);
 uint8_t priority(ThreadId id);

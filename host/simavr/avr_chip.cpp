@@ -246,11 +246,12 @@ AvrChip::AvrChip(Scheduler& scheduler, const std::string& elf_path, std::string 
   for (uint32_t i = 0; i < fw->symbolcount; ++i) free(fw->symbol[i]);
   free(fw->symbol);
 #endif
+  // The bus is USART0 (the ATmega128 has a second, the CM5's PC link;
+  // simavr lists it first).
   for (avr_io_t* io = avr_->io_port; io; io = io->next) {
-    if (std::strcmp(io->kind, "uart") == 0) {
-      uart_ = reinterpret_cast<avr_uart_t*>(io);  // avr_io_t is its first member
-      break;
-    }
+    if (std::strcmp(io->kind, "uart") != 0) continue;
+    avr_uart_t* uart = reinterpret_cast<avr_uart_t*>(io);  // avr_io_t is its first member
+    if (!uart_ || uart->name == '0') uart_ = uart;
   }
   if (!uart_) throw std::runtime_error("simavr: the " + mcu_name_ + " core has no UART");
   // simavr 1.6's ATmega8 core (sim_megax.h) gives Timer2's CS2 = 011 the

@@ -54,8 +54,12 @@ const char* result_name(Result r);
 //   void send(const uint8_t* bytes, uint8_t length);  // returns once sent
 //   bool receive(uint8_t& byte, uint32_t timeout_us);  // false on timeout
 //   void discard_input();
-template <class Transport>
+// kPacketBytes bounds an instruction (the buffer transact() and write()
+// build it in, on the caller's stack): 255 takes any, a small one suits a
+// thread's stack on the CM5 (cm5_os/bus/master.cpp: 32).
+template <class Transport, uint8_t kPacketBytes = 255>
 class Master {
+  static_assert(kPacketBytes >= 8, "an instruction with two parameters fits");
  public:
   explicit Master(Transport& transport) : transport_(transport) {}
 
@@ -94,7 +98,7 @@ class Master {
 
   // SYNC_WRITE is broadcast: nothing answers, so there is nothing to wait for.
   Result sync_write(uint8_t address, uint8_t data_length, const uint8_t* ids, const uint8_t* data, uint8_t count) {
-    uint8_t packet[255];
+    uint8_t packet[kPacketBytes];
     uint8_t n = build_sync_write(packet, sizeof packet, address, data_length, ids, data, count);
     if (n == 0) return Result::kBadArgument;
     transport_.send(packet, n);
@@ -125,7 +129,7 @@ class Master {
 
   // Sends one instruction and, unless broadcast, waits for its status.
   Result transact(uint8_t id, uint8_t instruction, const uint8_t* params, uint8_t count) {
-    uint8_t packet[255];
+    uint8_t packet[kPacketBytes];
     uint8_t n = build_instruction(packet, sizeof packet, id, instruction, params, count);
     if (n == 0) return Result::kBadArgument;
     Result r = Result::kTimeout;
@@ -141,8 +145,8 @@ class Master {
 
  private:
   Result write_like(uint8_t instruction, uint8_t id, uint8_t address, const uint8_t* data, uint8_t count) {
-    if (count == 0 || count > 250) return Result::kBadArgument;
-    uint8_t params[251];
+    if (count == 0 || count > kPacketBytes - 7) return Result::kBadArgument;
+    uint8_t params[kPacketBytes - 6];
     params[0] = address;
     for (uint8_t i = 0; i < count; ++i) params[1 + i] = data[i];
     return transact(id, instruction, params, static_cast<uint8_t>(count + 1));

@@ -69,6 +69,8 @@ inline uint8_t* prepare_context(uint8_t id, uint8_t* bottom, StackBytes bytes, v
   (void)id;
   return context::initial_frame(bottom, bytes, entry, arg);
 }
+// Timer3 counts 4 us steps from 0 at each tick (os/avr/tick.cpp).
+inline uint16_t us_into_tick() { return static_cast<uint16_t>(TCNT3 * 4u); }
 inline const uint8_t* stack_pointer() { return reinterpret_cast<const uint8_t*>(SP); }
 
 // Starts the tick and the first thread, leaving main()'s stack for good.

@@ -44,6 +44,7 @@ struct Cpu {
   bool leaving_simulator;
   uint8_t half_ticks;     // HAL ticks (2 kHz) not yet an OS tick
   uint8_t ticks_pending;  // OS ticks not yet served
+  int64_t last_tick_at;   // simulated time of the last OS tick
   uint32_t busy_generation;  // the busy end that counts (older ones are stale)
   uint32_t switches;
   uint8_t stack_overflows;
@@ -135,6 +136,7 @@ void run() {
   Cpu& c = cpu();
   if (!c.started) return;
   c.half_ticks = static_cast<uint8_t>(c.half_ticks + mcu::clock::take_ticks());
+  if (c.half_ticks >= 2) c.last_tick_at = now();
   c.ticks_pending = static_cast<uint8_t>(c.ticks_pending + c.half_ticks / 2);
   c.half_ticks = static_cast<uint8_t>(c.half_ticks % 2);
   c.leaving_simulator = true;
@@ -154,6 +156,11 @@ void uart_receive(uint8_t byte, void (*receive)(uint8_t)) {
 }  // namespace host
 
 namespace port {
+
+uint16_t us_into_tick() {
+  int64_t us = (host::now() - host::cpu().last_tick_at) / mcu::host::kUs;
+  return static_cast<uint16_t>(us < 0 ? 0 : us > 999 ? 999 : us);
+}
 
 void count_switch() { host::cpu().switches = host::cpu().switches + 1; }
 void count_overflow() { host::cpu().stack_overflows = static_cast<uint8_t>(host::cpu().stack_overflows + 1); }

@@ -38,6 +38,7 @@ inline void interrupts_off() {}
 void switch_context(uint8_t** from_sp, uint8_t id_from, uint8_t* to_sp, uint8_t id_to);
 [[noreturn]] void load_context(uint8_t* to_sp, uint8_t id_to);
 uint8_t* prepare_context(uint8_t id, uint8_t* bottom, StackBytes bytes, void (*entry)(void*), void* arg);
+uint16_t us_into_tick();
 inline const uint8_t* stack_pointer() { return static_cast<const uint8_t*>(__builtin_frame_address(0)); }
 // Arms the tick; the first thread runs at the MCU's next poll.
 void start(uint8_t* first_sp, uint8_t first_id);
