@@ -5,6 +5,9 @@
 //     end; target 120), cm5_os.preempt_switch_cycles, cm5_os.ram_per_thread_bytes,
 //     cm5_os.irq_off_max_cycles (the longest wait of a Timer1 compare
 //     interrupt, its entry included; limit 320: two USART bytes at 1 Mbps)
+//   cm5_os.control_jitter_us (the cm5_os image as bus master of three
+//     servo_fw and an io_fw in simavr, reading without pause: the largest
+//     deviation of a SYNC_WRITE-to-SYNC_WRITE period from 10 ms over 3 s)
 //   RESULT <name> <value> <unit> <limit|null>
 // Run from the repo root (build/avr or $FUMANOID_AVR_DIR).
 #include <cstddef>
@@ -14,6 +17,7 @@
 
 #include "cm5_os/os/config.hpp"
 #include "host/simavr/avr_chip.hpp"
+#include "host/sim/cm5_rig.hpp"
 #include "host/simavr/probe.hpp"
 #include "tests/avr/cm5_os_test/report.hpp"
 
@@ -76,6 +80,18 @@ void cm5_os() {
   uint16_t table = host::simavr::data_symbol_size(host::simavr::avr_image_dir() + "/cm5_os.elf", "mcu::port::Instance<os::kernel::ThreadTable>::object");
   if (table == 0) throw std::runtime_error("cm5_os: no thread table (os::kernel::ThreadTable)");
   result("cm5_os.ram_per_thread_bytes", table / os::kMaxThreads + os::kMinStackBytes, "bytes", "null");
+
+  host::Cm5Rig rig(host::Cm5Rig::Backend::kSimavr);
+  rig.run_for(3 * mcu::host::kS);
+  if (rig.sync_starts.size() < 250) throw std::runtime_error("cm5_os: too few control cycles on the bus");
+  Cm5Report r = rig.report();
+  result("cm5_os.control_jitter_us", rig.jitter_us(), "us", "100");
+  result("cm5_os.bus_reads_per_s", (r.reads_ok + r.io_reads_ok) / 3.0, "1/s", "null");
+  for (int t = 0; t < 4; ++t) {
+    char name[48];
+    std::snprintf(name, sizeof name, "cm5_os.stack_used_thread%d_bytes", t);
+    result(name, r.stack_used[t], "bytes", "null");
+  }
 }
 
 }  // namespace
