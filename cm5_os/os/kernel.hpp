@@ -59,6 +59,10 @@ struct Kernel {
 };
 
 inline Kernel& k() { return mcu::instance<Kernel>(); }
+// A byte's lowest and highest set bit, and 1 << i (os/scheduler.cpp, in flash).
+extern const uint8_t kLowestBit[256];
+extern const uint8_t kHighestBit[256];
+extern const uint8_t kBit[8];
 inline Thread* thread_table() { return mcu::instance<ThreadTable>().entry; }
 
 // The only writers of Thread::state and Thread::priority: they keep the
@@ -73,6 +77,8 @@ void set_priority(Thread* t, uint8_t priority);
 // thread (interrupts on before its section): lets interrupts in for a
 // moment between the check and the switch.
 void reschedule(bool rotate);
+// yield() the long way: the stack check, the pick over every level.
+void yield_slow();
 // The halves of reschedule: the running thread's stack check (stops it on
 // overflow), and the pick and the switch (interrupts off).
 void check_stack();

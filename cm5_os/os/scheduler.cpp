@@ -10,8 +10,6 @@
 namespace os {
 namespace kernel {
 
-namespace {
-
 static_assert(kMaxThreads <= 8 && kMaxPriority <= 7, "the masks are 8 bits");
 // A byte's lowest and highest set bit (0 for none), in flash: 512 bytes of
 // the 128 KB for a pick without loops.
@@ -36,6 +34,8 @@ const uint8_t kHighestBit[256] MCU_FLASH = {
     7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7,
 };
 const uint8_t kBit[8] MCU_FLASH = {1, 2, 4, 8, 16, 32, 64, 128};
+
+namespace {
 
 inline __attribute__((always_inline)) uint8_t lowest_bit_index(uint8_t m) { return mcu::flash_read(&kLowestBit[m]); }
 inline __attribute__((always_inline)) uint8_t highest_bit_index(uint8_t m) { return mcu::flash_read(&kHighestBit[m]); }
@@ -317,7 +317,9 @@ void start() {
   port::start(first->sp, first->id);  // main()'s stack is left for good (AVR)
 }
 
-void yield() {
+// The port's yield (an assembly fast path on the AVR, os/avr/yield.cpp)
+// comes here when it cannot take the short way.
+void kernel::yield_slow() {
   mcu::CriticalSection cs;
   reschedule(true);
 }

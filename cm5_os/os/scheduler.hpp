@@ -33,7 +33,10 @@ bool assign(ThreadId id, Entry entry, void* arg);
 // simulator, which runs the threads from then on (os/host/os_port.hpp).
 void start();
 
-void yield();
+// Inline: on the AVR a call to the assembly fast path that tells the
+// compiler every register but r1, r28 and r29 is clobbered, so the switch
+// saves only what the caller keeps live (os/avr/os_port.hpp).
+inline void yield() { port::yield(); }
 // Returns at the n-th tick from now (between n-1 and n ms later); 0 yields.
 // At most kMaxTimeout.
 void sleep(uint16_t ticks);

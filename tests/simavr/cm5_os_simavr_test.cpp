@@ -149,7 +149,7 @@ TEST_F(Cm5OsSimavr, StackOverflowIsCaughtWithoutHarmingNeighbours) {
   EXPECT_EQ(value(kOverflowState), kStateStopped);
   EXPECT_EQ(value(kOverflowCount), 1);
   EXPECT_EQ(symbol_u8("os_stack_overflows"), 1);
-  EXPECT_GT(value(kDeepestLevel), 3);
+  EXPECT_GE(value(kDeepestLevel), 3);  // dive() saves the registers yield() clobbers: about 26 bytes a level
   EXPECT_LT(value(kDeepestLevel), 20);
   EXPECT_EQ(value(kPatternFailures), 0);
   EXPECT_EQ(value(kNeighbourErrors), 0);
@@ -199,10 +199,10 @@ TEST_F(Cm5OsSimavr, InterruptLatencyIsMeasuredAndBounded) {
   uint16_t min = value(kIrqLatencyMinCycles), max = value(kIrqLatencyMaxCycles);
   std::printf("RESULT cm5_os.irq_latency_cycles %u cycles (max %u, held off at most %u)\n", min, max, max - min);
   EXPECT_GT(min, 4);  // the response and the handler's own entry
-  // Not yet the 320: simavr does not open the one-instruction window a
-  // kernel call leaves between its bookkeeping and its switch, so its worst
-  // case is a sleep's two halves back to back (docs/cm5_os.md, Tick).
-  EXPECT_LT(max, 460);
+  // Under two USART bytes at 1 Mbps (320 cycles): the kernel call's window
+  // between its bookkeeping and its switch is two instructions, which
+  // simavr takes an interrupt in (docs/cm5_os.md, Tick): 248 measured.
+  EXPECT_LT(max, 320);
 }
 
 }  // namespace

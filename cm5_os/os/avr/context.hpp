@@ -1,13 +1,18 @@
-// The context switch (os/context.cpp), avr-gcc inline assembly.
+// The context switch (os/avr/context.cpp), avr-gcc inline assembly.
 //
-// A thread is switched out only inside os_context_switch(), called with
-// interrupts off from the scheduler: it pushes the 18 registers the avr-gcc
-// ABI makes a callee preserve (r2-r17, r28, r29), stores SP, loads the
-// other thread's SP, pops its 18 and returns into that thread's scheduler
-// call. The caller-saved rest (r0, r1, SREG, RAMPZ, r18-r27, r30, r31) is
-// already on the stack when the switch was preempted: the tick interrupt
-// saved it (os/tick.cpp); a voluntary switch is a function call, and the
-// compiler keeps nothing live in them across it.
+// A switched-out thread's stack ends in the same three bytes however it
+// left: its resume address, r28, r29 (os_switch_raw pushes the two, its
+// caller's call the address). What lies under them is the leaving path's
+// own business, and its resume code, at that address, takes it back:
+// - os_context_switch (the kernel's switches, called from C with
+//   interrupts off, and so the tick's and an interrupt's exit): the 16
+//   call-saved registers r2-r17; the interrupted or calling code's
+//   call-clobbered ones are already safe (the interrupt's frame saved them;
+//   a call keeps nothing live in them);
+// - os_yield (os/avr/yield.cpp): SREG only, its caller having spilled what
+//   it keeps live (os::port::yield's clobbers).
+// A new thread's first frame is os_context_switch's, resuming into the
+// trampoline with entry and arg in r2-r5.
 #pragma once
 #include <stdint.h>
 
@@ -25,9 +30,8 @@ void os_thread_trampoline();
 
 namespace os {
 namespace context {
-// Builds the first frame of a thread on the stack area [bottom, bottom+bytes):
-// os_context_switch's 18 registers (entry and arg in r2-r5) and the
-// trampoline's address. Returns the stack pointer to resume.
+// Builds the first frame of a thread on the stack area [bottom, bottom+bytes).
+// Returns the stack pointer to resume.
 uint8_t* initial_frame(uint8_t* bottom, uint16_t bytes, void (*entry)(void*), void* arg);
 }  // namespace context
 }  // namespace os

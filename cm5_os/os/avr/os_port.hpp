@@ -51,8 +51,23 @@ inline uint32_t switches() { return os_switches; }
 
 // Lets a pending interrupt in between a kernel call's bookkeeping and its
 // switch (the AVR runs the instruction after sei, then the interrupt).
-inline __attribute__((always_inline)) void interrupt_window() { asm volatile("sei\n\tnop\n\tcli" ::: "memory"); }
+inline __attribute__((always_inline)) void interrupt_window() { asm volatile("sei\n\tnop\n\tnop\n\tcli" ::: "memory"); }
 inline __attribute__((always_inline)) void interrupts_off() { cli(); }
+
+extern "C" void os_yield();  // os/avr/yield.cpp
+
+// yield(): a call to the assembly fast path. Every register but r1 (zero),
+// r28 and r29 (os_switch_raw keeps them) counts as clobbered, so the
+// compiler saves around it only what its caller keeps live, not the 18
+// call-saved registers a function would have to.
+inline __attribute__((always_inline)) void yield() {
+  asm volatile("call os_yield"
+               :
+               :
+               : "r0", "r2", "r3", "r4", "r5", "r6", "r7", "r8", "r9", "r10", "r11", "r12", "r13", "r14", "r15",
+                 "r16", "r17", "r18", "r19", "r20", "r21", "r22", "r23", "r24", "r25", "r26", "r27", "r30", "r31",
+                 "memory");
+}
 
 // Saves the running context in *from_sp, resumes to_sp's (interrupts off).
 inline __attribute__((always_inline)) void switch_context(uint8_t** from_sp, uint8_t id_from, uint8_t* to_sp, uint8_t id_to) {

@@ -162,6 +162,8 @@ uint16_t us_into_tick() {
   return static_cast<uint16_t>(us < 0 ? 0 : us > 999 ? 999 : us);
 }
 
+void yield() { kernel::yield_slow(); }
+
 void count_switch() { host::cpu().switches = host::cpu().switches + 1; }
 void count_overflow() { host::cpu().stack_overflows = static_cast<uint8_t>(host::cpu().stack_overflows + 1); }
 uint8_t stack_overflows() { return host::cpu().stack_overflows; }

@@ -27,6 +27,7 @@ constexpr uint16_t kStackScale = 256;
 // (x86-64 with ASan): the same rule as the AVR's 48 bytes.
 constexpr uint16_t kReserveBytes = 8192;
 
+void yield();  // kernel::yield_slow(): the host has no fast path
 void count_switch();
 void count_overflow();
 uint8_t stack_overflows();
