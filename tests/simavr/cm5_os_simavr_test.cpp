@@ -177,8 +177,8 @@ TEST_F(Cm5OsSimavr, ContextSwitchCycles) {
   uint16_t yield_min = value(kYieldMinCycles), preempt_min = value(kPreemptMinCycles);
   std::printf("RESULT cm5_os.yield_switch_cycles %u cycles (max %u)\n", yield_min, value(kYieldMaxCycles));
   std::printf("RESULT cm5_os.preempt_switch_cycles %u cycles (max %u)\n", preempt_min, value(kPreemptMaxCycles));
-  EXPECT_GT(yield_min, 89);  // at least os_context_switch itself
-  EXPECT_LT(yield_min, 300);  // 261 with the O(1) pick in C (docs/cm5_os.md)
+  EXPECT_GT(yield_min, 25);  // at least os_switch_raw itself
+  EXPECT_LT(yield_min, 130);  // 119 in assembly (261 in C; docs/cm5_os.md, Cycles)
   EXPECT_GT(preempt_min, yield_min);
   EXPECT_LT(value(kPreemptMaxCycles), 1200);
   (void)kCyclesPerTick;
