@@ -22,7 +22,7 @@ using mcu::host::Mcu;
 using mcu::host::Scheduler;
 using mcu::host::Time;
 
-enum Scenario : uint8_t { kPreemption = 1, kSleepWake, kKill, kMutexContention, kInversion, kOverflow };
+enum Scenario : uint8_t { kPreemption = 1, kSleepWake, kKill, kMutexContention, kInversion, kOverflow, kInterrupt };
 Scenario g_scenario;  // read at init, as the AVR test image reads PINA
 
 struct Report {
@@ -36,6 +36,9 @@ struct Report {
   os::Event event;
   os::Event never;
   os::Mutex mutex;
+  os::Event many[6];
+  uint8_t isr_accepted;  // signal_from_isr calls that were queued
+  uint8_t isr_refused;
   bool done;
 };
 Report& report() { return mcu::instance<Report>(); }
@@ -217,6 +220,21 @@ void neighbour(void* arg) {
   }
 }
 
+// --- interrupts that wake threads: the receive interrupt signals ---
+void listener(void*) {
+  for (;;) {
+    os::wait(report().event, os::kForever);
+    report().count[0] = report().count[0] + 1;
+    report().stamp[report().count[0] & 7] = now();
+  }
+}
+void background(void*) {
+  for (;;) {
+    os::busy(50);
+    report().count[1] = report().count[1] + 1;
+  }
+}
+
 void setup() {
   os::init();
   Report& r = report();
@@ -245,6 +263,10 @@ void setup() {
       os::create(&middle, nullptr, 2, 96);
       os::create(&high, nullptr, 3, 96);
       break;
+    case kInterrupt:
+      os::create(&listener, nullptr, 3, 96);
+      os::create(&background, nullptr, 1, 96);
+      break;
     case kOverflow:
       os::create(&neighbour, index_arg(0), 1, 96);
       r.id[1] = os::create(&diver, nullptr, 1, 96);
@@ -253,11 +275,24 @@ void setup() {
   }
 }
 
-void no_bus(uint8_t) {}
+// The receive interrupt's handler: byte n signals the listener's event n
+// times (1, 2), or 5 distinct events at once (5: one more than the queue).
+void on_byte(uint8_t byte) {
+  Report& r = report();
+  auto count = [&](bool queued) {
+    if (queued) r.isr_accepted = static_cast<uint8_t>(r.isr_accepted + 1);
+    else r.isr_refused = static_cast<uint8_t>(r.isr_refused + 1);
+  };
+  if (byte == 5) {
+    for (int i = 0; i < 5; ++i) count(os::signal_from_isr(r.many[i]));
+    return;
+  }
+  for (uint8_t i = 0; i < byte; ++i) count(os::signal_from_isr(r.event));
+}
 
 }  // namespace
 
-CM5_FIRMWARE(cm5_os_host_test, setup, no_bus)
+CM5_FIRMWARE(cm5_os_host_test, setup, on_byte)
 
 namespace {
 
@@ -370,6 +405,32 @@ TEST_F(Cm5OsHost, StackOverflowIsCaughtAndTheNeighboursRunOn) {
   uint32_t c0 = r().count[0];
   run_for(10 * kMs);
   EXPECT_GT(r().count[0], c0) << "still running";
+}
+
+// A receive interrupt's signal is deferred to the kernel and applied at the
+// interrupt's exit: the waiter runs at that instant, ahead of the busy
+// lower thread, not at the next tick; two signals in one interrupt count
+// twice; a fifth event in one interrupt finds the queue full and is refused.
+TEST_F(Cm5OsHost, AnInterruptsSignalsWakeTheirThreadAtItsExit) {
+  Mcu& cm5 = boot(kInterrupt);
+  run_for(2 * kMs + 300 * kUs);  // between ticks
+  ASSERT_EQ(r().count[0], 0u);
+  Time at = scheduler.now();
+  cm5.frame_received(1, true);  // the receive interrupt, now
+  EXPECT_EQ(r().count[0], 1u);
+  EXPECT_EQ(r().stamp[1], at) << "woken at the interrupt's exit";
+  run_for(300 * kUs);
+  cm5.frame_received(2, true);
+  EXPECT_EQ(r().count[0], 3u) << "two signals: a wake and one kept";
+  EXPECT_EQ(r().isr_accepted, 3);
+  cm5.frame_received(5, true);
+  EXPECT_EQ(r().isr_accepted, 3 + 4);
+  EXPECT_EQ(r().isr_refused, 1) << "the queue holds kMaxDeferred";
+  EXPECT_EQ(cm5.firmware_state<os::kernel::Kernel>().deferred_lost, 1);
+  run_for(2 * kMs);
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(r().many[i].pending, 1) << "no waiter: kept for the next wait";
+  EXPECT_EQ(r().many[4].pending, 0);
+  EXPECT_GT(r().count[1], 50u) << "the lower thread ran in between";
 }
 
 // The same scenario twice gives the same run, step for step; and two CM5s
