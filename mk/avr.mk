@@ -93,8 +93,12 @@ $(AVR_DIR)/atmega128/%.o: %.cpp mk/avr.mk
 # ATmega128 so that it stays freestanding C++14 that avr-gcc 5.4 accepts.
 WALK_AVR_OBJ := $(patsubst %.cpp,$(AVR_DIR)/atmega128/%.o,$(wildcard cm5_os/walk/*.cpp))
 -include $(WALK_AVR_OBJ:.o=.d)
+# The world model, team messages and CSBP layers likewise, until an image
+# links them.
+CM5_LIB_AVR_OBJ := $(patsubst %.cpp,$(AVR_DIR)/atmega128/%.o,$(foreach d,world comm csbp,$(wildcard cm5_os/$(d)/*.cpp)))
+-include $(CM5_LIB_AVR_OBJ:.o=.d)
 
-avr: $(AVR_IMAGES) $(M128_OBJ) $(WALK_AVR_OBJ)
+avr: $(AVR_IMAGES) $(M128_OBJ) $(WALK_AVR_OBJ) $(CM5_LIB_AVR_OBJ)
 
 # make size: flash = .text + .data, RAM = .data + .bss + .noinit (static
 # RAM; the stack comes on top: see the simavr high-water mark in make bench).

@@ -27,6 +27,9 @@ HOST_LIB_SRC := $(filter-out host/bench/%,$(wildcard host/*/*.cpp))
 # cm5_os's walking code (the Motion layer's kinematics) is plain C++14 with
 # no HAL: it links into the host library as it is.
 WALK_SRC := $(wildcard cm5_os/walk/*.cpp)
+# The world model, the team messages and the CSBP layers are the same: C++14
+# target code that links into the host library as it is.
+CM5_LIB_SRC := $(foreach d,world comm csbp,$(wildcard cm5_os/$(d)/*.cpp))
 
 # Firmware variants on the host: a board's build renames the firmware's
 # namespace so all of them link into one simulator (an RX-64 leg next to an
@@ -48,6 +51,10 @@ $(BUILD)/$(1)/obj/cm5_os/walk/%.o: cm5_os/walk/%.cpp mk/host.mk
 	@mkdir -p $$(@D)
 	@echo "  HOST $(1) $$<"
 	@$(HOST_CXX) $(FW_STD) $(HOST_WARN) $$($(1).flags) $(HOST_INC) -MMD -MP -c $$< -o $$@
+$(BUILD)/$(1)/obj/cm5_os/%.o: cm5_os/%.cpp mk/host.mk
+	@mkdir -p $$(@D)
+	@echo "  HOST $(1) $$<"
+	@$(HOST_CXX) $(FW_STD) $(HOST_WARN) $$($(1).flags) $(HOST_INC) -MMD -MP -c $$< -o $$@
 $(BUILD)/$(1)/obj/host/%.o: host/%.cpp mk/host.mk
 	@mkdir -p $$(@D)
 	@echo "  HOST $(1) $$<"
@@ -55,12 +62,13 @@ $(BUILD)/$(1)/obj/host/%.o: host/%.cpp mk/host.mk
 $(1).mcu_obj := $$(patsubst %.cpp,$(BUILD)/$(1)/obj/%.o,$(MCU_HOST_SRC))
 $(1).host_obj := $$(patsubst %.cpp,$(BUILD)/$(1)/obj/%.o,$(HOST_LIB_SRC))
 $(1).walk_obj := $$(patsubst %.cpp,$(BUILD)/$(1)/obj/%.o,$(WALK_SRC))
+$(1).cm5_lib_obj := $$(patsubst %.cpp,$(BUILD)/$(1)/obj/%.o,$(CM5_LIB_SRC))
 $(1).fw_obj :=
 $$(foreach v,$(HOST_FW_VARIANTS),$$(eval $$(call host_fw_rules,$(1),$$(v))))
-$(BUILD)/$(1)/libfumanoid.a: $$($(1).mcu_obj) $$($(1).host_obj) $$($(1).walk_obj) $$($(1).fw_obj)
+$(BUILD)/$(1)/libfumanoid.a: $$($(1).mcu_obj) $$($(1).host_obj) $$($(1).walk_obj) $$($(1).cm5_lib_obj) $$($(1).fw_obj)
 	@rm -f $$@
 	@ar rcs $$@ $$^
--include $$($(1).mcu_obj:.o=.d) $$($(1).host_obj:.o=.d) $$($(1).walk_obj:.o=.d)
+-include $$($(1).mcu_obj:.o=.d) $$($(1).host_obj:.o=.d) $$($(1).walk_obj:.o=.d) $$($(1).cm5_lib_obj:.o=.d)
 endef
 
 # $(call host_fw_rules,flavour,variant): the variant's sources with its board.
