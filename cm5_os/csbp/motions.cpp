@@ -1,0 +1,119 @@
+// The built-in static motions as keyframes in flash. The poses are written
+// as a few joint angles (degrees from the straight stance, sagittal angles
+// per leg, the knee split over the 2009 robot's two knee servos) and turned
+// into goal positions at compile time. They are starting points in the
+// shape the thesis describes, not yet tuned on the ODE robot or a real one:
+// record real ones with keyframe_record (docs/csbp.md).
+#include "ids.hpp"
+#include "keyframe.hpp"
+#include "mcu/hal/system.hpp"
+
+namespace csbp {
+
+namespace {
+
+struct Leg {
+  int16_t roll, pitch, knee, ankle_pitch, ankle_roll;  // degrees
+};
+struct Arms {
+  int16_t right_pitch, right_roll, left_pitch, left_roll;
+};
+
+constexpr uint16_t goal_of(int16_t degrees) { return static_cast<uint16_t>(512 + degrees * 1023 / 300); }
+
+constexpr void put_leg(Keyframe& k, uint8_t first, const Leg& leg) {
+  k.goal[first + 0] = goal_of(0);  // hip yaw
+  k.goal[first + 1] = goal_of(leg.roll);
+  k.goal[first + 2] = goal_of(leg.pitch);
+  k.goal[first + 3] = goal_of(static_cast<int16_t>(leg.knee / 2));
+  k.goal[first + 4] = goal_of(static_cast<int16_t>(leg.knee - leg.knee / 2));
+  k.goal[first + 5] = goal_of(leg.ankle_pitch);
+  k.goal[first + 6] = goal_of(leg.ankle_roll);
+}
+
+constexpr Keyframe pose(uint16_t ms, Leg right, Leg left, Arms arms) {
+  Keyframe k{ms, {}};
+  put_leg(k, 0, right);
+  put_leg(k, 7, left);
+  k.goal[14] = goal_of(arms.right_pitch);
+  k.goal[15] = goal_of(arms.right_roll);
+  k.goal[16] = goal_of(0);
+  k.goal[17] = goal_of(arms.left_pitch);
+  k.goal[18] = goal_of(arms.left_roll);
+  k.goal[19] = goal_of(0);
+  k.goal[20] = kKeepJoint;  // the head keeps tracking
+  k.goal[21] = kKeepJoint;
+  return k;
+}
+
+constexpr Leg kStraight{0, 0, 0, 0, 0};
+constexpr Leg kCrouch{0, 20, -40, 20, 0};
+constexpr Arms kArmsDown{0, 0, 0, 0};
+
+// Kick with the left leg: weight onto the right foot, lift, draw back,
+// swing through, put down (the mirror for the right).
+const Keyframe kKickLeft[] MCU_FLASH = {
+    pose(300, Leg{-8, 20, -40, 20, 8}, Leg{-8, 20, -40, 20, 8}, kArmsDown),
+    pose(300, Leg{-10, 20, -40, 20, 10}, Leg{-10, 35, -70, 35, 10}, kArmsDown),
+    pose(250, Leg{-10, 20, -40, 20, 10}, Leg{-10, 10, -80, 45, 10}, Arms{-20, 0, 20, 0}),
+    pose(120, Leg{-10, 20, -40, 20, 10}, Leg{-10, 50, -10, -10, 10}, Arms{20, 0, -20, 0}),
+    pose(300, Leg{-10, 20, -40, 20, 10}, Leg{-10, 35, -70, 35, 10}, kArmsDown),
+    pose(400, kCrouch, kCrouch, kArmsDown),
+};
+const Keyframe kKickRight[] MCU_FLASH = {
+    pose(300, Leg{8, 20, -40, 20, -8}, Leg{8, 20, -40, 20, -8}, kArmsDown),
+    pose(300, Leg{10, 35, -70, 35, -10}, Leg{10, 20, -40, 20, -10}, kArmsDown),
+    pose(250, Leg{10, 10, -80, 45, -10}, Leg{10, 20, -40, 20, -10}, Arms{20, 0, -20, 0}),
+    pose(120, Leg{10, 50, -10, -10, -10}, Leg{10, 20, -40, 20, -10}, Arms{-20, 0, 20, 0}),
+    pose(300, Leg{10, 35, -70, 35, -10}, Leg{10, 20, -40, 20, -10}, kArmsDown),
+    pose(400, kCrouch, kCrouch, kArmsDown),
+};
+// From the belly: arms under the chest, push up, knees under the hips,
+// rise over the feet.
+const Keyframe kStandUpFront[] MCU_FLASH = {
+    pose(400, kStraight, kStraight, Arms{-90, 0, -90, 0}),
+    pose(500, Leg{0, 60, -90, 30, 0}, Leg{0, 60, -90, 30, 0}, Arms{-90, 0, -90, 0}),
+    pose(500, Leg{0, 100, -130, 30, 0}, Leg{0, 100, -130, 30, 0}, Arms{-40, 0, -40, 0}),
+    pose(600, Leg{0, 70, -120, 50, 0}, Leg{0, 70, -120, 50, 0}, Arms{0, 0, 0, 0}),
+    pose(700, kCrouch, kCrouch, kArmsDown),
+};
+// From the back: arms behind, sit up, fold the legs, roll over the feet.
+const Keyframe kStandUpBack[] MCU_FLASH = {
+    pose(400, kStraight, kStraight, Arms{90, 0, 90, 0}),
+    pose(500, Leg{0, -30, 0, 0, 0}, Leg{0, -30, 0, 0, 0}, Arms{110, 0, 110, 0}),
+    pose(500, Leg{0, 90, -130, 40, 0}, Leg{0, 90, -130, 40, 0}, Arms{110, 0, 110, 0}),
+    pose(600, Leg{0, 90, -130, 50, 0}, Leg{0, 90, -130, 50, 0}, Arms{0, 0, 0, 0}),
+    pose(700, kCrouch, kCrouch, kArmsDown),
+};
+// The keeper falls sideways with the arms out, to cover the goal.
+const Keyframe kDiveLeft[] MCU_FLASH = {
+    pose(150, Leg{20, 20, -40, 20, -20}, Leg{20, 20, -40, 20, -20}, Arms{0, 0, 0, 80}),
+    pose(300, Leg{30, 10, -10, 0, -10}, Leg{40, 10, -10, 0, -10}, Arms{-90, 0, -90, 90}),
+    pose(500, Leg{30, 10, -10, 0, -10}, Leg{40, 10, -10, 0, -10}, Arms{-90, 0, -90, 90}),
+};
+const Keyframe kDiveRight[] MCU_FLASH = {
+    pose(150, Leg{-20, 20, -40, 20, 20}, Leg{-20, 20, -40, 20, 20}, Arms{0, -80, 0, 0}),
+    pose(300, Leg{-40, 10, -10, 0, 10}, Leg{-30, 10, -10, 0, 10}, Arms{-90, -90, -90, 0}),
+    pose(500, Leg{-40, 10, -10, 0, 10}, Leg{-30, 10, -10, 0, 10}, Arms{-90, -90, -90, 0}),
+};
+
+template <uint8_t N>
+constexpr Clip clip(const Keyframe (&frames)[N]) {
+  return Clip{frames, N};
+}
+
+}  // namespace
+
+Clip motion_clip(uint8_t motion) {
+  switch (motion) {
+    case kMotionKickLeft: return clip(kKickLeft);
+    case kMotionKickRight: return clip(kKickRight);
+    case kMotionStandUpFront: return clip(kStandUpFront);
+    case kMotionStandUpBack: return clip(kStandUpBack);
+    case kMotionDiveLeft: return clip(kDiveLeft);
+    case kMotionDiveRight: return clip(kDiveRight);
+    default: return Clip{nullptr, 0};
+  }
+}
+
+}  // namespace csbp
