@@ -51,7 +51,7 @@ endef
 # servo_fw is the AX-12 build; the RX boards differ only in their board
 # header. io_fw is the IO board (thesis 3.2.6). vision_fw is the vision
 # module (thesis 10): its 4 KB colour LUT counts in its flash.
-FIRMWARES := servo_fw servo_fw_rx28 servo_fw_rx64 io_fw vision_fw cm5_os cm5_os_test
+FIRMWARES := servo_fw servo_fw_rx28 servo_fw_rx64 io_fw vision_fw cm5_os cm5_os_test cm5_csbp
 $(eval $(call atmega8_image,servo_fw,$(SERVO_SRC),-Iservo_fw -Iservo_fw/boards/ax12))
 $(eval $(call atmega8_image,servo_fw_rx28,$(SERVO_SRC),-Iservo_fw -Iservo_fw/boards/rx28))
 $(eval $(call atmega8_image,servo_fw_rx64,$(SERVO_SRC),-Iservo_fw -Iservo_fw/boards/rx64))
@@ -63,6 +63,10 @@ CM5_OS_SRC := $(wildcard cm5_os/os/*.cpp)
 CM5_OS_INC := -Icm5_os -Icm5_os/boards/cm5
 $(eval $(call atmega128_image,cm5_os,cm5_os/main.cpp $(CM5_OS_SRC),$(CM5_OS_INC)))
 $(eval $(call atmega128_image,cm5_os_test,$(wildcard tests/avr/cm5_os_test/*.cpp) $(CM5_OS_SRC),$(CM5_OS_INC) -Itests/avr/cm5_os_test))
+# cm5_csbp: the world model, team station and CSBP engines on the OS's
+# threads (tests/avr/cm5_csbp), for simavr and make size.
+CM5_CSBP_SRC := $(foreach d,world comm csbp,$(wildcard cm5_os/$(d)/*.cpp))
+$(eval $(call atmega128_image,cm5_csbp,$(wildcard tests/avr/cm5_csbp/*.cpp) $(CM5_OS_SRC) $(CM5_CSBP_SRC),$(CM5_OS_INC) -Itests/avr/cm5_csbp))
 
 define avr_image
 $(1).obj := $$(patsubst %.cpp,$(AVR_DIR)/$(1)/%.o,$$($(1).src) $(MCU_AVR_SRC))
@@ -93,12 +97,7 @@ $(AVR_DIR)/atmega128/%.o: %.cpp mk/avr.mk
 # ATmega128 so that it stays freestanding C++14 that avr-gcc 5.4 accepts.
 WALK_AVR_OBJ := $(patsubst %.cpp,$(AVR_DIR)/atmega128/%.o,$(wildcard cm5_os/walk/*.cpp))
 -include $(WALK_AVR_OBJ:.o=.d)
-# The world model, team messages and CSBP layers likewise, until an image
-# links them.
-CM5_LIB_AVR_OBJ := $(patsubst %.cpp,$(AVR_DIR)/atmega128/%.o,$(foreach d,world comm csbp,$(wildcard cm5_os/$(d)/*.cpp)))
--include $(CM5_LIB_AVR_OBJ:.o=.d)
-
-avr: $(AVR_IMAGES) $(M128_OBJ) $(WALK_AVR_OBJ) $(CM5_LIB_AVR_OBJ)
+avr: $(AVR_IMAGES) $(M128_OBJ) $(WALK_AVR_OBJ)
 
 # make size: flash = .text + .data, RAM = .data + .bss + .noinit (static
 # RAM; the stack comes on top: see the simavr high-water mark in make bench).

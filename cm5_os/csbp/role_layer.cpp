@@ -102,10 +102,18 @@ Outcome run_scenario(RoleLayer& r) {
   }
 }
 
-bool fell(const RoleLayer& r) {
-  if (r.world->posture != world::Posture::kUpright) return true;
+// A fall as the layer below reports it: the behaviour failed with kFell
+// (the failure passed upward). The posture alone counts when no behaviour
+// runs to report it, or when the one running has not within kFallGraceMs.
+bool fell(RoleLayer& r) {
   const Status b = behaviour_status(*r.behaviour);
-  return b.ticket == r.behaviour_ticket && b.outcome == Outcome::kFailed && b.reason == Reason::kFell;
+  if (b.ticket == r.behaviour_ticket && b.outcome == Outcome::kFailed && b.reason == Reason::kFell) return true;
+  if (r.world->posture == world::Posture::kUpright) {
+    r.fallen_since_ms = 0;
+    return false;
+  }
+  if (r.fallen_since_ms == 0) r.fallen_since_ms = r.engine.now_ms | 1;
+  return b.outcome != Outcome::kRunning || r.engine.now_ms - r.fallen_since_ms > kFallGraceMs;
 }
 
 // The fall path: StandUp until it succeeds, then the role again from its start.
@@ -119,6 +127,7 @@ void recover(RoleLayer& r) {
   if (!behaviour_done(r)) return;
   if (behaviour_succeeded(r) && r.world->posture == world::Posture::kUpright) {
     r.recovering = false;
+    r.fallen_since_ms = 0;
     r.engine.resume = 0;
     return;
   }

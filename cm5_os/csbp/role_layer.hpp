@@ -1,8 +1,8 @@
 // CSBP's third layer (thesis 4.2.3, "Role"): Attacker, Defender and
 // GoalKeeper make the high-level decisions by switching behaviours. "The
 // role layer handles issues such as a fall down": whatever the role is
-// doing, a fall (the posture, or a behaviour failing with kFell) switches
-// the behaviour to StandUp, and once the robot is up the role's scenario
+// doing, a fall (a behaviour failing with kFell, or the posture if no
+// behaviour reports it) switches the behaviour to StandUp, and once the robot is up the role's scenario
 // starts again from its beginning (the situation has changed meanwhile).
 #pragma once
 #include <stdint.h>
@@ -13,6 +13,10 @@
 
 namespace csbp {
 
+// How long a fallen posture waits for the running behaviour to report the
+// fall before the role acts on the posture alone.
+constexpr uint16_t kFallGraceMs = 300;
+
 struct RoleLayer {
   Engine engine;
   BehaviourLayer* behaviour;
@@ -21,6 +25,7 @@ struct RoleLayer {
   bool recovering;      // standing up after a fall
   uint8_t falls;        // since start, saturating
   uint8_t stand_up_failures;
+  uint32_t fallen_since_ms;  // 0: upright
 };
 
 void role_init(RoleLayer& layer, BehaviourLayer& behaviour, const world::WorldModel& world);

@@ -9,6 +9,7 @@ EkfNoise default_ekf_noise() { return EkfNoise{0.15f, 0.15f, 0.10f, 0.06f, 0.10f
 namespace {
 
 enum { kXX, kXY, kXT, kYY, kYT, kTT };
+constexpr float kLineSearchMetres = 1.5f;
 
 // Element (r, c) of the symmetric covariance.
 // (a <= b: row a of the upper triangle starts at a (5 - a) / 2.)
@@ -38,20 +39,13 @@ void apply_scalar(PoseEkf& ekf, const float h[3], float innovation, float r) {
   ekf.cov[kTT] -= k[2] * k[2] * s;
 }
 
-// h P h' for a Jacobian row.
-float quad(const float* c, const float h[3]) {
-  float sum = 0;
-  for (uint8_t i = 0; i < 3; ++i)
-    for (uint8_t j = 0; j < 3; ++j) sum += h[i] * cov_at(c, i, j) * h[j];
-  return sum;
+// a P b' for Jacobian rows a and b (P symmetric: 9 products, not 18).
+float cross(const float* c, const float a[3], const float b[3]) {
+  return a[0] * (c[kXX] * b[0] + c[kXY] * b[1] + c[kXT] * b[2]) + a[1] * (c[kXY] * b[0] + c[kYY] * b[1] + c[kYT] * b[2]) +
+         a[2] * (c[kXT] * b[0] + c[kYT] * b[1] + c[kTT] * b[2]);
 }
 
-float cross(const float* c, const float a[3], const float b[3]) {
-  float sum = 0;
-  for (uint8_t i = 0; i < 3; ++i)
-    for (uint8_t j = 0; j < 3; ++j) sum += a[i] * cov_at(c, i, j) * b[j];
-  return sum;
-}
+float quad(const float* c, const float h[3]) { return cross(c, h, h); }
 
 // After too many rejections in a row the estimate has lost the robot:
 // widen the covariance so that the next measurements pass the gate.
@@ -69,9 +63,9 @@ void note_acceptance(PoseEkf& ekf) {
   ekf.rejected_in_row = 0;
 }
 
-// The line foot's Jacobian rows (d foot / d (x, y, theta)) at the pose.
-void line_jacobian(const Pose2& pose, const FieldLine& line, float hx[3], float hy[3]) {
-  const float c = cosf(pose.theta), s = sinf(pose.theta);
+// The line foot's Jacobian rows (d foot / d (x, y, theta)) at the pose,
+// c and s its heading's cosine and sine.
+void line_jacobian(const Pose2& pose, float c, float s, const FieldLine& line, float hx[3], float hy[3]) {
   if (line.along_x) {  // world vector (0, d), d = offset - y: foot = (d s, d c)
     const float d = line.offset - pose.y;
     hx[0] = 0, hx[1] = -s, hx[2] = d * c;
@@ -125,15 +119,24 @@ float expected_bearing(const Pose2& pose, const Point2& landmark) {
   return wrap_angle(atan2f(landmark.y - pose.y, landmark.x - pose.x) - pose.theta);
 }
 
-bool expected_line_foot(const Pose2& pose, const FieldLine& line, Point2& foot) {
+namespace {
+
+// expected_line_foot with the heading's cosine and sine given (an update
+// tries every line at one pose: the trigonometry once, not per line).
+bool line_foot(const Pose2& pose, float c, float s, const FieldLine& line, Point2& foot) {
   const float kMargin = 0.3f;
   const float along = line.along_x ? pose.x : pose.y;
   if (along < line.from - kMargin || along > line.to + kMargin) return false;
-  const float c = cosf(pose.theta), s = sinf(pose.theta);
   const float wx = line.along_x ? 0 : line.offset - pose.x, wy = line.along_x ? line.offset - pose.y : 0;
   foot.x = wx * c + wy * s;
   foot.y = -wx * s + wy * c;
   return true;
+}
+
+}  // namespace
+
+bool expected_line_foot(const Pose2& pose, const FieldLine& line, Point2& foot) {
+  return line_foot(pose, cosf(pose.theta), sinf(pose.theta), line, foot);
 }
 
 bool ekf_update_bearing(PoseEkf& ekf, const Point2& landmark, float bearing, const EkfNoise& noise) {
@@ -157,17 +160,21 @@ bool ekf_update_line(PoseEkf& ekf, const Point2& foot, const EkfNoise& noise) {
   const float r = noise.line_sigma * noise.line_sigma;
   int8_t best = -1;
   float best_distance = noise.gate;
+  const float c = cosf(ekf.mean.theta), s = sinf(ekf.mean.theta);
   for (uint8_t i = 0; i < kFieldLineCount; ++i) {
     const FieldLine line = field_line(i);
     Point2 expected;
-    if (!expected_line_foot(ekf.mean, line, expected)) continue;
+    if (!line_foot(ekf.mean, c, s, line, expected)) continue;
+    const float ix = foot.x - expected.x, iy = foot.y - expected.y;
+    // Cheap first: a line more than kLineSearchMetres from where it should
+    // be is another one (this skips the covariance for most of the 11).
+    if (ix * ix + iy * iy > kLineSearchMetres * kLineSearchMetres) continue;
     float hx[3], hy[3];
-    line_jacobian(ekf.mean, line, hx, hy);
+    line_jacobian(ekf.mean, c, s, line, hx, hy);
     // The innovation's 2x2 covariance S and its Mahalanobis distance.
     const float sxx = quad(ekf.cov, hx) + r, syy = quad(ekf.cov, hy) + r, sxy = cross(ekf.cov, hx, hy);
     const float det = sxx * syy - sxy * sxy;
     if (det <= 0) continue;
-    const float ix = foot.x - expected.x, iy = foot.y - expected.y;
     const float distance = (syy * ix * ix - 2 * sxy * ix * iy + sxx * iy * iy) / det;
     if (distance < best_distance) {
       best_distance = distance;
@@ -181,10 +188,11 @@ bool ekf_update_line(PoseEkf& ekf, const Point2& foot, const EkfNoise& noise) {
   // The two coordinates one after the other, each relinearised.
   const FieldLine line = field_line(static_cast<uint8_t>(best));
   for (uint8_t axis = 0; axis < 2; ++axis) {
+    const float ca = cosf(ekf.mean.theta), sa = sinf(ekf.mean.theta);
     Point2 expected;
-    expected_line_foot(ekf.mean, line, expected);
+    line_foot(ekf.mean, ca, sa, line, expected);
     float hx[3], hy[3];
-    line_jacobian(ekf.mean, line, hx, hy);
+    line_jacobian(ekf.mean, ca, sa, line, hx, hy);
     if (axis == 0) apply_scalar(ekf, hx, foot.x - expected.x, r);
     else apply_scalar(ekf, hy, foot.y - expected.y, r);
   }
