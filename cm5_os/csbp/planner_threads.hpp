@@ -12,7 +12,17 @@
 
 namespace csbp {
 
+// What a layer's thread needs: its step function and layer, its period.
+struct LayerThread {
+  void (*step)(void* layer, uint32_t now_ms);
+  void* layer;
+  uint16_t period_ms;
+  os::Mutex* world_mutex;
+};
+
+// Owned by the caller (one a CM5: the host runs several in one process).
 struct PlannerThreads {
+  LayerThread layers[4];
   os::ThreadId motion, behaviour, role, strategy;
 };
 

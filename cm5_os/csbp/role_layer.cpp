@@ -109,11 +109,14 @@ bool fell(RoleLayer& r) {
   const Status b = behaviour_status(*r.behaviour);
   if (b.ticket == r.behaviour_ticket && b.outcome == Outcome::kFailed && b.reason == Reason::kFell) return true;
   if (r.world->posture == world::Posture::kUpright) {
-    r.fallen_since_ms = 0;
+    r.lying = false;
     return false;
   }
-  if (r.fallen_since_ms == 0) r.fallen_since_ms = r.engine.now_ms | 1;
-  return b.outcome != Outcome::kRunning || r.engine.now_ms - r.fallen_since_ms > kFallGraceMs;
+  if (!r.lying) {
+    r.lying = true;
+    r.lying_since_ms = r.engine.now_ms;
+  }
+  return b.outcome != Outcome::kRunning || r.engine.now_ms - r.lying_since_ms > kFallGraceMs;
 }
 
 // The fall path: StandUp until it succeeds, then the role again from its start.
@@ -127,7 +130,7 @@ void recover(RoleLayer& r) {
   if (!behaviour_done(r)) return;
   if (behaviour_succeeded(r) && r.world->posture == world::Posture::kUpright) {
     r.recovering = false;
-    r.fallen_since_ms = 0;
+    r.lying = false;
     r.engine.resume = 0;
     return;
   }

@@ -25,7 +25,8 @@ struct RoleLayer {
   bool recovering;      // standing up after a fall
   uint8_t falls;        // since start, saturating
   uint8_t stand_up_failures;
-  uint32_t fallen_since_ms;  // 0: upright
+  bool lying;               // the posture is not upright ...
+  uint32_t lying_since_ms;  // ... since then
 };
 
 void role_init(RoleLayer& layer, BehaviourLayer& behaviour, const world::WorldModel& world);
