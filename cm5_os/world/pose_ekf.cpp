@@ -47,20 +47,31 @@ float cross(const float* c, const float a[3], const float b[3]) {
 
 float quad(const float* c, const float h[3]) { return cross(c, h, h); }
 
-// After too many rejections in a row the estimate has lost the robot:
-// widen the covariance so that the next measurements pass the gate.
+// After too many rejections the estimate has lost the robot: widen the
+// covariance and let the next measurements in.
 void note_rejection(PoseEkf& ekf, const EkfNoise& noise) {
   ++ekf.rejected;
-  if (++ekf.rejected_in_row < noise.lost_after) return;
+  ekf.doubt = static_cast<uint8_t>(ekf.doubt + 2);
+  if (ekf.doubt < 2 * noise.lost_after) return;
   ekf.cov[kXX] += 1.0f;
   ekf.cov[kYY] += 1.0f;
   ekf.cov[kTT] += 1.0f;
-  ekf.rejected_in_row = 0;
+  ekf.doubt = 0;
+  ekf.ungated_left = static_cast<uint8_t>(3 * noise.lost_after);
+}
+
+// Whether a measurement with this innovation^2 and variance passes.
+bool passes_gate(PoseEkf& ekf, float distance_squared, float variance, const EkfNoise& noise) {
+  if (ekf.ungated_left) {
+    --ekf.ungated_left;
+    return true;
+  }
+  return distance_squared <= noise.gate * variance;
 }
 
 void note_acceptance(PoseEkf& ekf) {
   ++ekf.accepted;
-  ekf.rejected_in_row = 0;
+  if (ekf.doubt) --ekf.doubt;
 }
 
 // The line foot's Jacobian rows (d foot / d (x, y, theta)) at the pose,
@@ -147,7 +158,7 @@ bool ekf_update_bearing(PoseEkf& ekf, const Point2& landmark, float bearing, con
   const float innovation = wrap_angle(bearing - expected_bearing(ekf.mean, landmark));
   const float r = noise.bearing_sigma * noise.bearing_sigma;
   const float s = quad(ekf.cov, h) + r;
-  if (innovation * innovation > noise.gate * s) {
+  if (!passes_gate(ekf, innovation * innovation, s, noise)) {
     note_rejection(ekf, noise);
     return false;
   }
@@ -159,7 +170,7 @@ bool ekf_update_bearing(PoseEkf& ekf, const Point2& landmark, float bearing, con
 bool ekf_update_line(PoseEkf& ekf, const Point2& foot, const EkfNoise& noise) {
   const float r = noise.line_sigma * noise.line_sigma;
   int8_t best = -1;
-  float best_distance = noise.gate;
+  float best_distance = ekf.ungated_left ? 1e30f : noise.gate;
   const float c = cosf(ekf.mean.theta), s = sinf(ekf.mean.theta);
   for (uint8_t i = 0; i < kFieldLineCount; ++i) {
     const FieldLine line = field_line(i);
@@ -185,6 +196,7 @@ bool ekf_update_line(PoseEkf& ekf, const Point2& foot, const EkfNoise& noise) {
     note_rejection(ekf, noise);
     return false;
   }
+  if (ekf.ungated_left) --ekf.ungated_left;
   // The two coordinates one after the other, each relinearised.
   const FieldLine line = field_line(static_cast<uint8_t>(best));
   for (uint8_t axis = 0; axis < 2; ++axis) {

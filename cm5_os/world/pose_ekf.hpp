@@ -32,14 +32,20 @@ struct EkfNoise {
   float bearing_sigma;             // rad
   float line_sigma;                // m, each coordinate of a line's foot
   float gate;                      // Mahalanobis distance^2 beyond which a measurement is rejected
-  uint8_t lost_after;              // rejected measurements in a row before the pose is given up
+  uint8_t lost_after;              // rejections (net of two acceptances each) before the pose
+                                   // is given up; then the covariance is widened and the next
+                                   // 3 x lost_after measurements pass ungated (the first ones
+                                   // would otherwise shrink it around a wrong heading and lock
+                                   // the rest out). Net, not in a row: a wrong pose still fits
+                                   // some landmarks.
 };
 EkfNoise default_ekf_noise();
 
 struct PoseEkf {
   Pose2 mean;
   float cov[6];  // symmetric 3x3, upper triangle: xx xy xt yy yt tt
-  uint8_t rejected_in_row;
+  uint8_t doubt;         // +2 a rejection, -1 an acceptance: lost at 2 x lost_after
+  uint8_t ungated_left;  // after giving the pose up: measurements taken without the gate
   uint16_t accepted, rejected;
 };
 

@@ -168,6 +168,28 @@ TEST(PoseEkf, AnOutlierIsGatedAndChangesNothing) {
   EXPECT_EQ(ekf.mean.y, before.mean.y);
 }
 
+// Started 0.8 m and 0.3 rad off and sure of it: some bearings still fit
+// (the two posts of the far goal), the others are gated out; once the
+// rejections outweigh them the filter gives the pose up, widens its
+// covariance, takes the next measurements ungated and converges on the
+// truth. (With the lost test "in a row" it never did: the fitting posts
+// kept resetting it.)
+TEST(PoseEkf, ALostEstimateWidensAndFindsTheRobotAgain) {
+  const Pose2 truth{-1.0f, 0.8f, 0.2f};
+  ::world::PoseEkf ekf;
+  ::world::ekf_reset(ekf, Pose2{-0.3f, 0.4f, 0.5f}, 0.05f, 0.05f);
+  const ::world::EkfNoise noise = ::world::default_ekf_noise();
+  for (int round = 0; round < 40; ++round)
+    for (uint8_t l : {::world::kYellowGoalLeftPost, ::world::kYellowGoalRightPost, ::world::kPoleYby, ::world::kBlueGoalLeftPost})
+      ::world::ekf_update_bearing(ekf, ::world::landmark_position(l),
+                                  ::world::expected_bearing(truth, ::world::landmark_position(l)), noise);
+  EXPECT_GE(ekf.rejected, noise.lost_after) << "first gated out";
+  EXPECT_GT(ekf.accepted, 100) << "then accepted";
+  EXPECT_NEAR(ekf.mean.x, truth.x, 0.05);
+  EXPECT_NEAR(ekf.mean.y, truth.y, 0.05);
+  EXPECT_NEAR(ekf.mean.theta, truth.theta, 0.02);
+}
+
 TEST(PoseEkf, ALineCorrectsTheDistanceToIt) {
   // Near the yellow goal line, looking at it: the estimate is 0.3 m off in x.
   const Pose2 truth{2.0f, 0.2f, 0.0f};
