@@ -20,12 +20,14 @@ const char* usage() {
          "  --duration S              simulated seconds (default 10)\n"
          "  --seed N                  seed of every random model (default 1)\n"
          "  --baud BPS                bus rate: 2000000/(n+1) for a baud register n (default 1000000)\n"
-         "  --pty                     no script: a pseudo-terminal acts as a USB2Dynamixel adapter;\n"
+         "  --pty                     no script: a pseudo-terminal acts as a USB2Dynamixel adapter\n"
+         "                            (on the bench's bus, or the robot's in the CM5's place);\n"
          "                            prints 'pty: /dev/pts/N' and runs at wall-clock pace\n"
          "  --summary FILE.json       sim_time_s, wall_time_s, real_time_factor, ...\n"
          "  --log FILE.csv            one row per control step\n"
          "  --plot DIR                PNG plots of the log (gnuplot)\n"
          "  --monitor FILE            every packet on the bus, decoded\n"
+         "  --scene FILE              every body and the ball at 50 Hz, for robot_view (field)\n"
          "  --help\n";
 }
 
@@ -192,6 +194,8 @@ bool parse_options(int argc, const char* const* argv, Options& o, bool& help, st
       if (!value(o.plot_dir)) return false;
     } else if (arg == "--monitor") {
       if (!value(o.monitor_path)) return false;
+    } else if (arg == "--scene") {
+      if (!value(o.scene_path)) return false;
     } else {
       error = "unknown option '" + arg + "'";
       return false;
@@ -210,14 +214,14 @@ bool parse_options(int argc, const char* const* argv, Options& o, bool& help, st
       error = "--device is for the bench: on the field the robot brings its own servos";
       return false;
     }
-    if (o.pty) {
-      error = "--pty runs the bench only so far";
-      return false;
-    }
     return true;
   }
   if (!o.pushes.empty()) {
     error = "--push needs a robot (--world field)";
+    return false;
+  }
+  if (!o.scene_path.empty()) {
+    error = "--scene needs a robot (--world field)";
     return false;
   }
   if (o.devices.empty()) {
