@@ -14,7 +14,7 @@ PerceptSettings default_percept_settings() { return PerceptSettings{4, 12, 20}; 
 
 float pixel_bearing(const CameraGeometry& camera, float u, float v) {
   const float forward = camera.focal_px * cosf(camera.pitch_down) + (camera.cy - v) * sinf(camera.pitch_down);
-  return wrap_angle(camera.pan + atan2f(camera.cx - u, forward));
+  return wrap_angle(camera.pan + atan2f(camera.cx - u, forward));  // find_objects: View::bearing, the same
 }
 
 float row_ground_distance(const CameraGeometry& camera, float v, float point_height_m) {
@@ -26,6 +26,16 @@ float row_ground_distance(const CameraGeometry& camera, float v, float point_hei
 namespace {
 
 constexpr float kBallRadius = 0.0325f;
+
+// The camera with its pitch's cosine and sine worked out once a frame
+// (soft float: each is some 1,500 cycles on the ATmega128).
+struct View {
+  const CameraGeometry& camera;
+  float cos_pitch, sin_pitch;
+  float bearing(float u, float v) const {
+    return wrap_angle(camera.pan + atan2f(camera.cx - u, camera.focal_px * cos_pitch + (camera.cy - v) * sin_pitch));
+  }
+};
 
 struct Box {
   uint8_t x_min, x_max, y_min, y_max;
@@ -61,7 +71,7 @@ bool stacks_on(const Box& group, const RegionResult& r) {
 
 // Poles: groups of yellow and blue regions stacked on each other that hold
 // both colours. Marks their regions used.
-void find_poles(const RegionResult* regions, uint8_t count, const CameraGeometry& camera, uint16_t min_pixels,
+void find_poles(const RegionResult* regions, uint8_t count, const View& view, uint16_t min_pixels,
                 uint16_t& used, Percept& out) {
   for (uint8_t seed = 0; seed < count; ++seed) {
     if ((used >> seed & 1) || !is_goal_colour(regions[seed].object) || regions[seed].pixels < min_pixels) continue;
@@ -87,7 +97,7 @@ void find_poles(const RegionResult* regions, uint8_t count, const CameraGeometry
       if ((members >> k & 1) && regions[k].y_max > regions[bottom].y_max) bottom = k;
     PoleSighting& pole = out.pole[regions[bottom].object == vision_fw::kYellow ? kPoleYellowBottom : kPoleBlueBottom];
     pole.seen = true;
-    pole.bearing = pixel_bearing(camera, (box.x_min + box.x_max + 1) * 0.5f, (box.y_min + box.y_max + 1) * 0.5f);
+    pole.bearing = view.bearing((box.x_min + box.x_max + 1) * 0.5f, (box.y_min + box.y_max + 1) * 0.5f);
     used = static_cast<uint16_t>(used | members);
   }
 }
@@ -95,7 +105,7 @@ void find_poles(const RegionResult* regions, uint8_t count, const CameraGeometry
 // The goal of one colour: its largest region and the others of its colour
 // beside it (rows overlapping by half the smaller height) merged; the widest
 // gap between the parts is where the keeper stands.
-void find_goal(const RegionResult* regions, uint8_t count, const CameraGeometry& camera,
+void find_goal(const RegionResult* regions, uint8_t count, const View& view,
                const PerceptSettings& settings, uint8_t colour, uint16_t& used, GoalSighting& goal) {
   int8_t largest = -1;
   for (uint8_t k = 0; k < count; ++k)
@@ -119,11 +129,11 @@ void find_goal(const RegionResult* regions, uint8_t count, const CameraGeometry&
   // A pitched pinhole spreads a vertical post the most at its top (the
   // crossbar's row), where the box's side columns come from.
   const float top = box.y_min + 0.5f;
-  goal.centre_bearing = pixel_bearing(camera, (box.x_min + box.x_max + 1) * 0.5f, top);
+  goal.centre_bearing = view.bearing((box.x_min + box.x_max + 1) * 0.5f, top);
   goal.left_post_seen = box.x_min > 0;
   goal.right_post_seen = box.x_max < vision_fw::kImageWidth - 1;
-  goal.left_post_bearing = pixel_bearing(camera, box.x_min, top);
-  goal.right_post_bearing = pixel_bearing(camera, box.x_max + 1.0f, top);
+  goal.left_post_bearing = view.bearing(box.x_min, top);
+  goal.right_post_bearing = view.bearing(box.x_max + 1.0f, top);
   // The widest gap: for each part, the columns from its right edge to the
   // nearest part's left edge beyond it.
   int gap_from = -1, gap_to = -1;
@@ -149,10 +159,10 @@ void find_goal(const RegionResult* regions, uint8_t count, const CameraGeometry&
       break;
     }
   }
-  goal.keeper_bearing = pixel_bearing(camera, keeper_u, keeper_v);
+  goal.keeper_bearing = view.bearing(keeper_u, keeper_v);
 }
 
-void find_ball(const RegionResult* regions, uint8_t count, const CameraGeometry& camera, uint16_t min_pixels,
+void find_ball(const RegionResult* regions, uint8_t count, const View& view, uint16_t min_pixels,
                BallSighting& ball) {
   int8_t largest = -1;
   for (uint8_t k = 0; k < count; ++k)
@@ -162,9 +172,9 @@ void find_ball(const RegionResult* regions, uint8_t count, const CameraGeometry&
   if (largest < 0) return;
   const RegionResult& r = regions[largest];
   ball.seen = true;
-  ball.bearing = pixel_bearing(camera, r.centroid_x + 0.5f, r.centroid_y + 0.5f);
+  ball.bearing = view.bearing(r.centroid_x + 0.5f, r.centroid_y + 0.5f);
   // The centroid is the ball's centre: its ground distance at the centre's height.
-  ball.distance = row_ground_distance(camera, r.centroid_y + 0.5f, kBallRadius);
+  ball.distance = row_ground_distance(view.camera, r.centroid_y + 0.5f, kBallRadius);
 }
 
 }  // namespace
@@ -174,10 +184,11 @@ void find_objects(const RegionResult* regions, uint8_t count, const CameraGeomet
   out = Percept{};
   if (count > vision_fw::kMaxResults) count = vision_fw::kMaxResults;
   uint16_t used = 0;
-  find_ball(regions, count, camera, settings.min_ball_pixels, out.ball);
-  find_poles(regions, count, camera, settings.min_goal_pixels / 4 + 1, used, out);
-  find_goal(regions, count, camera, settings, vision_fw::kYellow, used, out.goal[kYellowGoalIndex]);
-  find_goal(regions, count, camera, settings, vision_fw::kBlue, used, out.goal[kBlueGoalIndex]);
+  const View view{camera, cosf(camera.pitch_down), sinf(camera.pitch_down)};
+  find_ball(regions, count, view, settings.min_ball_pixels, out.ball);
+  find_poles(regions, count, view, settings.min_goal_pixels / 4 + 1, used, out);
+  find_goal(regions, count, view, settings, vision_fw::kYellow, used, out.goal[kYellowGoalIndex]);
+  find_goal(regions, count, view, settings, vision_fw::kBlue, used, out.goal[kBlueGoalIndex]);
 }
 
 }  // namespace world

@@ -26,7 +26,7 @@ struct RunSettings {
   double step_period_s = 0.3;  // one step report and one frame a step
   double max_step_m = 0.05;     // about 17 cm/s
   double max_turn_rad = 0.25;
-  double odo_scale = 1.08;      // the walk covers 8 % less than it reports... or more (1/scale)
+  double odo_scale = 1.08;      // the step reports are 8 % longer than the steps walked
   double odo_noise = 0.10;      // relative, each step
   double bearing_sigma = 0.035;
   double line_sigma = 0.05;     // m at 1 m, growing with distance

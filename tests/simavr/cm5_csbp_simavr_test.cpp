@@ -82,14 +82,14 @@ TEST_F(Cm5CsbpSimavr, TheWorldModelsCallsInCycles) {
   EXPECT_TRUE(FIELD8(percept_pole_seen));
   // Soft float, hundreds of cycles an operation. The bounds at 16 MHz: a
   // step's prediction and a bearing update under 2 ms, a line's under 5 ms,
-  // a frame's post-processing under 4 ms (a frame every 50 ms).
+  // a frame's post-processing under 3 ms (a frame every 50 ms).
   EXPECT_GT(predict, 1000u);
   EXPECT_LT(predict, 32000u);
   EXPECT_GT(bearing, 1000u);
   EXPECT_LT(bearing, 32000u);
   EXPECT_GT(line, 5000u);
   EXPECT_LT(line, 80000u);
-  EXPECT_LT(objects, 64000u);
+  EXPECT_LT(objects, 48000u);
   EXPECT_LT(status, 16000u);
 }
 
