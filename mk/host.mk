@@ -33,6 +33,9 @@ WALK_SRC := $(wildcard cm5_os/walk/*.cpp)
 # main.cpp is the image's set-up: on the host the firmware cm5_os_firmware.
 CM5_OS_HOST_SRC := $(wildcard cm5_os/os/*.cpp) $(wildcard cm5_os/os/host/*.cpp) $(wildcard cm5_os/bus/*.cpp) cm5_os/main.cpp
 CM5_OS_HOST_INC := -Icm5_os -Icm5_os/os/host -Icm5_os/boards/cm5
+# The world model, the team messages and the CSBP layers: C++14 target code
+# that links into the host library as it is.
+CM5_LIB_SRC := $(foreach d,world comm csbp,$(wildcard cm5_os/$(d)/*.cpp))
 
 # Firmware variants on the host: a board's build renames the firmware's
 # namespace so all of them link into one simulator (an RX-64 leg next to an
@@ -66,12 +69,13 @@ $(1).mcu_obj := $$(patsubst %.cpp,$(BUILD)/$(1)/obj/%.o,$(MCU_HOST_SRC))
 $(1).host_obj := $$(patsubst %.cpp,$(BUILD)/$(1)/obj/%.o,$(HOST_LIB_SRC))
 $(1).walk_obj := $$(patsubst %.cpp,$(BUILD)/$(1)/obj/%.o,$(WALK_SRC))
 $(1).cm5_obj := $$(patsubst %.cpp,$(BUILD)/$(1)/obj/%.o,$(CM5_OS_HOST_SRC))
+$(1).cm5_lib_obj := $$(patsubst %.cpp,$(BUILD)/$(1)/obj/%.o,$(CM5_LIB_SRC))
 $(1).fw_obj :=
 $$(foreach v,$(HOST_FW_VARIANTS),$$(eval $$(call host_fw_rules,$(1),$$(v))))
-$(BUILD)/$(1)/libfumanoid.a: $$($(1).mcu_obj) $$($(1).host_obj) $$($(1).walk_obj) $$($(1).cm5_obj) $$($(1).fw_obj)
+$(BUILD)/$(1)/libfumanoid.a: $$($(1).mcu_obj) $$($(1).host_obj) $$($(1).walk_obj) $$($(1).cm5_obj) $$($(1).cm5_lib_obj) $$($(1).fw_obj)
 	@rm -f $$@
 	@ar rcs $$@ $$^
--include $$($(1).mcu_obj:.o=.d) $$($(1).host_obj:.o=.d) $$($(1).walk_obj:.o=.d) $$($(1).cm5_obj:.o=.d)
+-include $$($(1).mcu_obj:.o=.d) $$($(1).host_obj:.o=.d) $$($(1).walk_obj:.o=.d) $$($(1).cm5_obj:.o=.d) $$($(1).cm5_lib_obj:.o=.d)
 endef
 
 # $(call host_fw_rules,flavour,variant): the variant's sources with its board.
