@@ -14,6 +14,12 @@ const char* usage() {
          "  --script NAME             the field's master: scripted (default; squat, lean, one leg),\n"
          "                            stand, or limp (torque never on)\n"
          "  --push T:FX,FY,FZ         an impulse (N s) on the trunk at T s; repeatable\n"
+         "  --controller script|walk  the field's master: --script's sequence (default), or the\n"
+         "                            walking engine (docs/walking.md)\n"
+         "  --vx V, --vy V            the walk's speed forward and to the left, m/s\n"
+         "  --vyaw W                  the walk's turn rate, rad/s (+ counter-clockwise)\n"
+         "  --walk-off LIST           controllers off: sync,ankle,step,stance,frontal or all\n"
+         "  --walk-set NAME=V,...     the walking engine's parameters (docs/walking.md)\n"
          "  --device servo:ID[:KIND]  a servo on the bench's bus; KIND ax12 (default), rx28, rx64; repeatable\n"
          "  --backend host|simavr     firmware compiled for the PC, or the real AVR images in simavr\n"
          "  --avr-dir DIR             where the simavr backend finds <fw>.elf (default build/avr)\n"
@@ -136,6 +142,25 @@ bool parse_options(int argc, const char* const* argv, Options& o, bool& help, st
       PushSpec p;
       if (!parse_push(v, p, error)) return false;
       o.pushes.push_back(p);
+    } else if (arg == "--controller") {
+      if (!value(v)) return false;
+      if (v != "script" && v != "walk") {
+        error = "--controller '" + v + "': script or walk";
+        return false;
+      }
+      o.controller = v;
+    } else if (arg == "--vx" || arg == "--vy" || arg == "--vyaw") {
+      if (!value(v)) return false;
+      double limit = arg == "--vyaw" ? 5.0 : 2.0;
+      if (!parse_number(v, -limit, limit, n)) {
+        error = arg + " '" + v + (arg == "--vyaw" ? "': rad/s, -5 to 5" : "': m/s, -2 to 2");
+        return false;
+      }
+      (arg == "--vx" ? o.vx : arg == "--vy" ? o.vy : o.vyaw) = n;
+    } else if (arg == "--walk-off") {
+      if (!value(o.walk_off)) return false;
+    } else if (arg == "--walk-set") {
+      if (!value(o.walk_set)) return false;
     } else if (arg == "--device") {
       if (!value(v)) return false;
       DeviceSpec d;
@@ -204,6 +229,11 @@ bool parse_options(int argc, const char* const* argv, Options& o, bool& help, st
     }
     o.world = "field";
   }
+  bool walk_given = o.vx != 0 || o.vy != 0 || o.vyaw != 0 || !o.walk_off.empty() || !o.walk_set.empty();
+  if (walk_given && o.controller != "walk") {
+    error = "--vx, --vy, --vyaw, --walk-off and --walk-set need --controller walk";
+    return false;
+  }
   if (o.world == "field") {
     if (o.robot.empty()) o.robot = "fumanoid2009";
     if (!o.devices.empty()) {
@@ -215,6 +245,10 @@ bool parse_options(int argc, const char* const* argv, Options& o, bool& help, st
       return false;
     }
     return true;
+  }
+  if (o.controller != "script") {
+    error = "--controller needs a robot (--world field)";
+    return false;
   }
   if (!o.pushes.empty()) {
     error = "--push needs a robot (--world field)";

@@ -27,6 +27,10 @@ struct Options {
   std::string robot;               // --robot fumanoid2009|bioloid2007 (field; default fumanoid2009)
   std::string script = "scripted"; // --script stand|limp|scripted (field)
   std::vector<PushSpec> pushes;    // --push T:FX,FY,FZ
+  std::string controller = "script";  // --controller script|walk (field)
+  double vx = 0, vy = 0, vyaw = 0;    // --vx, --vy (m/s), --vyaw (rad/s): the walk's command
+  std::string walk_off;               // --walk-off sync,ankle,step,stance,frontal|all
+  std::string walk_set;               // --walk-set NAME=V,...: the engine's parameters
   Backend backend = Backend::kHost;
   std::vector<DeviceSpec> devices;
   double duration_s = 10.0;

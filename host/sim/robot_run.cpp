@@ -13,6 +13,7 @@
 #include "host/sim/robot_rig.hpp"
 #include "host/sim/report.hpp"
 #include "host/sim/robot_script.hpp"
+#include "host/sim/walk_motion.hpp"
 #include "host/world/robot_world.hpp"
 
 namespace host {
@@ -20,6 +21,32 @@ namespace host {
 namespace {
 
 constexpr double kDeg = 180.0 / 3.14159265358979323846;
+
+double heading(const world::Pose& p) { return std::atan2(p.rotation[3], p.rotation[0]); }
+
+// The trunk's displacement in its own heading, integrated per period (a
+// turning robot's forward speed is along where it faces).
+struct HeadingOdometry {
+  bool started = false;
+  double x = 0, y = 0, yaw = 0, forward = 0, lateral = 0, turned = 0, time = 0;
+  void add(const world::Pose& p, double dt) {
+    double px = p.position[0], py = p.position[1], h = heading(p);
+    if (started) {
+      double dx = px - x, dy = py - y, dh = std::remainder(h - yaw, 2 * 3.14159265358979323846);
+      double c = std::cos(yaw + dh / 2), s = std::sin(yaw + dh / 2);
+      forward += c * dx + s * dy;
+      lateral += -s * dx + c * dy;
+      turned += dh;
+      time += dt;
+    }
+    started = true;
+    x = px, y = py, yaw = h;
+  }
+};
+
+const char* const kWalkColumns[] = {"walk_phase", "walk_stance_left", "walk_theta_s_deg", "walk_theta_ref_deg",
+                                    "walk_beta_deg", "walk_ankle_offset_deg", "walk_stance_change_mm",
+                                    "walk_swing_landing_deg", "walk_clearance_deg", "walk_vx_mps"};
 
 std::vector<std::string> log_columns(const world::Robot& robot) {
   std::vector<std::string> c = {"time_s",          "trunk_x_m",       "trunk_y_m",         "trunk_z_m",
@@ -70,7 +97,9 @@ int run_robot(const Options& o, RobotRunResult* result) {
     return 1;
   }
   CsvLog log;
-  if (!csv.empty() && !log.open(csv, log_columns(robot), error)) {
+  std::vector<std::string> columns = log_columns(robot);
+  if (o.controller == "walk") columns.insert(columns.end(), std::begin(kWalkColumns), std::end(kWalkColumns));
+  if (!csv.empty() && !log.open(csv, columns, error)) {
     std::fprintf(stderr, "robot_sim: %s\n", error.c_str());
     return 1;
   }
@@ -80,7 +109,29 @@ int run_robot(const Options& o, RobotRunResult* result) {
   double standing_height = start_pose.position[2];
   auto wall_start = std::chrono::steady_clock::now();
   const world::RobotModel& model = rig->model();
-  RobotScript script(scheduler, master, model, sequence);
+  std::unique_ptr<WalkMotion> walker;
+  if (o.controller == "walk") {
+    walk::WalkParameters<double> parameters;
+    if (!walk_parameters(o.walk_off, o.walk_set, parameters, error)) {
+      std::fprintf(stderr, "robot_sim: %s\n", error.c_str());
+      return 1;
+    }
+    try {
+      walker = std::make_unique<WalkMotion>(model, parameters);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "robot_sim: %s\n", e.what());
+      return 1;
+    }
+    walker->set_command({o.vx, o.vy, o.vyaw});
+  }
+  for (const PushSpec& p : o.pushes) {
+    RobotRunResult::PushResult pr;
+    pr.time_s = p.time_s;
+    pr.impulse_ns = std::sqrt(p.impulse[0] * p.impulse[0] + p.impulse[1] * p.impulse[1] + p.impulse[2] * p.impulse[2]);
+    r.pushes.push_back(pr);
+  }
+  HeadingOdometry odometry;
+  RobotScript script = walker ? RobotScript(scheduler, master, model, *walker) : RobotScript(scheduler, master, model, sequence);
   script.run(o.duration_s, [&](double t, const RobotReading& reading) {
     world::Pose trunk = robot.trunk_pose();
     double pitch = 0, roll = 0, com[3];
@@ -92,6 +143,9 @@ int run_robot(const Options& o, RobotRunResult* result) {
       r.fell = true;
       r.fell_at_s = t;
     }
+    if (t >= kMeasureFromS && !r.fell) odometry.add(trunk, RobotScript::kPeriodS);
+    for (RobotRunResult::PushResult& p : r.pushes)
+      if (t >= p.time_s && t <= p.time_s + 2.0) p.max_tilt_deg = std::max(p.max_tilt_deg, tilt);
     uint8_t contacts = robot.foot_contact_bits();
     if (reading.imu_answered && t >= 0.5 && !r.fell) {
       r.max_imu_error_deg = std::max(r.max_imu_error_deg, std::fabs(reading.imu_pitch_deg - pitch * kDeg));
@@ -108,6 +162,13 @@ int run_robot(const Options& o, RobotRunResult* result) {
                                  roll * kDeg, yaw, com[0], com[1], com[2], double(contacts),
                                  reading.imu_pitch_deg, reading.imu_roll_deg, double(reading.feet_contact)};
       for (std::size_t j = 1; j <= robot.joints(); ++j) row.push_back(robot.joint_angle(j) * kDeg);
+      if (walker) {
+        const walk::WalkState<double>& w = walker->state();
+        for (double v : {w.phase, w.stance == walk::Side::kLeft ? 1.0 : 0.0, w.theta_s * kDeg, w.theta_ref * kDeg,
+                         w.beta * kDeg, w.ankle_offset * kDeg, w.stance_change * 1000.0, w.swing_landing * kDeg,
+                         w.clearance * kDeg, w.vx})
+          row.push_back(v);
+      }
       log.row(row);
     }
   });
@@ -121,6 +182,13 @@ int run_robot(const Options& o, RobotRunResult* result) {
   r.bus_errors = bus.collisions() + bus.framing_errors();
   r.failed_transactions = script.failed_transactions();
   r.physics_steps = world.steps();
+  if (odometry.time > 0) {
+    r.mean_speed_mps = odometry.forward / odometry.time;
+    r.mean_lateral_speed_mps = odometry.lateral / odometry.time;
+    r.mean_yaw_rate_rps = odometry.turned / odometry.time;
+  }
+  for (RobotRunResult::PushResult& p : r.pushes) p.survived = !r.fell;
+  if (walker) r.steps = walker->state().steps;
   double rtf = r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0;
 
   std::printf("robot_sim: %s, %.2f s simulated in %.2f s (%.1fx) on the %s backend; %s; max tilt %.1f deg, "
@@ -129,6 +197,9 @@ int run_robot(const Options& o, RobotRunResult* result) {
               r.fell ? "fell" : "stayed up", r.max_trunk_tilt_deg, r.max_imu_error_deg,
               static_cast<unsigned long long>(r.bus_bytes),
               static_cast<unsigned long long>(r.bus_errors + r.failed_transactions));
+  if (walker)
+    std::printf("robot_sim: walk %.3f m/s forward, %.3f m/s left, %.3f rad/s (from %.0f s), %u steps\n",
+                r.mean_speed_mps, r.mean_lateral_speed_mps, r.mean_yaw_rate_rps, kMeasureFromS, r.steps);
   if (!csv.empty()) log.close();
   if (!o.plot_dir.empty()) {
     Plot trunk{"trunk", "trunk tilt: true and io_fw's estimate", "deg", {{5, "true pitch"}, {12, "io_fw pitch"},
@@ -166,6 +237,23 @@ int run_robot(const Options& o, RobotRunResult* result) {
     s.text("script", o.script);
     s.text("backend", o.backend == Backend::kHost ? "host" : "simavr");
     s.number("seed", static_cast<double>(o.seed));
+    s.text("controller", o.controller);
+    s.number("mean_speed_mps", r.mean_speed_mps);
+    s.number("mean_lateral_speed_mps", r.mean_lateral_speed_mps);
+    s.number("mean_yaw_rate_rps", r.mean_yaw_rate_rps);
+    s.number("walk_steps", r.steps);
+    int survived = 0;
+    for (std::size_t i = 0; i < r.pushes.size(); ++i) {
+      const RobotRunResult::PushResult& p = r.pushes[i];
+      std::string key = "push" + std::to_string(i + 1) + "_";
+      s.number(key + "time_s", p.time_s);
+      s.number(key + "impulse_ns", p.impulse_ns);
+      s.boolean(key + "survived", p.survived);
+      s.number(key + "max_tilt_deg", p.max_tilt_deg);
+      survived += p.survived;
+    }
+    s.number("pushes", static_cast<double>(r.pushes.size()));
+    s.number("pushes_survived", survived);
     if (!s.write(o.summary_path, error)) {
       std::fprintf(stderr, "robot_sim: %s\n", error.c_str());
       return 1;

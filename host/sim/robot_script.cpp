@@ -6,7 +6,7 @@
 namespace host {
 
 namespace {
-constexpr uint8_t kTorqueEnable = 24, kGoalPosition = 30;  // servo_fw/control_table.def
+constexpr uint8_t kTorqueEnable = 24, kGoalPosition = 30, kPresentPosition = 36;  // servo_fw/control_table.def
 constexpr uint8_t kFootContact = 26, kPitch = 44;          // io_fw/control_table.def
 constexpr double kRad = 3.14159265358979323846 / 180.0;
 Time to_time(double s) { return static_cast<Time>(std::llround(s * 1e12)); }
@@ -84,6 +84,10 @@ std::vector<double> joint_angles(const world::RobotModel& m, const Posture& p) {
 RobotScript::RobotScript(Scheduler& scheduler, Master& master, const world::RobotModel& model, Sequence sequence)
     : scheduler_(scheduler), master_(master), model_(model), sequence_(sequence), ids_(model.servo_ids()) {}
 
+RobotScript::RobotScript(Scheduler& scheduler, Master& master, const world::RobotModel& model, Motion& motion)
+    : scheduler_(scheduler), master_(master), model_(model), sequence_(Sequence::kStand), motion_(&motion),
+      ids_(model.servo_ids()) {}
+
 // A master's start-up, as a CM-5's: every device answers a PING before the
 // first command (a real AVR needs a few milliseconds from power-on to its
 // first answer; a WRITE before that is lost).
@@ -108,11 +112,14 @@ void RobotScript::run(double end_s, const std::function<void(double, const Robot
   Time start = scheduler_.now();
   bool torque_sent = false;
   goals_.assign(ids_.size(), 512);
+  RobotReading last;
+  std::vector<double> angles;
   for (long k = 0;; ++k) {
     double t = k * kPeriodS;
     if (t > end_s) break;
     scheduler_.run_until(start + to_time(t));
-    std::vector<double> angles = joint_angles(model_, posture_at(sequence_, t));
+    if (motion_) motion_->goals(t, last, angles);
+    else angles = joint_angles(model_, posture_at(sequence_, t));
     std::vector<uint8_t> data;
     for (std::size_t i = 0; i < ids_.size(); ++i) {
       double counts = std::round(models::angle_to_counts(angles[i]));
@@ -141,7 +148,18 @@ void RobotScript::run(double end_s, const std::function<void(double, const Robot
     r.feet_answered = master_.read(model_.feet_board_id, kFootContact, 1, &contact) == dxl::Result::kOk;
     if (r.feet_answered) r.feet_contact = contact;
     else ++failed_;
+    if (motion_) {
+      r.positions_answered = true;
+      for (uint8_t id : motion_->watched_servos()) {
+        uint8_t p[2] = {};
+        bool ok = master_.read(id, kPresentPosition, 2, p) == dxl::Result::kOk;
+        if (!ok) ++failed_;
+        r.positions_answered = r.positions_answered && ok;
+        r.positions_rad.push_back(models::counts_to_angle(static_cast<uint16_t>(p[0] | (p[1] << 8))));
+      }
+    }
     sample(t, r);
+    last = r;
   }
 }
 

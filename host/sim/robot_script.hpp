@@ -43,6 +43,19 @@ struct RobotReading {
   double imu_pitch_deg = 0, imu_roll_deg = 0;
   bool feet_answered = false;
   uint8_t feet_contact = 0;
+  // Present positions (rad) of the Motion's watched servos, in its order.
+  bool positions_answered = false;
+  std::vector<double> positions_rad;
+};
+
+// A source of goals in place of a sequence's postures (the walking engine,
+// walk_motion.hpp): asked once a control period, with the last period's
+// reading, for every servo's goal in servo_ids() order.
+class Motion {
+ public:
+  virtual ~Motion() = default;
+  virtual const std::vector<uint8_t>& watched_servos() const = 0;  // read back each period
+  virtual void goals(double t, const RobotReading& last, std::vector<double>& angles) = 0;
 };
 
 class RobotScript {
@@ -50,6 +63,7 @@ class RobotScript {
   static constexpr double kPeriodS = 0.01;
 
   RobotScript(Scheduler& scheduler, Master& master, const world::RobotModel& model, Sequence sequence);
+  RobotScript(Scheduler& scheduler, Master& master, const world::RobotModel& model, Motion& motion);
 
   // Waits until every device answers a PING (at most 0.5 s), then runs
   // until `end_s` of simulated time from then; calls `sample` once a
@@ -65,6 +79,7 @@ class RobotScript {
   Master& master_;
   const world::RobotModel& model_;
   Sequence sequence_;
+  Motion* motion_ = nullptr;
   std::vector<uint8_t> ids_;
   std::vector<uint16_t> goals_;
   uint64_t failed_ = 0;

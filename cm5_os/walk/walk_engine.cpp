@@ -1,0 +1,176 @@
+#include "walk_engine.hpp"
+
+#include "kin_math.hpp"
+
+namespace walk {
+
+namespace {
+
+template <typename Real>
+Real smooth(Real u) {  // 0 -> 1 with zero slope at both ends
+  u = km::clamp(u, Real(0), Real(1));
+  return u * u * (Real(3) - Real(2) * u);
+}
+
+template <typename Real>
+Real toward(Real x, Real target, Real step) {
+  if (x < target - step) return x + step;
+  if (x > target + step) return x - step;
+  return target;
+}
+
+template <typename Real>
+Real mix(Real from, Real to, Real u) {
+  return from + (to - from) * u;
+}
+
+inline Side other(Side s) { return s == Side::kLeft ? Side::kRight : Side::kLeft; }
+inline uint8_t index(Side s) { return s == Side::kLeft ? 0 : 1; }
+
+}  // namespace
+
+template <typename Real>
+WalkEngine<Real>::WalkEngine(const WalkParameters<Real>& p)
+    : p_(p), v_{0, 0, 0}, gate_(0), crouched_(0), waited_(0), from_{}, last_{} {
+  state_ = WalkState<Real>{};
+  state_.stance = Side::kLeft;
+  leg_length_ = pik_leg_length(p_.crouch, p_.geometry);
+  const Real h = Real(0.01);
+  length_slope_ = (pik_leg_length(p_.crouch + h, p_.geometry) - pik_leg_length(p_.crouch - h, p_.geometry)) / (2 * h);
+}
+
+template <typename Real>
+void WalkEngine<Real>::ramp_command(Real dt) {
+  const Real vx = km::clamp(command_.vx, -p_.max_vx, p_.max_vx);
+  const Real vy = km::clamp(command_.vy, -p_.max_vy, p_.max_vy);
+  const Real vyaw = km::clamp(command_.vyaw, -p_.max_vyaw, p_.max_vyaw);
+  const bool asked = vx != 0 || vy != 0 || vyaw != 0;
+  const bool moving = v_[0] != 0 || v_[1] != 0 || v_[2] != 0;
+  // Step in place first, move off once the stepping is established; come
+  // to rest first, then let the stepping die out.
+  const bool ready = crouched_ >= 1 && gate_ >= 1;
+  v_[0] = toward(v_[0], ready ? vx : Real(0), p_.accel_x * dt);
+  v_[1] = toward(v_[1], ready ? vy : Real(0), p_.accel_y * dt);
+  v_[2] = toward(v_[2], ready ? vyaw : Real(0), p_.accel_yaw * dt);
+  crouched_ = toward(crouched_, Real(1), dt / p_.crouch_time);
+  const bool step = crouched_ >= 1 && (asked || moving);
+  gate_ = toward(gate_, step ? Real(1) : Real(0), dt / p_.start_time);
+}
+
+template <typename Real>
+void WalkEngine<Real>::measure(const WalkInput<Real>& in) {
+  if (!in.joints_valid) return;
+  for (uint8_t s = 0; s < 2; ++s) {
+    const StanceAngles<Real> a = stance_angles(s == 0 ? Side::kLeft : Side::kRight, in.joints[s], p_.geometry);
+    sagittal_[s].add(a.sagittal, in.dt);
+    frontal_[s].add(a.frontal, in.dt);
+  }
+  const uint8_t st = index(state_.stance);
+  state_.theta_s = sagittal_[st].predict(in.joints_age);
+  state_.beta = frontal_[st].predict(in.joints_age);
+  frontal_limiter_.sample(state_.beta);
+}
+
+template <typename Real>
+void WalkEngine<Real>::exchange_legs() {
+  for (uint8_t s = 0; s < 2; ++s) from_[s] = last_[s];
+  state_.stance = other(state_.stance);
+  state_.phase = 0;
+  waited_ = 0;
+  ++state_.steps;
+  if (state_.stance == Side::kLeft) frontal_limiter_.end_cycle(p_.frontal_smoothing);
+}
+
+// One leg's PIK values at this phase (see the header): from `from_` to this
+// step's targets, the bumps on top, the controllers' terms ramped in.
+template <typename Real>
+void WalkEngine<Real>::leg_pattern(Side side, LegPik<Real>& pik) {
+  const Real phi = state_.phase, T = p_.step_period;
+  const bool stance = side == state_.stance;
+  const LegPik<Real>& f = from_[index(side)];
+  const Real s = smooth(phi), bump = km::sin(Real(km::kPi) * phi);
+  const Real ramp_in = smooth(phi / Real(0.15));
+
+  const Real a = km::atan2(v_[0] * T / 2, leg_length_);
+  const Real b = km::atan2(v_[1] * T, leg_length_);
+  const Real c = v_[2] * T;
+  // The lead step of a sideways step or a turn is the one whose swing leg
+  // is on the side it goes to; the closing step brings both legs back.
+  const bool swing_left = state_.stance == Side::kRight;
+  const Real roll_step = (swing_left == (b > 0)) ? b : Real(0);
+  const Real yaw_step = (swing_left == (c > 0)) ? c : Real(0);
+  const Real lean = p_.torso_lean + p_.lean_per_vx * v_[0];
+  const Real crouch = p_.crouch * smooth(crouched_);
+  const Real shift = p_.sway * gate_ * (state_.stance == Side::kLeft ? Real(-1) : Real(1));
+
+  // Pattern space: leg angles from the vertical; the lean is taken off at
+  // the end (pelvis frame = world frame turned by the lean).
+  LegPik<Real> q;
+  state_.theta_ref = -a + 2 * a * phi;
+  if (stance) {
+    q.leg_pitch = mix(f.leg_pitch, a, phi);
+    q.shortening = mix(f.shortening, crouch, s);
+    q.foot_pitch = mix(f.foot_pitch, Real(0), s);
+    if (p_.ankle_control) {
+      state_.ankle_offset = -ankle_torque(p_.ankle_kp, state_.theta_ref, state_.theta_s) * ramp_in;
+      q.foot_pitch += state_.ankle_offset;
+    }
+    if (p_.stance_length_control) {
+      const Real dl = stance_length_change(p_.stance_ke, p_.stance_ktheta, state_.theta_s, state_.theta_ref);
+      state_.stance_change = dl;
+      q.shortening += dl / length_slope_ * ramp_in * gate_;
+    }
+    q.leg_roll = mix(f.leg_roll, -roll_step, s) + shift * bump;
+    q.hip_yaw = mix(f.hip_yaw, -yaw_step, s);
+  } else {
+    Real landing = -a;
+    if (p_.step_length_control)
+      landing = symmetric_swing_angle(p_.step_gain * gate_, -a, state_.theta_s, state_.theta_ref);
+    state_.swing_landing = landing;
+    Real clearance = p_.clearance;
+    if (p_.frontal_limit) clearance = frontal_limiter_.clearance(p_.frontal_gain, p_.clearance_min, p_.clearance_max);
+    state_.clearance = clearance * gate_;
+    q.leg_pitch = mix(f.leg_pitch, landing, s);
+    q.shortening = mix(f.shortening, crouch, s) + clearance * gate_ * bump;
+    q.foot_pitch = mix(f.foot_pitch, Real(0), s);
+    q.leg_roll = mix(f.leg_roll, roll_step, s) + shift * bump;
+    q.hip_yaw = mix(f.hip_yaw, yaw_step, s);
+  }
+  q.foot_roll = mix(f.foot_roll, Real(0), s);
+  last_[index(side)] = q;
+  pik = q;
+  pik.leg_pitch -= lean;
+  pik.foot_pitch -= lean;
+}
+
+template <typename Real>
+void WalkEngine<Real>::step(const WalkInput<Real>& in, WalkOutput<Real>& out) {
+  ramp_command(in.dt);
+  measure(in);
+  const Side swing = other(state_.stance);
+  const uint8_t bits = static_cast<uint8_t>((in.contacts >> (4 * index(swing))) & 0x0F);
+  const bool swing_contact = (bits & (bits - 1)) != 0;  // two corners or more down
+  state_.phase += in.dt / p_.step_period;
+  if (state_.phase >= 1) {
+    state_.phase = 1;
+    waited_ += in.dt;
+  }
+  if (step_ends(p_.contact_sync && gate_ > 0, p_.sync, state_.phase, waited_, swing_contact)) exchange_legs();
+  for (uint8_t s = 0; s < 2; ++s) {
+    const Side side = s == 0 ? Side::kLeft : Side::kRight;
+    LegPik<Real> pik;
+    leg_pattern(side, pik);
+    Real q[kLegJoints];
+    pik_to_joints(pik, q);
+    leg_servo_angles(q, out.joints[s]);
+  }
+  state_.vx = v_[0];
+  state_.vy = v_[1];
+  state_.vyaw = v_[2];
+  state_.gate = gate_;
+}
+
+template class WalkEngine<float>;
+template class WalkEngine<double>;
+
+}  // namespace walk

@@ -1,0 +1,125 @@
+// The walking engine (thesis 7.5, fig. 7.7): the walk pattern generator in
+// PIK space (pik.hpp), the energizer and the controllers of
+// walk_controllers.hpp, fed back by the stance angle (stance_angle.hpp).
+// One call a control period (10 ms): measured joints and foot contacts in,
+// the fourteen leg servo goals out.
+//
+// A step (thesis 6.1) is one swing of one leg, phase 0 -> 1 over
+// step_period; the legs exchange roles at its end. Per leg and step every
+// PIK value runs from where the last step left it ("from") to this step's
+// target, plus a bump of sin(pi phase) (the swing leg's lift, the lateral
+// COM shift): continuous at every exchange however early or late it comes.
+//   stance leg  leg angle from -A to +A linearly (the body moves on at a
+//               constant speed), shortening at the crouch (+ eq. 7.31),
+//               foot pitch + the ankle torque of eq. 7.28
+//   swing leg   leg angle to -A (+ eq. 7.29), shortening + the clearance
+//               (8.3.2), smooth in and out
+//   both        leg roll +- the lateral COM shift; sideways steps and turns
+//               as a lead step (the leading leg out, the stance leg in) and
+//               a closing step (both back to 0)
+// with A = atan(vx T / 2 / leg length) for a step of vx T. Commands ramp at
+// the acceleration limits; stepping starts (the shift and the lift ramp in)
+// before the robot moves off and stops after it has come to rest.
+//
+// Target code: no heap, no STL; Real is float on the ATmega128, double on
+// the host.
+#pragma once
+#include "pik.hpp"
+#include "stance_angle.hpp"
+#include "walk_controllers.hpp"
+
+namespace walk {
+
+template <typename Real>
+struct WalkCommand {
+  Real vx = 0;    // m/s forward
+  Real vy = 0;    // m/s to the left
+  Real vyaw = 0;  // rad/s counter-clockwise
+};
+
+template <typename Real>
+struct WalkParameters {
+  // Pattern.
+  Real step_period = Real(0.26);  // s, one step (half a gait cycle)
+  Real crouch = Real(0.4);        // rad of shortening while walking (walking_crouch())
+  Real crouch_time = Real(1.0);   // s from standing straight to the crouch
+  Real clearance = Real(0.22);    // rad of extra swing shortening at mid-swing
+  Real sway = Real(0.07);         // rad, the lateral COM shift's leg roll at mid-step
+  Real torso_lean = Real(0.06);   // rad forward
+  Real lean_per_vx = Real(0.2);   // rad per m/s more
+  Real start_time = Real(1.0);    // s for the shift and the lift to ramp in or out
+  Real accel_x = Real(0.4), accel_y = Real(0.3), accel_yaw = Real(1.5);  // m/s^2, rad/s^2
+  Real max_vx = Real(0.6), max_vy = Real(0.3), max_vyaw = Real(1.5);
+  // Controllers (thesis 7.5, 8.3.2); each one switchable.
+  bool contact_sync = true;
+  ContactSync<Real> sync = {Real(0.6), Real(0.06)};
+  bool ankle_control = true;
+  Real ankle_kp = Real(0.3);        // rad of foot pitch per rad of error (the servo turns it into torque)
+  bool step_length_control = true;
+  Real step_gain = Real(0.5);       // 1 = eq. 7.29 in full
+  bool stance_length_control = true;
+  Real stance_ke = Real(0.05);      // m per rad
+  Real stance_ktheta = Real(20);    // 1/rad
+  bool frontal_limit = true;
+  Real frontal_gain = Real(2.0);    // rad of clearance per rad of peak-to-peak
+  Real frontal_smoothing = Real(0.3);
+  Real clearance_min = Real(0.10), clearance_max = Real(0.30);
+  LegGeometry geometry = kFumanoid2009Leg;
+};
+
+template <typename Real>
+struct WalkInput {
+  Real dt = Real(0.01);                // s since the last call
+  bool joints_valid = false;           // every servo below answered
+  Real joints[2][kLegServos] = {};     // [Side] present positions (rad), leg_fk_servos order
+  Real joints_age = 0;                 // s from the reading to the goals' taking effect
+  uint8_t contacts = 0;                // the feet board: bit 4 x foot + corner (foot 0 left)
+};
+
+template <typename Real>
+struct WalkOutput {
+  Real joints[2][kLegServos];  // [Side] goals (rad)
+};
+
+// What the engine did in its last step, for logs and figures.
+template <typename Real>
+struct WalkState {
+  Real phase;
+  Side stance;
+  Real theta_s, theta_ref, beta;  // measured (predicted) and reference stance angles
+  Real ankle_offset, stance_change, swing_landing, clearance;
+  Real vx, vy, vyaw, gate;
+  uint32_t steps;
+};
+
+template <typename Real>
+class WalkEngine {
+ public:
+  explicit WalkEngine(const WalkParameters<Real>& p = WalkParameters<Real>());
+
+  void set_command(const WalkCommand<Real>& c) { command_ = c; }
+  WalkParameters<Real>& parameters() { return p_; }
+  const WalkState<Real>& state() const { return state_; }
+  void step(const WalkInput<Real>& in, WalkOutput<Real>& out);
+
+ private:
+  void ramp_command(Real dt);
+  void measure(const WalkInput<Real>& in);
+  void exchange_legs();
+  void leg_pattern(Side side, LegPik<Real>& pik);
+
+  WalkParameters<Real> p_;
+  WalkCommand<Real> command_;
+  WalkState<Real> state_;
+  Real v_[3];          // ramped vx, vy, vyaw
+  Real gate_;          // stepping amplitude 0..1
+  Real crouched_;      // 0 standing straight .. 1 at the crouch
+  Real waited_;        // s at phase 1 waiting for the strike
+  Real leg_length_;    // m, hip to ankle at the crouch
+  Real length_slope_;  // m of leg length per rad of shortening (negative)
+  LegPik<Real> from_[2], last_[2];
+  LinearPredictor<Real> sagittal_[2], frontal_[2];
+  FrontalEnergyLimiter<Real> frontal_limiter_;
+};
+
+}  // namespace walk

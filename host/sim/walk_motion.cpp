@@ -1,0 +1,134 @@
+#include "walk_motion.hpp"
+
+#include <cerrno>
+#include <cstdlib>
+#include <stdexcept>
+
+namespace host {
+
+namespace {
+
+const char* const kLegBodies[walk::kLegServos] = {"hip_yaw", "hip_roll", "thigh", "knee_link",
+                                                  "shank",   "ankle",    "foot"};
+
+struct NamedParameter {
+  const char* name;
+  double walk::WalkParameters<double>::*member;
+};
+const NamedParameter kNamed[] = {
+    {"step_period", &walk::WalkParameters<double>::step_period},
+    {"crouch", &walk::WalkParameters<double>::crouch},
+    {"clearance", &walk::WalkParameters<double>::clearance},
+    {"sway", &walk::WalkParameters<double>::sway},
+    {"torso_lean", &walk::WalkParameters<double>::torso_lean},
+    {"lean_per_vx", &walk::WalkParameters<double>::lean_per_vx},
+    {"start_time", &walk::WalkParameters<double>::start_time},
+    {"accel_x", &walk::WalkParameters<double>::accel_x},
+    {"accel_y", &walk::WalkParameters<double>::accel_y},
+    {"accel_yaw", &walk::WalkParameters<double>::accel_yaw},
+    {"ankle_kp", &walk::WalkParameters<double>::ankle_kp},
+    {"step_gain", &walk::WalkParameters<double>::step_gain},
+    {"stance_ke", &walk::WalkParameters<double>::stance_ke},
+    {"stance_ktheta", &walk::WalkParameters<double>::stance_ktheta},
+    {"frontal_gain", &walk::WalkParameters<double>::frontal_gain},
+    {"frontal_smoothing", &walk::WalkParameters<double>::frontal_smoothing},
+    {"clearance_min", &walk::WalkParameters<double>::clearance_min},
+    {"clearance_max", &walk::WalkParameters<double>::clearance_max},
+};
+
+std::vector<std::string> split(const std::string& text) {
+  std::vector<std::string> parts;
+  std::size_t begin = 0;
+  while (begin <= text.size()) {
+    std::size_t comma = text.find(',', begin);
+    if (comma == std::string::npos) comma = text.size();
+    if (comma > begin) parts.push_back(text.substr(begin, comma - begin));
+    begin = comma + 1;
+  }
+  return parts;
+}
+
+}  // namespace
+
+WalkMotion::WalkMotion(const world::RobotModel& model, const walk::WalkParameters<double>& parameters)
+    : engine_(parameters), servos_(model.servo_ids().size()) {
+  const char* sides[2] = {"left_", "right_"};  // walk::Side order
+  for (int s = 0; s < 2; ++s) {
+    for (const char* part : kLegBodies) {
+      int body = model.body_index(std::string(sides[s]) + part);
+      if (body < 1) throw std::runtime_error("--controller walk needs legs of 7 servos (fumanoid2009): " + model.name +
+                                             " has no " + sides[s] + part);
+      watched_.push_back(model.bodies[static_cast<std::size_t>(body)].servo_id);
+      goal_index_[s].push_back(body - 1);  // servo_ids() is the bodies after the trunk
+    }
+  }
+}
+
+void WalkMotion::goals(double /*t*/, const RobotReading& last, std::vector<double>& angles) {
+  walk::WalkInput<double> in;
+  in.dt = RobotScript::kPeriodS;
+  in.joints_valid = last.positions_answered && last.positions_rad.size() == watched_.size();
+  if (in.joints_valid)
+    for (int s = 0; s < 2; ++s)
+      for (uint8_t j = 0; j < walk::kLegServos; ++j) in.joints[s][j] = last.positions_rad[s * walk::kLegServos + j];
+  // Read a few ms into the last period; these goals act from now on and the
+  // servo follows in about another period.
+  in.joints_age = 2 * RobotScript::kPeriodS;
+  in.contacts = last.feet_answered ? last.feet_contact : 0;
+  walk::WalkOutput<double> out;
+  engine_.step(in, out);
+  angles.assign(servos_, 0.0);
+  for (int s = 0; s < 2; ++s)
+    for (uint8_t j = 0; j < walk::kLegServos; ++j)
+      angles[static_cast<std::size_t>(goal_index_[s][j])] = out.joints[s][j];
+}
+
+bool walk_parameters(const std::string& off, const std::string& set, walk::WalkParameters<double>& p,
+                     std::string& error) {
+  for (const std::string& name : split(off)) {
+    bool all = name == "all";
+    bool known = all;
+    if (all || name == "sync") p.contact_sync = false, known = true;
+    if (all || name == "ankle") p.ankle_control = false, known = true;
+    if (all || name == "step") p.step_length_control = false, known = true;
+    if (all || name == "stance") p.stance_length_control = false, known = true;
+    if (all || name == "frontal") p.frontal_limit = false, known = true;
+    if (!known) {
+      error = "--walk-off '" + name + "': sync, ankle, step, stance, frontal or all";
+      return false;
+    }
+  }
+  for (const std::string& item : split(set)) {
+    std::size_t eq = item.find('=');
+    std::string name = item.substr(0, eq);
+    const NamedParameter* found = nullptr;
+    for (const NamedParameter& n : kNamed)
+      if (name == n.name) found = &n;
+    if (!found || eq == std::string::npos) {
+      error = "--walk-set '" + item + "': expected NAME=VALUE, NAME one of " + walk_parameter_names();
+      return false;
+    }
+    std::string text = item.substr(eq + 1);
+    errno = 0;
+    char* end = nullptr;
+    double v = std::strtod(text.c_str(), &end);
+    if (text.empty() || errno != 0 || *end != '\0' || !(v > -100 && v < 100)) {
+      error = "--walk-set '" + item + "': the value must be a number between -100 and 100";
+      return false;
+    }
+    p.*(found->member) = v;
+  }
+  if (!(p.step_period > 0.05) || !(p.start_time > 0) || !(p.crouch_time > 0)) {
+    error = "--walk-set: step_period must be over 0.05 s and start_time positive";
+    return false;
+  }
+  return true;
+}
+
+std::string walk_parameter_names() {
+  std::string names;
+  for (const NamedParameter& n : kNamed) names += (names.empty() ? "" : ", ") + std::string(n.name);
+  return names;
+}
+
+}  // namespace host
