@@ -19,7 +19,27 @@ StanceAngles<Real> stance_angles(Side side, const Real servos[kLegServos], const
   return a;
 }
 
-template StanceAngles<float> stance_angles<float>(Side, const float*, const LegGeometry&);
-template StanceAngles<double> stance_angles<double>(Side, const double*, const LegGeometry&);
+template <typename Real>
+StanceAngles<Real> stance_angles_upright(Side side, const Real servos[kLegServos], Real trunk_pitch, Real trunk_roll,
+                                         const LegGeometry& g) {
+  Pose<Real> sole;
+  leg_fk_servos(side, servos, sole, g);
+  const Real d[3] = {-sole.p[0], Real(side == Side::kLeft ? g.hip_half_width : -g.hip_half_width) - sole.p[1],
+                     -sole.p[2]};
+  // World = R_y(pitch) R_x(roll) pelvis (the heading left out).
+  const Real cr = km::cos(trunk_roll), sr = km::sin(trunk_roll), cp = km::cos(trunk_pitch), sp = km::sin(trunk_pitch);
+  const Real y = cr * d[1] - sr * d[2], z1 = sr * d[1] + cr * d[2];
+  const Real x = cp * d[0] + sp * z1, z = -sp * d[0] + cp * z1;
+  StanceAngles<Real> a;
+  a.sagittal = km::atan2(x, z);
+  a.frontal = km::atan2(y, z);
+  return a;
+}
+
+#define WALK_STANCE_INSTANTIATE(Real)                                                               \
+  template StanceAngles<Real> stance_angles<Real>(Side, const Real*, const LegGeometry&);           \
+  template StanceAngles<Real> stance_angles_upright<Real>(Side, const Real*, Real, Real, const LegGeometry&);
+WALK_STANCE_INSTANTIATE(float)
+WALK_STANCE_INSTANTIATE(double)
 
 }  // namespace walk

@@ -20,9 +20,16 @@ struct StanceAngles {
   Real frontal;   // rad, beta
 };
 
-// From one leg's seven servo angles (leg_fk_servos order).
+// From one leg's seven servo angles (leg_fk_servos order), in the sole's
+// frame: right while the sole is flat on the ground.
 template <typename Real>
 StanceAngles<Real> stance_angles(Side side, const Real servos[kLegServos], const LegGeometry& g = kFumanoid2009Leg);
+// The same line in the pelvis frame turned upright by the trunk's measured
+// pitch (forward lean +, about +y) and roll (lean right +, about +x), the
+// IMU board's angles: right also while the foot rolls over its edge.
+template <typename Real>
+StanceAngles<Real> stance_angles_upright(Side side, const Real servos[kLegServos], Real trunk_pitch, Real trunk_roll,
+                                         const LegGeometry& g = kFumanoid2009Leg);
 
 // Extrapolates a sampled signal along the line through its last two
 // samples: the value `ahead` seconds after the last one (the age of a

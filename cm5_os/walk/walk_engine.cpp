@@ -31,7 +31,7 @@ inline uint8_t index(Side s) { return s == Side::kLeft ? 0 : 1; }
 
 template <typename Real>
 WalkEngine<Real>::WalkEngine(const WalkParameters<Real>& p)
-    : p_(p), v_{0, 0, 0}, gate_(0), crouched_(0), waited_(0), from_{}, last_{} {
+    : p_(p), v_{0, 0, 0}, gate_(0), crouched_(0), waited_(0), tilt_{0, 0}, from_{}, last_{} {
   state_ = WalkState<Real>{};
   state_.stance = Side::kLeft;
   leg_length_ = pik_leg_length(p_.crouch, p_.geometry);
@@ -59,9 +59,16 @@ void WalkEngine<Real>::ramp_command(Real dt) {
 
 template <typename Real>
 void WalkEngine<Real>::measure(const WalkInput<Real>& in) {
+  if (in.imu_valid) {
+    tilt_[0] = in.trunk_pitch;
+    tilt_[1] = in.trunk_roll;
+  }
   if (!in.joints_valid) return;
+  const bool upright = p_.stance_from_imu && in.imu_valid;
   for (uint8_t s = 0; s < 2; ++s) {
-    const StanceAngles<Real> a = stance_angles(s == 0 ? Side::kLeft : Side::kRight, in.joints[s], p_.geometry);
+    const Side side = s == 0 ? Side::kLeft : Side::kRight;
+    const StanceAngles<Real> a = upright ? stance_angles_upright(side, in.joints[s], in.trunk_pitch, in.trunk_roll, p_.geometry)
+                                         : stance_angles(side, in.joints[s], p_.geometry);
     sagittal_[s].add(a.sagittal, in.dt);
     frontal_[s].add(a.frontal, in.dt);
   }
@@ -89,6 +96,8 @@ void WalkEngine<Real>::leg_pattern(Side side, LegPik<Real>& pik) {
   const bool stance = side == state_.stance;
   const LegPik<Real>& f = from_[index(side)];
   const Real s = smooth(phi), bump = km::sin(Real(km::kPi) * phi);
+  const Real swing_u = km::clamp(phi / p_.swing_end, Real(0), Real(1));
+  const Real swing_s = smooth(swing_u), lift = km::sin(Real(km::kPi) * swing_u);
   const Real ramp_in = smooth(phi / Real(0.15));
 
   const Real a = km::atan2(v_[0] * T / 2, leg_length_);
@@ -112,7 +121,7 @@ void WalkEngine<Real>::leg_pattern(Side side, LegPik<Real>& pik) {
     q.shortening = mix(f.shortening, crouch, s);
     q.foot_pitch = mix(f.foot_pitch, Real(0), s);
     if (p_.ankle_control) {
-      state_.ankle_offset = -ankle_torque(p_.ankle_kp, state_.theta_ref, state_.theta_s) * ramp_in;
+      state_.ankle_offset = -ankle_torque(p_.ankle_kp, state_.theta_ref, state_.theta_s) * ramp_in * gate_;
       q.foot_pitch += state_.ankle_offset;
     }
     if (p_.stance_length_control) {
@@ -130,13 +139,16 @@ void WalkEngine<Real>::leg_pattern(Side side, LegPik<Real>& pik) {
     Real clearance = p_.clearance;
     if (p_.frontal_limit) clearance = frontal_limiter_.clearance(p_.frontal_gain, p_.clearance_min, p_.clearance_max);
     state_.clearance = clearance * gate_;
-    q.leg_pitch = mix(f.leg_pitch, landing, s);
-    q.shortening = mix(f.shortening, crouch, s) + clearance * gate_ * bump;
-    q.foot_pitch = mix(f.foot_pitch, Real(0), s);
-    q.leg_roll = mix(f.leg_roll, roll_step, s) + shift * bump;
-    q.hip_yaw = mix(f.hip_yaw, yaw_step, s);
+    q.leg_pitch = mix(f.leg_pitch, landing, swing_s);
+    q.shortening = mix(f.shortening, crouch, swing_s) + clearance * gate_ * lift;
+    // Levelled: the pelvis is tilted by the trunk's pitch (about +y) and
+    // roll (lean right = about +x); the sole turns back by as much.
+    q.foot_pitch = mix(f.foot_pitch, -p_.swing_level * (tilt_[0] - lean), swing_s);
+    q.foot_roll = mix(f.foot_roll, -p_.swing_level * tilt_[1], swing_s);
+    q.leg_roll = mix(f.leg_roll, roll_step, swing_s) + shift * bump;
+    q.hip_yaw = mix(f.hip_yaw, yaw_step, swing_s);
   }
-  q.foot_roll = mix(f.foot_roll, Real(0), s);
+  if (stance) q.foot_roll = mix(f.foot_roll, Real(0), s);
   last_[index(side)] = q;
   pik = q;
   pik.leg_pitch -= lean;
@@ -163,6 +175,7 @@ void WalkEngine<Real>::step(const WalkInput<Real>& in, WalkOutput<Real>& out) {
     Real q[kLegJoints];
     pik_to_joints(pik, q);
     leg_servo_angles(q, out.joints[s]);
+    out.shoulder_pitch[s] = -p_.arm_swing * last_[s].leg_pitch;
   }
   state_.vx = v_[0];
   state_.vy = v_[1];

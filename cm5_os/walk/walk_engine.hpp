@@ -13,7 +13,8 @@
 //               constant speed), shortening at the crouch (+ eq. 7.31),
 //               foot pitch + the ankle torque of eq. 7.28
 //   swing leg   leg angle to -A (+ eq. 7.29), shortening + the clearance
-//               (8.3.2), smooth in and out
+//               (8.3.2), smooth in and out, done by swing_end: a rapid
+//               swing, then the step waits for the strike (7.5.1)
 //   both        leg roll +- the lateral COM shift; sideways steps and turns
 //               as a lead step (the leading leg out, the stance leg in) and
 //               a closing step (both back to 0)
@@ -44,6 +45,9 @@ struct WalkParameters {
   Real crouch = Real(0.4);        // rad of shortening while walking (walking_crouch())
   Real crouch_time = Real(1.0);   // s from standing straight to the crouch
   Real clearance = Real(0.22);    // rad of extra swing shortening at mid-swing
+  Real swing_end = Real(0.8);     // the swing is done at this phase; then the foot waits for the strike
+  Real swing_level = Real(0);     // the swing sole levelled against the IMU's tilt (0 = parallel to the pelvis)
+  Real arm_swing = Real(0.5);     // shoulder pitch per rad of the same leg's angle, opposite
   Real sway = Real(0.07);         // rad, the lateral COM shift's leg roll at mid-step
   Real torso_lean = Real(0.06);   // rad forward
   Real lean_per_vx = Real(0.2);   // rad per m/s more
@@ -51,8 +55,9 @@ struct WalkParameters {
   Real accel_x = Real(0.4), accel_y = Real(0.3), accel_yaw = Real(1.5);  // m/s^2, rad/s^2
   Real max_vx = Real(0.6), max_vy = Real(0.3), max_vyaw = Real(1.5);
   // Controllers (thesis 7.5, 8.3.2); each one switchable.
+  bool stance_from_imu = true;      // the stance angle upright by the IMU's tilt, or in the sole's frame
   bool contact_sync = true;
-  ContactSync<Real> sync = {Real(0.6), Real(0.06)};
+  ContactSync<Real> sync = {Real(0.75), Real(0.06)};
   bool ankle_control = true;
   Real ankle_kp = Real(0.3);        // rad of foot pitch per rad of error (the servo turns it into torque)
   bool step_length_control = true;
@@ -74,11 +79,14 @@ struct WalkInput {
   Real joints[2][kLegServos] = {};     // [Side] present positions (rad), leg_fk_servos order
   Real joints_age = 0;                 // s from the reading to the goals' taking effect
   uint8_t contacts = 0;                // the feet board: bit 4 x foot + corner (foot 0 left)
+  bool imu_valid = false;
+  Real trunk_pitch = 0, trunk_roll = 0;  // rad, the IMU board's (forward +, right +)
 };
 
 template <typename Real>
 struct WalkOutput {
   Real joints[2][kLegServos];  // [Side] goals (rad)
+  Real shoulder_pitch[2];      // [Side] the arms swing against the legs (+ = arm back)
 };
 
 // What the engine did in its last step, for logs and figures.
@@ -116,6 +124,7 @@ class WalkEngine {
   Real crouched_;      // 0 standing straight .. 1 at the crouch
   Real waited_;        // s at phase 1 waiting for the strike
   Real leg_length_;    // m, hip to ankle at the crouch
+  Real tilt_[2];       // the last trunk pitch and roll from the IMU (rad)
   Real length_slope_;  // m of leg length per rad of shortening (negative)
   LegPik<Real> from_[2], last_[2];
   LinearPredictor<Real> sagittal_[2], frontal_[2];

@@ -46,7 +46,8 @@ struct HeadingOdometry {
 
 const char* const kWalkColumns[] = {"walk_phase", "walk_stance_left", "walk_theta_s_deg", "walk_theta_ref_deg",
                                     "walk_beta_deg", "walk_ankle_offset_deg", "walk_stance_change_mm",
-                                    "walk_swing_landing_deg", "walk_clearance_deg", "walk_vx_mps"};
+                                    "walk_swing_landing_deg", "walk_clearance_deg", "walk_vx_mps",
+                                    "left_foot_x_m", "left_foot_y_m", "right_foot_x_m", "right_foot_y_m"};
 
 std::vector<std::string> log_columns(const world::Robot& robot) {
   std::vector<std::string> c = {"time_s",          "trunk_x_m",       "trunk_y_m",         "trunk_z_m",
@@ -168,6 +169,11 @@ int run_robot(const Options& o, RobotRunResult* result) {
                          w.beta * kDeg, w.ankle_offset * kDeg, w.stance_change * 1000.0, w.swing_landing * kDeg,
                          w.clearance * kDeg, w.vx})
           row.push_back(v);
+        for (int foot = 0; foot < 2; ++foot) {
+          world::Pose f = robot.body_pose(static_cast<std::size_t>(model.feet[foot].body));
+          row.push_back(f.position[0]);
+          row.push_back(f.position[1]);
+        }
       }
       log.row(row);
     }

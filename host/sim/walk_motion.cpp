@@ -19,6 +19,11 @@ const NamedParameter kNamed[] = {
     {"step_period", &walk::WalkParameters<double>::step_period},
     {"crouch", &walk::WalkParameters<double>::crouch},
     {"clearance", &walk::WalkParameters<double>::clearance},
+    {"swing_end", &walk::WalkParameters<double>::swing_end},
+    {"arm_swing", &walk::WalkParameters<double>::arm_swing},
+    {"swing_level", &walk::WalkParameters<double>::swing_level},
+    {"sync_min_phase", nullptr},
+    {"sync_max_wait", nullptr},
     {"sway", &walk::WalkParameters<double>::sway},
     {"torso_lean", &walk::WalkParameters<double>::torso_lean},
     {"lean_per_vx", &walk::WalkParameters<double>::lean_per_vx},
@@ -61,6 +66,8 @@ WalkMotion::WalkMotion(const world::RobotModel& model, const walk::WalkParameter
       watched_.push_back(model.bodies[static_cast<std::size_t>(body)].servo_id);
       goal_index_[s].push_back(body - 1);  // servo_ids() is the bodies after the trunk
     }
+    int shoulder = model.body_index(std::string(sides[s]) + "shoulder");
+    if (shoulder >= 1) shoulder_index_[s] = shoulder - 1;
   }
 }
 
@@ -75,12 +82,17 @@ void WalkMotion::goals(double /*t*/, const RobotReading& last, std::vector<doubl
   // servo follows in about another period.
   in.joints_age = 2 * RobotScript::kPeriodS;
   in.contacts = last.feet_answered ? last.feet_contact : 0;
+  in.imu_valid = last.imu_answered;
+  in.trunk_pitch = last.imu_pitch_deg * 3.14159265358979323846 / 180.0;
+  in.trunk_roll = last.imu_roll_deg * 3.14159265358979323846 / 180.0;
   walk::WalkOutput<double> out;
   engine_.step(in, out);
   angles.assign(servos_, 0.0);
   for (int s = 0; s < 2; ++s)
     for (uint8_t j = 0; j < walk::kLegServos; ++j)
       angles[static_cast<std::size_t>(goal_index_[s][j])] = out.joints[s][j];
+  for (int s = 0; s < 2; ++s)
+    if (shoulder_index_[s] >= 0) angles[static_cast<std::size_t>(shoulder_index_[s])] = out.shoulder_pitch[s];
 }
 
 bool walk_parameters(const std::string& off, const std::string& set, walk::WalkParameters<double>& p,
@@ -93,8 +105,9 @@ bool walk_parameters(const std::string& off, const std::string& set, walk::WalkP
     if (all || name == "step") p.step_length_control = false, known = true;
     if (all || name == "stance") p.stance_length_control = false, known = true;
     if (all || name == "frontal") p.frontal_limit = false, known = true;
+    if (name == "imu") p.stance_from_imu = false, known = true;
     if (!known) {
-      error = "--walk-off '" + name + "': sync, ankle, step, stance, frontal or all";
+      error = "--walk-off '" + name + "': sync, ankle, step, stance, frontal, all, or imu (the stance angle from the joints alone)";
       return false;
     }
   }
@@ -116,7 +129,9 @@ bool walk_parameters(const std::string& off, const std::string& set, walk::WalkP
       error = "--walk-set '" + item + "': the value must be a number between -100 and 100";
       return false;
     }
-    p.*(found->member) = v;
+    if (found->member) p.*(found->member) = v;
+    else if (name == "sync_min_phase") p.sync.min_phase = v;
+    else p.sync.max_wait = v;
   }
   if (!(p.step_period > 0.05) || !(p.start_time > 0) || !(p.crouch_time > 0)) {
     error = "--walk-set: step_period must be over 0.05 s and start_time positive";

@@ -25,6 +25,7 @@ class WalkMotion : public Motion {
   walk::WalkEngine<double> engine_;
   std::vector<uint8_t> watched_;    // left leg's 7, then the right's
   std::vector<int> goal_index_[2];  // [side][servo] -> index in servo_ids()
+  int shoulder_index_[2] = {-1, -1};
   std::size_t servos_ = 0;
 };
 
