@@ -31,7 +31,7 @@ inline uint8_t index(Side s) { return s == Side::kLeft ? 0 : 1; }
 
 template <typename Real>
 WalkEngine<Real>::WalkEngine(const WalkParameters<Real>& p)
-    : p_(p), v_{0, 0, 0}, gate_(0), crouched_(0), waited_(0), tilt_{0, 0}, from_{}, last_{} {
+    : p_(p), v_{0, 0, 0}, gate_(0), crouched_(0), waited_(0), last_corners_(0), tilt_{0, 0}, from_{}, last_{} {
   state_ = WalkState<Real>{};
   state_.stance = Side::kLeft;
   leg_length_ = pik_leg_length(p_.crouch, p_.geometry);
@@ -84,6 +84,7 @@ void WalkEngine<Real>::exchange_legs() {
   state_.stance = other(state_.stance);
   state_.phase = 0;
   waited_ = 0;
+  last_corners_ = 0;
   ++state_.steps;
   if (state_.stance == Side::kLeft) frontal_limiter_.end_cycle(p_.frontal_smoothing);
 }
@@ -108,8 +109,8 @@ void WalkEngine<Real>::leg_pattern(Side side, LegPik<Real>& pik) {
   const bool swing_left = state_.stance == Side::kRight;
   const Real roll_step = (swing_left == (b > 0)) ? b : Real(0);
   const Real yaw_step = (swing_left == (c > 0)) ? c : Real(0);
-  const Real lean = p_.torso_lean + p_.lean_per_vx * v_[0];
   const Real crouch = p_.crouch * smooth(crouched_);
+  const Real lean = p_.torso_lean * smooth(crouched_) + p_.lean_per_vx * v_[0];
   const Real shift = p_.sway * gate_ * (state_.stance == Side::kLeft ? Real(-1) : Real(1));
 
   // Pattern space: leg angles from the vertical; the lean is taken off at
@@ -160,8 +161,13 @@ void WalkEngine<Real>::step(const WalkInput<Real>& in, WalkOutput<Real>& out) {
   ramp_command(in.dt);
   measure(in);
   const Side swing = other(state_.stance);
+  // A strike is the swing sole down on three corners, or on two in two
+  // readings running: a scuff of one edge does not end the step.
   const uint8_t bits = static_cast<uint8_t>((in.contacts >> (4 * index(swing))) & 0x0F);
-  const bool swing_contact = (bits & (bits - 1)) != 0;  // two corners or more down
+  uint8_t corners = 0;
+  for (uint8_t b = bits; b; b = static_cast<uint8_t>(b & (b - 1))) ++corners;
+  const bool swing_contact = corners >= 3 || (corners >= 2 && last_corners_ >= 2);
+  last_corners_ = corners;
   state_.phase += in.dt / p_.step_period;
   if (state_.phase >= 1) {
     state_.phase = 1;

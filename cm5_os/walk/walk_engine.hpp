@@ -123,6 +123,7 @@ class WalkEngine {
   Real gate_;          // stepping amplitude 0..1
   Real crouched_;      // 0 standing straight .. 1 at the crouch
   Real waited_;        // s at phase 1 waiting for the strike
+  uint8_t last_corners_;  // swing sole corners down in the last reading
   Real leg_length_;    // m, hip to ankle at the crouch
   Real tilt_[2];       // the last trunk pitch and roll from the IMU (rad)
   Real length_slope_;  // m of leg length per rad of shortening (negative)

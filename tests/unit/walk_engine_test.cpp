@@ -1,0 +1,289 @@
+// cm5_os/walk's walking engine on its own (thesis 7.5, fig. 7.7), with fake
+// time: the pattern is continuous and the legs' steps mirror each other,
+// foot-contact synchronisation re-locks the steps to the strikes (7.5.1),
+// the controllers' rules (7.28, 7.29, 7.31, 8.3.2), the stance angle by
+// partial FK and its linear predictor.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "cm5_os/walk/walk_engine.hpp"
+
+namespace {
+
+using walk::Side;
+constexpr double kDt = 0.01;
+
+struct Sample {
+  double t, phase;
+  Side stance;
+  double joints[2][walk::kLegServos];
+};
+
+// Runs the engine for `seconds` with no feedback (no joints, no contacts,
+// no IMU) unless `contacts` gives the feet board's bits at time t.
+template <typename Contacts>
+std::vector<Sample> run(walk::WalkEngine<double>& engine, double seconds, Contacts contacts) {
+  std::vector<Sample> out;
+  walk::WalkInput<double> in;
+  walk::WalkOutput<double> o;
+  for (int k = 0; k * kDt < seconds; ++k) {
+    double t = k * kDt;
+    in.contacts = contacts(t, engine.state());
+    engine.step(in, o);
+    Sample s{t, engine.state().phase, engine.state().stance, {}};
+    for (int side = 0; side < 2; ++side)
+      for (int j = 0; j < walk::kLegServos; ++j) s.joints[side][j] = o.joints[side][j];
+    out.push_back(s);
+  }
+  return out;
+}
+
+std::vector<Sample> run(walk::WalkEngine<double>& engine, double seconds) {
+  return run(engine, seconds, [](double, const walk::WalkState<double>&) { return uint8_t(0); });
+}
+
+walk::WalkParameters<double> open_loop() {
+  walk::WalkParameters<double> p;
+  p.contact_sync = p.ankle_control = p.step_length_control = p.stance_length_control = p.frontal_limit = false;
+  return p;
+}
+
+TEST(WalkEngine, StartsStandingStraightCrouchesThenSteps) {
+  walk::WalkEngine<double> engine(open_loop());
+  engine.set_command({0.3, 0, 0});
+  std::vector<Sample> s = run(engine, 6.0);
+  for (int side = 0; side < 2; ++side)
+    for (int j = 0; j < walk::kLegServos; ++j) EXPECT_NEAR(s.front().joints[side][j], 0.0, 0.02) << side << " " << j;
+  // At the crouch (walking_crouch: knees 0.8 rad in all) before stepping.
+  const Sample& crouched = s[static_cast<std::size_t>(engine.parameters().crouch_time / kDt) + 2];
+  EXPECT_NEAR(crouched.joints[0][3] + crouched.joints[0][4], 2 * engine.parameters().crouch, 0.03);
+  EXPECT_GT(engine.state().steps, 10u);
+  EXPECT_NEAR(engine.state().vx, 0.3, 1e-9);  // the ramp is done
+  EXPECT_DOUBLE_EQ(engine.state().gate, 1.0);
+}
+
+TEST(WalkEngine, PatternIsContinuousThroughEveryExchangeOfTheLegs) {
+  for (double vx : {0.0, 0.2, 0.45}) {
+    walk::WalkEngine<double> engine;  // every controller on, early and late exchanges
+    engine.set_command({vx, 0.1, 0.3});
+    // Strikes at random-looking times: some early, some late.
+    int n = 0;
+    std::vector<Sample> s = run(engine, 8.0, [&](double, const walk::WalkState<double>& st) {
+      ++n;
+      bool down = st.phase > 0.7 + 0.25 * std::sin(n * 0.37);
+      return uint8_t(down ? (st.stance == Side::kLeft ? 0xF0 : 0x0F) : 0);
+    });
+    double worst = 0;
+    for (std::size_t k = 1; k < s.size(); ++k)
+      for (int side = 0; side < 2; ++side)
+        for (int j = 0; j < walk::kLegServos; ++j)
+          worst = std::max(worst, std::fabs(s[k].joints[side][j] - s[k - 1].joints[side][j]));
+    // A servo's 10 ms at most: RX-64 at 18 V, 0.157 s / 60 deg = 6.7 rad/s.
+    EXPECT_LT(worst, 0.067) << "vx " << vx;
+    EXPECT_GT(engine.state().steps, 20u);
+  }
+}
+
+TEST(WalkEngine, LeftAndRightStepsMirrorEachOther) {
+  walk::WalkEngine<double> engine(open_loop());
+  engine.set_command({0.3, 0, 0});
+  std::vector<Sample> s = run(engine, 8.0);
+  // Two consecutive steps in the steady state, the left swing and the
+  // right swing: pitch joints (2-5) equal, yaw and roll (0, 1, 6) opposite.
+  std::vector<std::size_t> starts;
+  for (std::size_t k = 1; k < s.size(); ++k)
+    if (s[k].stance != s[k - 1].stance) starts.push_back(k);
+  ASSERT_GT(starts.size(), 10u);
+  std::size_t i = starts.size() - 4;
+  if (s[starts[i]].stance != Side::kRight) ++i;  // a left swing begins
+  const std::size_t a = starts[i], b = starts[i + 1], per_step = b - a;
+  ASSERT_EQ(starts[i + 2] - b, per_step);
+  ASSERT_EQ(s[b].stance, Side::kLeft);
+  double worst = 0;
+  for (std::size_t k = 0; k < per_step; ++k) {
+    const Sample& left_swing = s[a + k];
+    const Sample& right_swing = s[b + k];
+    for (int j = 0; j < walk::kLegServos; ++j) {
+      double sign = (j == 0 || j == 1 || j == 6) ? -1.0 : 1.0;
+      worst = std::max(worst, std::fabs(left_swing.joints[0][j] - sign * right_swing.joints[1][j]));
+      worst = std::max(worst, std::fabs(left_swing.joints[1][j] - sign * right_swing.joints[0][j]));
+    }
+  }
+  EXPECT_LT(worst, 1e-6);
+  // And the swing is a real one: the swing knee bends beyond the stance's.
+  const Sample& mid = s[a + per_step / 2];
+  EXPECT_GT(mid.joints[0][3] - mid.joints[1][3], 0.05);
+}
+
+TEST(WalkEngine, FootContactSynchronisationLocksTheStepsToTheStrikes) {
+  // The swing foot strikes every 0.85 T of its step: synchronised, the
+  // steps last 0.85 T; open loop they keep T whatever the feet do.
+  for (bool sync : {true, false}) {
+    walk::WalkParameters<double> p = open_loop();
+    p.contact_sync = sync;
+    p.sync.min_phase = 0.6;
+    walk::WalkEngine<double> engine(p);
+    engine.set_command({0.2, 0, 0});
+    double step_start = 0;
+    Side stance = Side::kLeft;
+    std::vector<double> durations;
+    const double strike_after = 0.85 * p.step_period;
+    run(engine, 8.0, [&](double t, const walk::WalkState<double>& st) {
+      if (st.stance != stance) {
+        durations.push_back(t - step_start);
+        step_start = t;
+        stance = st.stance;
+      }
+      bool down = t - step_start >= strike_after - 1e-9;
+      return uint8_t(down ? (st.stance == Side::kLeft ? 0xF0 : 0x0F) : 0);
+    });
+    ASSERT_GT(durations.size(), 20u);
+    double expected = sync ? strike_after + kDt : p.step_period;
+    for (std::size_t i = durations.size() - 10; i < durations.size(); ++i)
+      EXPECT_NEAR(durations[i], expected, 1.5 * kDt) << (sync ? "synchronised" : "open loop");
+  }
+}
+
+TEST(WalkEngine, ALateStrikeDelaysTheNextStepUpToTheWait) {
+  walk::WalkParameters<double> p = open_loop();
+  p.contact_sync = true;
+  walk::WalkEngine<double> engine(p);
+  engine.set_command({0.2, 0, 0});
+  // No strike ever: each step waits max_wait at phase 1, then goes on.
+  Side stance = Side::kLeft;
+  double step_start = 0;
+  std::vector<double> durations;
+  run(engine, 8.0, [&](double t, const walk::WalkState<double>& st) {
+    if (st.stance != stance) {
+      durations.push_back(t - step_start);
+      step_start = t;
+      stance = st.stance;
+    }
+    return uint8_t(0);
+  });
+  ASSERT_GT(durations.size(), 10u);
+  EXPECT_NEAR(durations.back(), p.step_period + p.sync.max_wait, 2 * kDt);
+  // A scuff (one corner) is not a strike.
+  walk::WalkEngine<double> scuffed(p);
+  scuffed.set_command({0.2, 0, 0});
+  run(scuffed, 8.0, [](double, const walk::WalkState<double>& st) {
+    return uint8_t(st.stance == Side::kLeft ? 0x10 : 0x01);
+  });
+  EXPECT_EQ(scuffed.state().steps, engine.state().steps);
+}
+
+TEST(WalkEngine, SidewaysAndTurningStepsLeadWithTheLegOnThatSide) {
+  walk::WalkEngine<double> engine(open_loop());
+  engine.set_command({0, 0.1, 0.5});
+  std::vector<Sample> s = run(engine, 8.0);
+  // In the steady state the left hip rolls out further (+) than the right
+  // does (-), and its hip yaw opens to the left (+).
+  double left_roll = -1, right_roll = 1, left_yaw = -1;
+  for (std::size_t k = s.size() - 100; k < s.size(); ++k) {
+    left_roll = std::max(left_roll, s[k].joints[0][1]);
+    right_roll = std::min(right_roll, s[k].joints[1][1]);
+    left_yaw = std::max(left_yaw, s[k].joints[0][0]);
+  }
+  const double sway = engine.parameters().sway;
+  EXPECT_GT(left_roll, sway + 0.05);  // the lead step's roll on top of the shift
+  EXPECT_LT(right_roll, -0.05);       // the stance leg under the hips moving left
+  EXPECT_NEAR(left_yaw, 0.5 * engine.parameters().step_period, 0.01);
+}
+
+TEST(WalkEngine, StopsSmoothlyAndStandsInTheCrouch) {
+  walk::WalkEngine<double> engine(open_loop());
+  engine.set_command({0.3, 0, 0});
+  run(engine, 5.0);
+  engine.set_command({0, 0, 0});
+  std::vector<Sample> s = run(engine, 4.0);
+  EXPECT_DOUBLE_EQ(engine.state().vx, 0.0);
+  EXPECT_DOUBLE_EQ(engine.state().gate, 0.0);
+  // Both legs back at the crouch, level, still.
+  const Sample& last = s.back();
+  for (int side = 0; side < 2; ++side) {
+    EXPECT_NEAR(last.joints[side][1], 0.0, 1e-3);
+    EXPECT_NEAR(last.joints[side][3], engine.parameters().crouch, 1e-3);
+    EXPECT_NEAR(last.joints[side][3], s[s.size() - 2].joints[side][3], 1e-6);
+  }
+}
+
+TEST(WalkControllers, TheThesisRules) {
+  EXPECT_DOUBLE_EQ(walk::ankle_torque(2.0, 0.1, 0.04), 2.0 * 0.06);  // eq. 7.28
+  // Eq. 7.29 in full: the swing leg lands at minus the stance angle.
+  EXPECT_DOUBLE_EQ(walk::symmetric_swing_angle(1.0, -0.15, 0.2, 0.15), -0.2);
+  EXPECT_DOUBLE_EQ(walk::symmetric_swing_angle(0.0, -0.15, 0.2, 0.15), -0.15);
+  // Eq. 7.30-7.31: half the change at the vertical, none long after it.
+  EXPECT_DOUBLE_EQ(walk::sigmoid(0.0), 0.5);
+  EXPECT_NEAR(walk::stance_length_change(0.05, 20.0, 0.0, -0.1), 0.05 * 0.1 * 0.5, 1e-12);
+  EXPECT_LT(std::fabs(walk::stance_length_change(0.05, 20.0, 0.5, 0.1)), 1e-6);
+  EXPECT_NEAR(walk::stance_length_change(0.05, 20.0, -0.5, -0.3), 0.05 * -0.2, 1e-6);
+  // 8.3.2: the low-passed peak-to-peak of each cycle, in proportion, clamped.
+  walk::FrontalEnergyLimiter<double> f;
+  for (int cycle = 0; cycle < 40; ++cycle) {
+    for (int k = 0; k < 50; ++k) f.sample(0.05 * std::sin(k * 2 * 3.14159265358979 / 50));
+    f.end_cycle(0.3);
+  }
+  EXPECT_NEAR(f.filtered, 0.1, 1e-3);
+  EXPECT_NEAR(f.clearance(2.0, 0.1, 0.5), 0.2, 2e-3);
+  EXPECT_DOUBLE_EQ(f.clearance(20.0, 0.1, 0.5), 0.5);
+  EXPECT_DOUBLE_EQ(f.clearance(0.1, 0.1, 0.5), 0.1);
+}
+
+TEST(StanceAngle, PartialKinematicsGivesTheLegsLeanFromTheSole) {
+  // PIK leg angles in, the hip's angle over the sole back. For equal upper
+  // and lower halves (single knee) and the ankle on the sole the hip-ankle
+  // line is the PIK leg angle; the hip yaw turns the sole with the leg and
+  // drops out.
+  walk::LegGeometry single{0.065, 0.12, 0.0, 0.12, 0.0};
+  for (double lean : {-0.2, 0.0, 0.15})
+    for (double roll : {-0.1, 0.0, 0.08}) {
+      walk::LegPik<double> p{0.4, lean, roll, 0.0, 0.0, 0.1};
+      double q[walk::kLegJoints], servos[walk::kLegServos];
+      walk::pik_to_joints(p, q);
+      walk::leg_servo_angles(q, servos);
+      walk::StanceAngles<double> a = walk::stance_angles(Side::kLeft, servos, single);
+      EXPECT_NEAR(a.frontal, -roll, 1e-9) << lean << " " << roll;
+      // In the leg's rolled plane: tan(theta) = tan(lean) / cos(roll).
+      EXPECT_NEAR(a.sagittal, std::atan(std::tan(lean) / std::cos(roll)), 1e-9) << lean << " " << roll;
+    }
+  // The real leg: the sole 35 mm below the ankle lowers the angles.
+  walk::LegPik<double> p{0.4, 0.15, 0.0, 0.0, 0.0, 0.0};
+  double q[walk::kLegJoints], servos[walk::kLegServos];
+  walk::pik_to_joints(p, q);
+  walk::leg_servo_angles(q, servos);
+  walk::StanceAngles<double> a = walk::stance_angles(Side::kRight, servos);
+  EXPECT_GT(a.sagittal, 0.10);
+  EXPECT_LT(a.sagittal, 0.15);
+}
+
+TEST(StanceAngle, UprightByTheTrunksTiltAgreesWithALevelSole) {
+  // The pelvis pitched (or rolled) by the trunk's tilt and the sole turned
+  // back by as much: the sole is level, and both ways give one angle.
+  for (double tilt : {-0.15, 0.1, 0.25}) {
+    for (int plane = 0; plane < 2; ++plane) {
+      walk::LegPik<double> p{0.4, 0.1, plane == 0 ? 0.0 : -0.05, 0.0, 0.0, 0.0};  // a roll would turn the pitch axis
+      (plane == 0 ? p.foot_pitch : p.foot_roll) = -tilt;
+      double q[walk::kLegJoints], servos[walk::kLegServos];
+      walk::pik_to_joints(p, q);
+      walk::leg_servo_angles(q, servos);
+      walk::StanceAngles<double> sole = walk::stance_angles(Side::kLeft, servos);
+      walk::StanceAngles<double> up =
+          walk::stance_angles_upright(Side::kLeft, servos, plane == 0 ? tilt : 0.0, plane == 1 ? tilt : 0.0);
+      EXPECT_NEAR(up.sagittal, sole.sagittal, 1e-9) << tilt << " " << plane;
+      EXPECT_NEAR(up.frontal, sole.frontal, 1e-9) << tilt << " " << plane;
+    }
+  }
+}
+
+TEST(StanceAngle, LinearPredictorExtrapolatesTheBusDelay) {
+  walk::LinearPredictor<double> p;
+  p.add(1.0, 0.01);
+  EXPECT_DOUBLE_EQ(p.predict(0.02), 1.0);  // one sample: held
+  p.add(1.1, 0.01);
+  EXPECT_NEAR(p.predict(0.02), 1.3, 1e-12);
+  EXPECT_NEAR(p.predict(0.0), 1.1, 1e-12);
+}
+
+}  // namespace
