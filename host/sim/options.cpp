@@ -20,6 +20,8 @@ const char* usage() {
          "  --vyaw W                  the walk's turn rate, rad/s (+ counter-clockwise)\n"
          "  --walk-off LIST           controllers off: sync,ankle,step,stance,frontal or all\n"
          "  --walk-set NAME=V,...     the walking engine's parameters (docs/walking.md)\n"
+         "  --start X,Y,YAW           the robot's start on the field, m, m, deg (default the centre\n"
+         "                            spot facing the yellow goal; with --controller walk 0,0,45)\n"
          "  --device servo:ID[:KIND]  a servo on the bench's bus; KIND ax12 (default), rx28, rx64; repeatable\n"
          "  --backend host|simavr     firmware compiled for the PC, or the real AVR images in simavr\n"
          "  --avr-dir DIR             where the simavr backend finds <fw>.elf (default build/avr)\n"
@@ -157,6 +159,19 @@ bool parse_options(int argc, const char* const* argv, Options& o, bool& help, st
         return false;
       }
       (arg == "--vx" ? o.vx : arg == "--vy" ? o.vy : o.vyaw) = n;
+    } else if (arg == "--start") {
+      if (!value(v)) return false;
+      std::string rest = v;
+      for (int k = 0; k < 3; ++k) {
+        std::size_t comma = rest.find(',');
+        if ((k < 2) != (comma != std::string::npos) ||
+            !parse_number(rest.substr(0, comma), k < 2 ? -20.0 : -360.0, k < 2 ? 20.0 : 360.0, o.start[k])) {
+          error = "--start '" + v + "': expected X,Y,YAW (m within 20 of the centre spot, deg)";
+          return false;
+        }
+        rest = comma == std::string::npos ? std::string() : rest.substr(comma + 1);
+      }
+      o.start_given = true;
     } else if (arg == "--walk-off") {
       if (!value(o.walk_off)) return false;
     } else if (arg == "--walk-set") {
@@ -236,6 +251,7 @@ bool parse_options(int argc, const char* const* argv, Options& o, bool& help, st
   }
   if (o.world == "field") {
     if (o.robot.empty()) o.robot = "fumanoid2009";
+    if (o.controller == "walk" && !o.start_given) o.start[2] = 45.0;
     if (!o.devices.empty()) {
       error = "--device is for the bench: on the field the robot brings its own servos";
       return false;
@@ -246,8 +262,8 @@ bool parse_options(int argc, const char* const* argv, Options& o, bool& help, st
     }
     return true;
   }
-  if (o.controller != "script") {
-    error = "--controller needs a robot (--world field)";
+  if (o.controller != "script" || o.start_given) {
+    error = "--controller and --start need a robot (--world field)";
     return false;
   }
   if (!o.pushes.empty()) {

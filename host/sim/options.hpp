@@ -31,6 +31,11 @@ struct Options {
   double vx = 0, vy = 0, vyaw = 0;    // --vx, --vy (m/s), --vyaw (rad/s): the walk's command
   std::string walk_off;               // --walk-off sync,ankle,step,stance,frontal|all
   std::string walk_set;               // --walk-set NAME=V,...: the engine's parameters
+  // --start X,Y,YAW: m, m, deg. Default the centre spot facing the yellow
+  // goal; with --controller walk facing the corner (45 deg), a line that
+  // crosses no ball, goal or pole however far the robot walks.
+  double start[3] = {0, 0, 0};
+  bool start_given = false;
   Backend backend = Backend::kHost;
   std::vector<DeviceSpec> devices;
   double duration_s = 10.0;

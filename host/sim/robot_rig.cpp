@@ -62,7 +62,10 @@ std::vector<Device> devices_of(const world::RobotModel& m, uint8_t baud) {
 RobotRig::RobotRig(const Options& o) : bus_(scheduler_), port_(scheduler_, bus_, o.baud_register) {
   world::RobotModel model;
   if (!world::robot_model(o.robot, model)) throw std::runtime_error("no robot '" + o.robot + "'");
-  world_ = std::make_unique<world::RobotWorld>(scheduler_, model, o.seed);
+  const double kDeg = 3.14159265358979323846 / 180.0;
+  world::StartPose start{o.start[0], o.start[1], o.start[2] * kDeg};
+  world_ = std::make_unique<world::RobotWorld>(scheduler_, model, o.seed, world::Physics::kDefaultStep,
+                                               world::ContactSettings{}, start);
   for (const PushSpec& p : o.pushes) world_->add_push({p.time_s, {p.impulse[0], p.impulse[1], p.impulse[2]}});
   world::Robot& robot = world_->robot();
   std::vector<Device> devices = devices_of(model, o.baud_register);

@@ -6,12 +6,12 @@ namespace host {
 namespace world {
 
 RobotWorld::RobotWorld(mcu::host::Scheduler& scheduler, const RobotModel& model, uint64_t seed, double step_s,
-                       ContactSettings contact)
+                       ContactSettings contact, StartPose start)
     : scheduler_(scheduler),
       physics_(seed, step_s, contact),
       // The robot at the centre spot facing the yellow goal, the ball 0.5 m ahead.
       field_(physics_),
-      robot_(physics_, model),
+      robot_(physics_, model, start.x, start.y, start.yaw),
       alive_(std::make_shared<bool>(true)) {}
 
 RobotWorld::~RobotWorld() { *alive_ = false; }

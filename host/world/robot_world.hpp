@@ -21,6 +21,11 @@
 namespace host {
 namespace world {
 
+// Where the robot stands at the start (m, m, rad about +z).
+struct StartPose {
+  double x = 0, y = 0, yaw = 0;
+};
+
 struct Push {
   double time_s;
   double impulse[3];  // N s, on the trunk
@@ -29,7 +34,7 @@ struct Push {
 class RobotWorld {
  public:
   RobotWorld(mcu::host::Scheduler& scheduler, const RobotModel& model, uint64_t seed,
-             double step_s = Physics::kDefaultStep, ContactSettings contact = {});
+             double step_s = Physics::kDefaultStep, ContactSettings contact = {}, StartPose start = {});
   ~RobotWorld();
   RobotWorld(const RobotWorld&) = delete;
   RobotWorld& operator=(const RobotWorld&) = delete;
