@@ -31,7 +31,7 @@ inline uint8_t index(Side s) { return s == Side::kLeft ? 0 : 1; }
 
 template <typename Real>
 WalkEngine<Real>::WalkEngine(const WalkParameters<Real>& p)
-    : p_(p), v_{0, 0, 0}, gate_(0), crouched_(0), waited_(0), last_corners_(0), tilt_{0, 0}, from_{}, last_{} {
+    : p_(p), v_{0, 0, 0}, gate_(0), crouched_(0), waited_(0), last_corners_(0), tilt_{0, 0}, rate_{0, 0}, from_{}, last_{} {
   state_ = WalkState<Real>{};
   state_.stance = Side::kLeft;
   leg_length_ = pik_leg_length(p_.crouch, p_.geometry);
@@ -62,6 +62,8 @@ void WalkEngine<Real>::measure(const WalkInput<Real>& in) {
   if (in.imu_valid) {
     tilt_[0] = in.trunk_pitch;
     tilt_[1] = in.trunk_roll;
+    rate_[0] = in.pitch_rate;
+    rate_[1] = in.roll_rate;
   }
   if (!in.joints_valid) return;
   const bool upright = p_.stance_from_imu && in.imu_valid;
@@ -132,6 +134,13 @@ void WalkEngine<Real>::leg_pattern(Side side, LegPik<Real>& pik) {
     }
     q.leg_roll = mix(f.leg_roll, -roll_step, s) + shift * bump;
     q.hip_yaw = mix(f.hip_yaw, -yaw_step, s);
+    q.foot_roll = mix(f.foot_roll, Real(0), s);
+    if (p_.gyro_damping) {
+      // Falling forward (pitch rate +): the toes down push the body back;
+      // falling right (roll rate +): the sole's right edge down pushes it left.
+      q.foot_pitch += p_.gyro_pitch * rate_[0] * ramp_in * gate_;
+      q.foot_roll += p_.gyro_roll * rate_[1] * ramp_in * gate_;
+    }
   } else {
     Real landing = -a;
     if (p_.step_length_control)
@@ -149,7 +158,6 @@ void WalkEngine<Real>::leg_pattern(Side side, LegPik<Real>& pik) {
     q.leg_roll = mix(f.leg_roll, roll_step, swing_s) + shift * bump;
     q.hip_yaw = mix(f.hip_yaw, yaw_step, swing_s);
   }
-  if (stance) q.foot_roll = mix(f.foot_roll, Real(0), s);
   last_[index(side)] = q;
   pik = q;
   pik.leg_pitch -= lean;

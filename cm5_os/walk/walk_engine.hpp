@@ -41,34 +41,38 @@ struct WalkCommand {
 template <typename Real>
 struct WalkParameters {
   // Pattern.
-  Real step_period = Real(0.26);  // s, one step (half a gait cycle)
-  Real crouch = Real(0.4);        // rad of shortening while walking (walking_crouch())
+  Real step_period = Real(0.28);  // s, one step (half a gait cycle)
+  Real crouch = Real(0.44);       // rad of shortening while walking (knees 0.88 rad in all)
   Real crouch_time = Real(1.0);   // s from standing straight to the crouch
-  Real clearance = Real(0.22);    // rad of extra swing shortening at mid-swing
-  Real swing_end = Real(0.8);     // the swing is done at this phase; then the foot waits for the strike
+  Real clearance = Real(0.4);     // rad of extra swing shortening at mid-swing
+  Real swing_end = Real(0.86);    // the swing is done at this phase; then the foot waits for the strike
   Real swing_level = Real(0);     // the swing sole levelled against the IMU's tilt (0 = parallel to the pelvis)
-  Real arm_swing = Real(0.5);     // shoulder pitch per rad of the same leg's angle, opposite
-  Real sway = Real(0.07);         // rad, the lateral COM shift's leg roll at mid-step
-  Real torso_lean = Real(0.06);   // rad forward
-  Real lean_per_vx = Real(0.2);   // rad per m/s more
+  Real arm_swing = Real(0.18);    // shoulder pitch per rad of the same leg's angle, opposite
+  Real sway = Real(0.083);       // rad, the lateral COM shift's leg roll at mid-step
+  Real torso_lean = Real(0);      // rad forward
+  Real lean_per_vx = Real(0);     // rad per m/s more
   Real start_time = Real(1.0);    // s for the shift and the lift to ramp in or out
   Real accel_x = Real(0.4), accel_y = Real(0.3), accel_yaw = Real(1.5);  // m/s^2, rad/s^2
   Real max_vx = Real(0.6), max_vy = Real(0.3), max_vyaw = Real(1.5);
   // Controllers (thesis 7.5, 8.3.2); each one switchable.
   bool stance_from_imu = true;      // the stance angle upright by the IMU's tilt, or in the sole's frame
   bool contact_sync = true;
-  ContactSync<Real> sync = {Real(0.75), Real(0.06)};
+  ContactSync<Real> sync = {Real(0.65), Real(0.06)};
   bool ankle_control = true;
-  Real ankle_kp = Real(0.3);        // rad of foot pitch per rad of error (the servo turns it into torque)
+  Real ankle_kp = Real(0.54);       // rad of foot pitch per rad of error (the servo turns it into torque)
   bool step_length_control = true;
-  Real step_gain = Real(0.5);       // 1 = eq. 7.29 in full
+  Real step_gain = Real(0.39);      // 1 = eq. 7.29 in full
   bool stance_length_control = true;
-  Real stance_ke = Real(0.05);      // m per rad
+  Real stance_ke = Real(0.025);     // m per rad
   Real stance_ktheta = Real(20);    // 1/rad
+  // Beyond the thesis: the trunk's rates from the IMU's gyros damp the
+  // stance ankle (docs/walking.md says why).
+  bool gyro_damping = true;
+  Real gyro_pitch = Real(0.04), gyro_roll = Real(0.2);  // rad of stance foot pitch/roll per rad/s
   bool frontal_limit = true;
-  Real frontal_gain = Real(2.0);    // rad of clearance per rad of peak-to-peak
+  Real frontal_gain = Real(1.7);    // rad of clearance per rad of peak-to-peak
   Real frontal_smoothing = Real(0.3);
-  Real clearance_min = Real(0.10), clearance_max = Real(0.30);
+  Real clearance_min = Real(0.376), clearance_max = Real(0.55);
   LegGeometry geometry = kFumanoid2009Leg;
 };
 
@@ -81,6 +85,7 @@ struct WalkInput {
   uint8_t contacts = 0;                // the feet board: bit 4 x foot + corner (foot 0 left)
   bool imu_valid = false;
   Real trunk_pitch = 0, trunk_roll = 0;  // rad, the IMU board's (forward +, right +)
+  Real pitch_rate = 0, roll_rate = 0;    // rad/s, its gyros
 };
 
 template <typename Real>
@@ -126,6 +131,7 @@ class WalkEngine {
   uint8_t last_corners_;  // swing sole corners down in the last reading
   Real leg_length_;    // m, hip to ankle at the crouch
   Real tilt_[2];       // the last trunk pitch and roll from the IMU (rad)
+  Real rate_[2];       // and its rates (rad/s)
   Real length_slope_;  // m of leg length per rad of shortening (negative)
   LegPik<Real> from_[2], last_[2];
   LinearPredictor<Real> sagittal_[2], frontal_[2];

@@ -136,11 +136,13 @@ void RobotScript::run(double end_s, const std::function<void(double, const Robot
       torque_sent = true;
     }
     RobotReading r;
-    uint8_t b[4] = {};
-    r.imu_answered = master_.read(model_.imu_board_id, kPitch, 4, b) == dxl::Result::kOk;
+    uint8_t b[8] = {};  // pitch, roll (0.01 deg), pitch and roll rates (0.1 deg/s)
+    r.imu_answered = master_.read(model_.imu_board_id, kPitch, 8, b) == dxl::Result::kOk;
     if (r.imu_answered) {
       r.imu_pitch_deg = static_cast<int16_t>(b[0] | (b[1] << 8)) / 100.0;
       r.imu_roll_deg = static_cast<int16_t>(b[2] | (b[3] << 8)) / 100.0;
+      r.imu_pitch_rate_dps = static_cast<int16_t>(b[4] | (b[5] << 8)) / 10.0;
+      r.imu_roll_rate_dps = static_cast<int16_t>(b[6] | (b[7] << 8)) / 10.0;
     } else {
       ++failed_;
     }

@@ -41,6 +41,7 @@ std::vector<double> joint_angles(const world::RobotModel& model, const Posture& 
 struct RobotReading {
   bool imu_answered = false;
   double imu_pitch_deg = 0, imu_roll_deg = 0;
+  double imu_pitch_rate_dps = 0, imu_roll_rate_dps = 0;  // the gyros less their bias
   bool feet_answered = false;
   uint8_t feet_contact = 0;
   // Present positions (rad) of the Motion's watched servos, in its order.

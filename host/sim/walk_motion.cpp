@@ -32,6 +32,8 @@ const NamedParameter kNamed[] = {
     {"accel_y", &walk::WalkParameters<double>::accel_y},
     {"accel_yaw", &walk::WalkParameters<double>::accel_yaw},
     {"ankle_kp", &walk::WalkParameters<double>::ankle_kp},
+    {"gyro_pitch", &walk::WalkParameters<double>::gyro_pitch},
+    {"gyro_roll", &walk::WalkParameters<double>::gyro_roll},
     {"step_gain", &walk::WalkParameters<double>::step_gain},
     {"stance_ke", &walk::WalkParameters<double>::stance_ke},
     {"stance_ktheta", &walk::WalkParameters<double>::stance_ktheta},
@@ -85,6 +87,8 @@ void WalkMotion::goals(double /*t*/, const RobotReading& last, std::vector<doubl
   in.imu_valid = last.imu_answered;
   in.trunk_pitch = last.imu_pitch_deg * 3.14159265358979323846 / 180.0;
   in.trunk_roll = last.imu_roll_deg * 3.14159265358979323846 / 180.0;
+  in.pitch_rate = last.imu_pitch_rate_dps * 3.14159265358979323846 / 180.0;
+  in.roll_rate = last.imu_roll_rate_dps * 3.14159265358979323846 / 180.0;
   walk::WalkOutput<double> out;
   engine_.step(in, out);
   angles.assign(servos_, 0.0);
@@ -105,9 +109,10 @@ bool walk_parameters(const std::string& off, const std::string& set, walk::WalkP
     if (all || name == "step") p.step_length_control = false, known = true;
     if (all || name == "stance") p.stance_length_control = false, known = true;
     if (all || name == "frontal") p.frontal_limit = false, known = true;
+    if (all || name == "gyro") p.gyro_damping = false, known = true;
     if (name == "imu") p.stance_from_imu = false, known = true;
     if (!known) {
-      error = "--walk-off '" + name + "': sync, ankle, step, stance, frontal, all, or imu (the stance angle from the joints alone)";
+      error = "--walk-off '" + name + "': sync, ankle, step, stance, frontal, gyro, all, or imu (the stance angle from the joints alone)";
       return false;
     }
   }

@@ -21,6 +21,7 @@ host::Options walk(double vx, double vy, double vyaw, double duration) {
   o.vy = vy;
   o.vyaw = vyaw;
   o.duration_s = duration;
+  o.start[2] = 45;  // as robot_sim's default for the walk: no ball in the way
   return o;
 }
 
