@@ -155,7 +155,12 @@ void WalkEngine<Real>::leg_pattern(Side side, LegPik<Real>& pik) {
     // roll (lean right = about +x); the sole turns back by as much.
     q.foot_pitch = mix(f.foot_pitch, -p_.swing_level * (tilt_[0] - lean), swing_s);
     q.foot_roll = mix(f.foot_roll, -p_.swing_level * tilt_[1], swing_s);
-    q.leg_roll = mix(f.leg_roll, roll_step, swing_s) + shift * bump;
+    Real side_step = 0;
+    if (p_.gyro_damping) {
+      // Rolling right (rate +) the swing foot lands further right (roll -).
+      side_step = km::clamp(-p_.gyro_step * rate_[1], -p_.gyro_step_max, p_.gyro_step_max) * gate_;
+    }
+    q.leg_roll = mix(f.leg_roll, roll_step + side_step, swing_s) + shift * bump;
     q.hip_yaw = mix(f.hip_yaw, yaw_step, swing_s);
   }
   last_[index(side)] = q;

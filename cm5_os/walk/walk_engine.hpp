@@ -41,14 +41,14 @@ struct WalkCommand {
 template <typename Real>
 struct WalkParameters {
   // Pattern.
-  Real step_period = Real(0.28);  // s, one step (half a gait cycle)
-  Real crouch = Real(0.44);       // rad of shortening while walking (knees 0.88 rad in all)
+  Real step_period = Real(0.271);  // s, one step (half a gait cycle)
+  Real crouch = Real(0.439);       // rad of shortening while walking (knees 0.88 rad in all)
   Real crouch_time = Real(1.0);   // s from standing straight to the crouch
   Real clearance = Real(0.4);     // rad of extra swing shortening at mid-swing
-  Real swing_end = Real(0.86);    // the swing is done at this phase; then the foot waits for the strike
+  Real swing_end = Real(0.991);    // the swing is done at this phase; then the foot waits for the strike
   Real swing_level = Real(0);     // the swing sole levelled against the IMU's tilt (0 = parallel to the pelvis)
-  Real arm_swing = Real(0.18);    // shoulder pitch per rad of the same leg's angle, opposite
-  Real sway = Real(0.083);       // rad, the lateral COM shift's leg roll at mid-step
+  Real arm_swing = Real(0.148);    // shoulder pitch per rad of the same leg's angle, opposite
+  Real sway = Real(0.069);       // rad, the lateral COM shift's leg roll at mid-step
   Real torso_lean = Real(0);      // rad forward
   Real lean_per_vx = Real(0);     // rad per m/s more
   Real start_time = Real(1.0);    // s for the shift and the lift to ramp in or out
@@ -57,22 +57,24 @@ struct WalkParameters {
   // Controllers (thesis 7.5, 8.3.2); each one switchable.
   bool stance_from_imu = true;      // the stance angle upright by the IMU's tilt, or in the sole's frame
   bool contact_sync = true;
-  ContactSync<Real> sync = {Real(0.65), Real(0.06)};
+  ContactSync<Real> sync = {Real(0.618), Real(0.06)};
   bool ankle_control = true;
-  Real ankle_kp = Real(0.54);       // rad of foot pitch per rad of error (the servo turns it into torque)
+  Real ankle_kp = Real(0.607);       // rad of foot pitch per rad of error (the servo turns it into torque)
   bool step_length_control = true;
-  Real step_gain = Real(0.39);      // 1 = eq. 7.29 in full
+  Real step_gain = Real(0.343);      // 1 = eq. 7.29 in full
   bool stance_length_control = true;
-  Real stance_ke = Real(0.025);     // m per rad
+  Real stance_ke = Real(0.029);     // m per rad
   Real stance_ktheta = Real(20);    // 1/rad
   // Beyond the thesis: the trunk's rates from the IMU's gyros damp the
   // stance ankle (docs/walking.md says why).
   bool gyro_damping = true;
-  Real gyro_pitch = Real(0.04), gyro_roll = Real(0.2);  // rad of stance foot pitch/roll per rad/s
+  Real gyro_pitch = Real(0.032), gyro_roll = Real(0.194);  // rad of stance foot pitch/roll per rad/s
+  Real gyro_step = Real(0.0);       // rad of swing leg roll per rad/s of roll rate: the foot where the body goes
+  Real gyro_step_max = Real(0.15);  // rad
   bool frontal_limit = true;
-  Real frontal_gain = Real(1.7);    // rad of clearance per rad of peak-to-peak
+  Real frontal_gain = Real(1.551);    // rad of clearance per rad of peak-to-peak
   Real frontal_smoothing = Real(0.3);
-  Real clearance_min = Real(0.376), clearance_max = Real(0.55);
+  Real clearance_min = Real(0.341), clearance_max = Real(0.486);
   LegGeometry geometry = kFumanoid2009Leg;
 };
 

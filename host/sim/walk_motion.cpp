@@ -34,6 +34,8 @@ const NamedParameter kNamed[] = {
     {"ankle_kp", &walk::WalkParameters<double>::ankle_kp},
     {"gyro_pitch", &walk::WalkParameters<double>::gyro_pitch},
     {"gyro_roll", &walk::WalkParameters<double>::gyro_roll},
+    {"gyro_step", &walk::WalkParameters<double>::gyro_step},
+    {"gyro_step_max", &walk::WalkParameters<double>::gyro_step_max},
     {"step_gain", &walk::WalkParameters<double>::step_gain},
     {"stance_ke", &walk::WalkParameters<double>::stance_ke},
     {"stance_ktheta", &walk::WalkParameters<double>::stance_ktheta},
