@@ -59,17 +59,17 @@ struct WalkParameters {
   bool contact_sync = true;
   ContactSync<Real> sync = {Real(0.618), Real(0.06)};
   bool ankle_control = true;
-  Real ankle_kp = Real(0.607);       // rad of foot pitch per rad of error (the servo turns it into torque)
+  Real ankle_kp = Real(1.068);       // rad of foot pitch per rad of error (the servo turns it into torque)
   bool step_length_control = true;
-  Real step_gain = Real(0.343);      // 1 = eq. 7.29 in full
+  Real step_gain = Real(0.365);      // 1 = eq. 7.29 in full
   bool stance_length_control = true;
   Real stance_ke = Real(0.029);     // m per rad
   Real stance_ktheta = Real(20);    // 1/rad
   // Beyond the thesis: the trunk's rates from the IMU's gyros damp the
   // stance ankle (docs/walking.md says why).
   bool gyro_damping = true;
-  Real gyro_pitch = Real(0.032), gyro_roll = Real(0.194);  // rad of stance foot pitch/roll per rad/s
-  Real gyro_step = Real(0.0);       // rad of swing leg roll per rad/s of roll rate: the foot where the body goes
+  Real gyro_pitch = Real(0.092), gyro_roll = Real(0.17);  // rad of stance foot pitch/roll per rad/s
+  Real gyro_step = Real(0.051);       // rad of swing leg roll per rad/s of roll rate: the foot where the body goes
   Real gyro_step_max = Real(0.15);  // rad
   bool frontal_limit = true;
   Real frontal_gain = Real(1.551);    // rad of clearance per rad of peak-to-peak

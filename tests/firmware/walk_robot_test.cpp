@@ -58,7 +58,7 @@ TEST(WalkRobot, TurnsOnTheSpot) {
 
 TEST(WalkRobot, SurvivesAPushFromTheSideWhileWalking) {
   host::Options o = walk(0.2, 0, 0, 8.0);
-  o.pushes.push_back({4.0, {0.0, 2.0, 0.0}});  // 2 N s to the left
+  o.pushes.push_back({5.0, {0.0, -2.0, 0.0}});  // 2 N s to the right: the trunk at 0.45 m/s
   host::RobotRunResult r;
   ASSERT_EQ(host::run_robot(o, &r), 0);
   ASSERT_EQ(r.pushes.size(), 1u);
