@@ -22,15 +22,22 @@ struct Sample {
 };
 
 // Runs the engine for `seconds` with no feedback (no joints, no contacts,
-// no IMU) unless `contacts` gives the feet board's bits at time t.
+// no IMU) unless `contacts` gives the feet board's bits at time t; with
+// `perfect_servos` the last goals come back as the present positions.
 template <typename Contacts>
-std::vector<Sample> run(walk::WalkEngine<double>& engine, double seconds, Contacts contacts) {
+std::vector<Sample> run(walk::WalkEngine<double>& engine, double seconds, Contacts contacts,
+                        bool perfect_servos = false) {
   std::vector<Sample> out;
   walk::WalkInput<double> in;
-  walk::WalkOutput<double> o;
+  walk::WalkOutput<double> o{};
   for (int k = 0; k * kDt < seconds; ++k) {
     double t = k * kDt;
     in.contacts = contacts(t, engine.state());
+    if (perfect_servos && k > 0) {
+      in.joints_valid = true;
+      for (int side = 0; side < 2; ++side)
+        for (int j = 0; j < walk::kLegServos; ++j) in.joints[side][j] = o.joints[side][j];
+    }
     engine.step(in, o);
     Sample s{t, engine.state().phase, engine.state().stance, {}};
     for (int side = 0; side < 2; ++side)
@@ -66,15 +73,18 @@ TEST(WalkEngine, StartsStandingStraightCrouchesThenSteps) {
 
 TEST(WalkEngine, PatternIsContinuousThroughEveryExchangeOfTheLegs) {
   for (double vx : {0.0, 0.2, 0.45}) {
-    walk::WalkEngine<double> engine;  // every controller on, early and late exchanges
+    walk::WalkEngine<double> engine;  // every controller on, early and late exchanges, the goals read back
     engine.set_command({vx, 0.1, 0.3});
     // Strikes at random-looking times: some early, some late.
     int n = 0;
-    std::vector<Sample> s = run(engine, 8.0, [&](double, const walk::WalkState<double>& st) {
-      ++n;
-      bool down = st.phase > 0.7 + 0.25 * std::sin(n * 0.37);
-      return uint8_t(down ? (st.stance == Side::kLeft ? 0xF0 : 0x0F) : 0);
-    });
+    std::vector<Sample> s = run(
+        engine, 8.0,
+        [&](double, const walk::WalkState<double>& st) {
+          ++n;
+          bool down = st.phase > 0.7 + 0.25 * std::sin(n * 0.37);
+          return uint8_t(down ? (st.stance == Side::kLeft ? 0xF0 : 0x0F) : 0);
+        },
+        true);
     double worst = 0;
     for (std::size_t k = 1; k < s.size(); ++k)
       for (int side = 0; side < 2; ++side)
