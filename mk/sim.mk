@@ -24,3 +24,22 @@ sim: deps
 	@echo "     joints.png (the scripted sequence); stand/, simavr/ (every device in simavr), bench/ likewise"
 
 .PHONY: sim
+
+# make sim-walk: the walking engine's scenarios (docs/walking.md), each with
+# its summary, log and plots (walk_com_feet.png, walk_stance_angle.png,
+# walk_leg_length.png) in build/sim/<scenario>/:
+#   walk       --vx 0.45 for 20 s, every controller on (fig. 7.9)
+#   walk_open  the same with the step timing open loop (--walk-off sync, fig. 7.8)
+#   walk_push  --vx 0.3 and a 2 N s burst from behind at 5 s (fig. 7.12)
+WALK_SIM := $(SIM_ROBOT) --controller walk
+sim-walk: deps
+	@$(MAKE) --no-print-directory -j$(JOBS) $(BUILD)/host/robot_sim
+	@rm -rf $(SIM_DIR)/walk $(SIM_DIR)/walk_open $(SIM_DIR)/walk_push
+	@mkdir -p $(SIM_DIR)/walk $(SIM_DIR)/walk_open $(SIM_DIR)/walk_push
+	$(WALK_SIM) --vx 0.45 --duration 20 --summary $(SIM_DIR)/walk/summary.json --plot $(SIM_DIR)/walk
+	$(WALK_SIM) --vx 0.45 --duration 20 --walk-off sync --summary $(SIM_DIR)/walk_open/summary.json \
+	  --plot $(SIM_DIR)/walk_open
+	$(WALK_SIM) --vx 0.3 --duration 10 --push 5:2,0,0 --summary $(SIM_DIR)/walk_push/summary.json \
+	  --plot $(SIM_DIR)/walk_push
+
+.PHONY: sim-walk

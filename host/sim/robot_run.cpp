@@ -47,7 +47,8 @@ struct HeadingOdometry {
 const char* const kWalkColumns[] = {"walk_phase", "walk_stance_left", "walk_theta_s_deg", "walk_theta_ref_deg",
                                     "walk_beta_deg", "walk_ankle_offset_deg", "walk_stance_change_mm",
                                     "walk_swing_landing_deg", "walk_clearance_deg", "walk_vx_mps",
-                                    "left_foot_x_m", "left_foot_y_m", "right_foot_x_m", "right_foot_y_m"};
+                                    "left_foot_x_m", "left_foot_y_m", "right_foot_x_m", "right_foot_y_m",
+                                    "com_along_m", "left_foot_along_m", "right_foot_along_m"};
 
 std::vector<std::string> log_columns(const world::Robot& robot) {
   std::vector<std::string> c = {"time_s",          "trunk_x_m",       "trunk_y_m",         "trunk_z_m",
@@ -169,11 +170,18 @@ int run_robot(const Options& o, RobotRunResult* result) {
                          w.beta * kDeg, w.ankle_offset * kDeg, w.stance_change * 1000.0, w.swing_landing * kDeg,
                          w.clearance * kDeg, w.vx})
           row.push_back(v);
+        double along[3];  // along the start's heading (fig. 7.8a): the COM, the left and the right foot
+        auto ahead = [&](const double* p) {
+          return (p[0] - start_pose.position[0]) * start_pose.rotation[0] + (p[1] - start_pose.position[1]) * start_pose.rotation[3];
+        };
+        along[0] = ahead(com);
         for (int foot = 0; foot < 2; ++foot) {
           world::Pose f = robot.body_pose(static_cast<std::size_t>(model.feet[foot].body));
           row.push_back(f.position[0]);
           row.push_back(f.position[1]);
+          along[1 + foot] = ahead(f.position);
         }
+        for (double a : along) row.push_back(a);
       }
       log.row(row);
     }
@@ -219,7 +227,18 @@ int run_robot(const Options& o, RobotRunResult* result) {
         if (n.find("arm") == std::string::npos && n.find("shoulder") == std::string::npos)
           joints.series.push_back({static_cast<int>(14 + j), n});
     }
-    if (!plot_csv(csv, o.plot_dir, {trunk, com, feet, joints}, error))
+    std::vector<Plot> plots = {trunk, com, feet, joints};
+    if (walker) {
+      // The walk's figures (docs/walking.md): thesis figs. 7.8-7.10, 7.14.
+      const int w = static_cast<int>(15 + robot.joints());  // the first walk column
+      plots.push_back({"walk_com_feet", "COM and feet along the walk (fig. 7.8a)", "m",
+                       {{w + 14, "COM"}, {w + 15, "left foot"}, {w + 16, "right foot"}}});
+      plots.push_back({"walk_stance_angle", "stance angle, reference and ankle offset (eq. 7.28, fig. 7.10)", "deg",
+                       {{w + 2, "theta_s"}, {w + 3, "theta_ref"}, {w + 5, "ankle offset"}, {w + 7, "swing landing"}}});
+      plots.push_back({"walk_leg_length", "stance leg length change (eq. 7.31, fig. 7.14a) and clearance", "mm, deg",
+                       {{w + 6, "stance change (mm)"}, {w + 8, "clearance (deg)"}, {w + 4, "beta (deg)"}}});
+    }
+    if (!plot_csv(csv, o.plot_dir, plots, error))
       std::fprintf(stderr, "robot_sim: --plot: %s\n", error.c_str());
   }
   if (!o.summary_path.empty()) {
