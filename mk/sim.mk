@@ -9,37 +9,48 @@ SIM_DEVICES := --device servo:1 --device servo:2:rx28 --device servo:3:rx64
 SIM_ROBOT := $(BUILD)/host/robot_sim --world field --robot fumanoid2009 --seed 1
 SIM_QUIET := grep -av '^Loaded\|^skipping'
 
+# make sim SCENARIO=frontal|walker|ode_walker|models: a model of the thesis's
+# analysis instead (host/analysis, tools/walking_models.cpp,
+# docs/walking_models.md): its PNG, CSV and JSON in build/sim/.
+MODEL_SCENARIOS := frontal walker ode_walker models
+# make sim SCENARIO=walk|walk_open|walk_push: the walking engine on the robot
+# (docs/walking.md), its summary, log and plots (walk_com_feet.png,
+# walk_stance_angle.png, walk_leg_length.png) in build/sim/<scenario>/:
+#   walk       --vx 0.45 for 20 s, every controller on (fig. 7.9)
+#   walk_open  the same with the step timing open loop (fig. 7.8)
+#   walk_push  --vx 0.3 and a 2 N s burst from behind at 5 s (fig. 7.12)
+WALK_SCENARIOS := walk walk_open walk_push
+walk.args := --vx 0.45 --duration 20
+walk_open.args := --vx 0.45 --duration 20 --walk-off sync
+walk_push.args := --vx 0.3 --duration 10 --push 5:2,0,0
+ifneq ($(filter $(SCENARIO),$(MODEL_SCENARIOS)),)
 sim: deps
-	@$(MAKE) --no-print-directory -j$(JOBS) avr host
+	@$(MAKE) --no-print-directory -j$(JOBS) $(BUILD)/host/walking_models
+	$(BUILD)/host/walking_models $(if $(filter models,$(SCENARIO)),all,$(SCENARIO)) $(SIM_DIR)
+else ifneq ($(filter $(SCENARIO),$(WALK_SCENARIOS)),)
+sim: deps
+	@$(MAKE) --no-print-directory -j$(JOBS) $(BUILD)/host/robot_sim
+	@rm -rf $(SIM_DIR)/$(SCENARIO) && mkdir -p $(SIM_DIR)/$(SCENARIO)
+	$(SIM_ROBOT) --controller walk $($(SCENARIO).args) --summary $(SIM_DIR)/$(SCENARIO)/summary.json \
+	  --plot $(SIM_DIR)/$(SCENARIO)
+else
+sim: deps
+	@$(MAKE) --no-print-directory -j$(JOBS) avr host $(BUILD)/host/robot_view
 	@rm -rf $(SIM_DIR) && mkdir -p $(SIM_DIR)/stand $(SIM_DIR)/simavr $(SIM_DIR)/bench
 	$(SIM_ROBOT) --script stand --duration 5 \
 	  --summary $(SIM_DIR)/stand/summary.json --log $(SIM_DIR)/stand/log.csv --plot $(SIM_DIR)/stand
 	$(SIM_ROBOT) --script scripted --duration 20 --push 19:0.3,0,0 \
-	  --summary $(SIM_DIR)/summary.json --log $(SIM_DIR)/log.csv --plot $(SIM_DIR) --monitor $(SIM_DIR)/bus.log
+	  --summary $(SIM_DIR)/summary.json --log $(SIM_DIR)/log.csv --plot $(SIM_DIR) --monitor $(SIM_DIR)/bus.log \
+	  --scene $(SIM_DIR)/run.scene
+	$(BUILD)/host/robot_view --scene $(SIM_DIR)/run.scene --at 12 --png $(SIM_DIR)/view.png
 	$(SIM_ROBOT) --backend simavr --avr-dir $(AVR_DIR) --script scripted --duration 20 \
 	  --summary $(SIM_DIR)/simavr/summary.json --log $(SIM_DIR)/simavr/log.csv --plot $(SIM_DIR)/simavr | $(SIM_QUIET)
 	$(BUILD)/host/robot_sim --world bench $(SIM_DEVICES) --duration 10 --seed 1 \
 	  --summary $(SIM_DIR)/bench/summary.json --log $(SIM_DIR)/bench/log.csv --plot $(SIM_DIR)/bench
 	@echo "sim: report in $(SIM_DIR)/: summary.json, log.csv, bus.log, trunk.png, com.png, contacts.png,"
+	@echo "     view.png (the robot on one leg, 12 s; build/host/robot_view --scene $(SIM_DIR)/run.scene for more),"
 	@echo "     joints.png (the scripted sequence); stand/, simavr/ (every device in simavr), bench/ likewise"
+endif
 
 .PHONY: sim
 
-# make sim-walk: the walking engine's scenarios (docs/walking.md), each with
-# its summary, log and plots (walk_com_feet.png, walk_stance_angle.png,
-# walk_leg_length.png) in build/sim/<scenario>/:
-#   walk       --vx 0.45 for 20 s, every controller on (fig. 7.9)
-#   walk_open  the same with the step timing open loop (--walk-off sync, fig. 7.8)
-#   walk_push  --vx 0.3 and a 2 N s burst from behind at 5 s (fig. 7.12)
-WALK_SIM := $(SIM_ROBOT) --controller walk
-sim-walk: deps
-	@$(MAKE) --no-print-directory -j$(JOBS) $(BUILD)/host/robot_sim
-	@rm -rf $(SIM_DIR)/walk $(SIM_DIR)/walk_open $(SIM_DIR)/walk_push
-	@mkdir -p $(SIM_DIR)/walk $(SIM_DIR)/walk_open $(SIM_DIR)/walk_push
-	$(WALK_SIM) --vx 0.45 --duration 20 --summary $(SIM_DIR)/walk/summary.json --plot $(SIM_DIR)/walk
-	$(WALK_SIM) --vx 0.45 --duration 20 --walk-off sync --summary $(SIM_DIR)/walk_open/summary.json \
-	  --plot $(SIM_DIR)/walk_open
-	$(WALK_SIM) --vx 0.3 --duration 10 --push 5:2,0,0 --summary $(SIM_DIR)/walk_push/summary.json \
-	  --plot $(SIM_DIR)/walk_push
-
-.PHONY: sim-walk

@@ -149,7 +149,7 @@ TEST_F(Cm5OsSimavr, StackOverflowIsCaughtWithoutHarmingNeighbours) {
   EXPECT_EQ(value(kOverflowState), kStateStopped);
   EXPECT_EQ(value(kOverflowCount), 1);
   EXPECT_EQ(symbol_u8("os_stack_overflows"), 1);
-  EXPECT_GT(value(kDeepestLevel), 3);
+  EXPECT_GE(value(kDeepestLevel), 3);  // dive() saves the registers yield() clobbers: about 26 bytes a level
   EXPECT_LT(value(kDeepestLevel), 20);
   EXPECT_EQ(value(kPatternFailures), 0);
   EXPECT_EQ(value(kNeighbourErrors), 0);
@@ -177,8 +177,8 @@ TEST_F(Cm5OsSimavr, ContextSwitchCycles) {
   uint16_t yield_min = value(kYieldMinCycles), preempt_min = value(kPreemptMinCycles);
   std::printf("RESULT cm5_os.yield_switch_cycles %u cycles (max %u)\n", yield_min, value(kYieldMaxCycles));
   std::printf("RESULT cm5_os.preempt_switch_cycles %u cycles (max %u)\n", preempt_min, value(kPreemptMaxCycles));
-  EXPECT_GT(yield_min, 89);  // at least os_context_switch itself
-  EXPECT_LT(yield_min, 220);  // 185 with the O(1) pick (364 with the scan)
+  EXPECT_GT(yield_min, 25);  // at least os_switch_raw itself
+  EXPECT_LT(yield_min, 130);  // 119 in assembly (261 in C; docs/cm5_os.md, Cycles)
   EXPECT_GT(preempt_min, yield_min);
   EXPECT_LT(value(kPreemptMaxCycles), 1200);
   (void)kCyclesPerTick;
@@ -199,10 +199,10 @@ TEST_F(Cm5OsSimavr, InterruptLatencyIsMeasuredAndBounded) {
   uint16_t min = value(kIrqLatencyMinCycles), max = value(kIrqLatencyMaxCycles);
   std::printf("RESULT cm5_os.irq_latency_cycles %u cycles (max %u, held off at most %u)\n", min, max, max - min);
   EXPECT_GT(min, 4);  // the response and the handler's own entry
-  // Not yet the 320: simavr does not open the one-instruction window a
-  // kernel call leaves between its bookkeeping and its switch, so its worst
-  // case is a sleep's two halves back to back (docs/cm5_os.md, Tick).
-  EXPECT_LT(max, 460);
+  // Under two USART bytes at 1 Mbps (320 cycles): the kernel call's window
+  // between its bookkeeping and its switch is two instructions, which
+  // simavr takes an interrupt in (docs/cm5_os.md, Tick): 248 measured.
+  EXPECT_LT(max, 320);
 }
 
 }  // namespace
