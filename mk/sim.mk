@@ -13,10 +13,26 @@ SIM_QUIET := grep -av '^Loaded\|^skipping'
 # analysis instead (host/analysis, tools/walking_models.cpp,
 # docs/walking_models.md): its PNG, CSV and JSON in build/sim/.
 MODEL_SCENARIOS := frontal walker ode_walker models
+# make sim SCENARIO=walk|walk_open|walk_push: the walking engine on the robot
+# (docs/walking.md), its summary, log and plots (walk_com_feet.png,
+# walk_stance_angle.png, walk_leg_length.png) in build/sim/<scenario>/:
+#   walk       --vx 0.45 for 20 s, every controller on (fig. 7.9)
+#   walk_open  the same with the step timing open loop (fig. 7.8)
+#   walk_push  --vx 0.3 and a 2 N s burst from behind at 5 s (fig. 7.12)
+WALK_SCENARIOS := walk walk_open walk_push
+walk.args := --vx 0.45 --duration 20
+walk_open.args := --vx 0.45 --duration 20 --walk-off sync
+walk_push.args := --vx 0.3 --duration 10 --push 5:2,0,0
 ifneq ($(filter $(SCENARIO),$(MODEL_SCENARIOS)),)
 sim: deps
 	@$(MAKE) --no-print-directory -j$(JOBS) $(BUILD)/host/walking_models
 	$(BUILD)/host/walking_models $(if $(filter models,$(SCENARIO)),all,$(SCENARIO)) $(SIM_DIR)
+else ifneq ($(filter $(SCENARIO),$(WALK_SCENARIOS)),)
+sim: deps
+	@$(MAKE) --no-print-directory -j$(JOBS) $(BUILD)/host/robot_sim
+	@rm -rf $(SIM_DIR)/$(SCENARIO) && mkdir -p $(SIM_DIR)/$(SCENARIO)
+	$(SIM_ROBOT) --controller walk $($(SCENARIO).args) --summary $(SIM_DIR)/$(SCENARIO)/summary.json \
+	  --plot $(SIM_DIR)/$(SCENARIO)
 else
 sim: deps
 	@$(MAKE) --no-print-directory -j$(JOBS) avr host $(BUILD)/host/robot_view
@@ -37,3 +53,4 @@ sim: deps
 endif
 
 .PHONY: sim
+
