@@ -13,7 +13,8 @@ AVR_DIR := $(BUILD)/avr
 MCU_AVR_SRC := $(wildcard mcu/avr/*.cpp) $(wildcard mcu/dxl/*.cpp)
 SERVO_SRC := $(wildcard servo_fw/*.cpp)
 IO_SRC := $(wildcard io_fw/*.cpp)
-VISION_SRC := $(wildcard vision_fw/*.cpp)
+# vision_fw's camera backend: vision_fw/avr on the chip, vision_fw/host on the PC.
+VISION_SRC := $(wildcard vision_fw/*.cpp) $(wildcard vision_fw/avr/*.cpp)
 
 # Each image: name, MCU, flash budget, RAM budget, sources, include dirs, fuses.
 # The servo and IO boards: an ATmega8 @16 MHz with 8 KB flash and 1 KB RAM.
@@ -57,6 +58,10 @@ $(eval $(call atmega8_image,servo_fw_rx28,$(SERVO_SRC),-Iservo_fw -Iservo_fw/boa
 $(eval $(call atmega8_image,servo_fw_rx64,$(SERVO_SRC),-Iservo_fw -Iservo_fw/boards/rx64))
 $(eval $(call atmega8_image,io_fw,$(IO_SRC),-Iio_fw -Iio_fw/boards/gpio))
 $(eval $(call atmega8_image,vision_fw,$(VISION_SRC),-Ivision_fw -Ivision_fw/boards/camera))
+# <fw>.cflags: an image's own code-generation flags. vision_fw's code has
+# 4 KB beside the LUT: shared prologues and epilogues save some 150 B
+# (docs/vision_fw.md).
+vision_fw.cflags :=
 # cm5_os (docs/cm5_os.md); cm5_os_test is the scheduler's test image for
 # simavr (tests/avr/cm5_os_test: the scenario is read from port A at reset).
 CM5_OS_SRC := $(wildcard cm5_os/os/*.cpp)
@@ -69,9 +74,9 @@ $(1).obj := $$(patsubst %.cpp,$(AVR_DIR)/$(1)/%.o,$$($(1).src) $(MCU_AVR_SRC))
 $(AVR_DIR)/$(1)/%.o: %.cpp mk/avr.mk
 	@mkdir -p $$(@D)
 	@echo "  AVR  $(1) $$<"
-	@$(AVR_CXX) $(AVR_CXXFLAGS) -mmcu=$$($(1).mcu) -Imcu/avr $$($(1).inc) -MMD -MP -c $$< -o $$@
+	@$(AVR_CXX) $(AVR_CXXFLAGS) -mmcu=$$($(1).mcu) -Imcu/avr $$($(1).inc) $$($(1).cflags) -MMD -MP -c $$< -o $$@
 $(AVR_DIR)/$(1).elf: $$($(1).obj)
-	$(AVR_CXX) -mmcu=$$($(1).mcu) $(AVR_LDFLAGS) $$^ -o $$@
+	$(AVR_CXX) -mmcu=$$($(1).mcu) $(AVR_LDFLAGS) $$($(1).cflags) $$^ -o $$@
 $(AVR_DIR)/$(1).hex: $(AVR_DIR)/$(1).elf
 	$(AVR_OBJCOPY) -O ihex -R .eeprom -R .mmcu -R .fuse -R .lock $$< $$@
 -include $$($(1).obj:.o=.d)

@@ -37,6 +37,8 @@ servo_fw_rx28.host_defs := -Dservo_fw=servo_fw_rx28
 servo_fw_rx64.host_defs := -Dservo_fw=servo_fw_rx64
 io_fw.host_defs :=
 vision_fw.host_defs :=
+# A variant's host sources when they differ from its AVR ones (<fw>.host_src).
+vision_fw.host_src = $(wildcard vision_fw/*.cpp) $(wildcard vision_fw/host/*.cpp)
 
 # $(call host_rules,flavour)
 define host_rules
@@ -65,7 +67,7 @@ endef
 
 # $(call host_fw_rules,flavour,variant): the variant's sources with its board.
 define host_fw_rules
-$(1).$(2).obj := $$(patsubst %.cpp,$(BUILD)/$(1)/obj/$(2)/%.o,$$($(2).src))
+$(1).$(2).obj := $$(patsubst %.cpp,$(BUILD)/$(1)/obj/$(2)/%.o,$$(or $$($(2).host_src),$$($(2).src)))
 $(1).fw_obj += $$($(1).$(2).obj)
 $(BUILD)/$(1)/obj/$(2)/%.o: %.cpp mk/host.mk
 	@mkdir -p $$(@D)

@@ -31,7 +31,7 @@ constexpr Lut make_lut() {
 
 // 64-byte aligned: one ATmega8 SPM page holds 64 entries, so the
 // bootloader can rewrite it page by page.
-__attribute__((aligned(64))) constexpr Lut kDefaultLut MCU_FLASH = make_lut();
+__attribute__((aligned(64))) constexpr Lut kDefaultLut MCU_FLASH_FIRST = make_lut();
 
 uint8_t default_class(uint8_t y_nibble, uint8_t cr_nibble, uint8_t cb_nibble) {
   return rule(y_nibble & 0x0F, cr_nibble & 0x0F, cb_nibble & 0x0F);

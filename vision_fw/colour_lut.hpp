@@ -48,7 +48,7 @@ struct Lut {
 
 // The firmware's built-in table, until the bootloader writes a calibrated
 // one: coarse boxes in nibble space, made at compile time (colour_lut.cpp).
-extern const Lut kDefaultLut MCU_FLASH;
+extern const Lut kDefaultLut MCU_FLASH_FIRST;
 
 // The rule kDefaultLut is made of, for one code (host tools and tests).
 uint8_t default_class(uint8_t y_nibble, uint8_t cr_nibble, uint8_t cb_nibble);

@@ -69,6 +69,23 @@ void absorb(Region& into, const Region& from) {
   into.flags |= from.flags & kTouched;
 }
 
+// sum / count for a quotient below 256 (a centroid: x < 160, y < 120):
+// eight steps of restoring division. On the AVR some 150 cycles where
+// libgcc's 32-bit division takes about 600, twice a region finished; a
+// line where a few noise specks end took 9,000 cycles with it.
+uint8_t small_quotient(uint32_t sum, uint16_t count) {
+  uint32_t step = static_cast<uint32_t>(count) << 8;
+  uint8_t quotient = 0;
+  for (uint8_t bit = 0x80; bit != 0; bit = static_cast<uint8_t>(bit >> 1)) {
+    step >>= 1;
+    if (sum >= step) {
+      sum -= step;
+      quotient = static_cast<uint8_t>(quotient | bit);
+    }
+  }
+  return quotient;
+}
+
 // The result list keeps the kMaxResults largest regions of the frame: when
 // it is full a finished region replaces the smallest kept one if it has
 // more pixels (a tie keeps the earlier one).
@@ -88,8 +105,8 @@ void report(RegionState& s, const Region& r) {
   uint16_t half = r.pixels >> 1;
   out.object = r.object;
   out.pixels = r.pixels;
-  out.centroid_x = static_cast<uint8_t>((r.sum_x + half) / r.pixels);
-  out.centroid_y = static_cast<uint8_t>((r.sum_y + half) / r.pixels);
+  out.centroid_x = small_quotient(r.sum_x + half, r.pixels);
+  out.centroid_y = small_quotient(r.sum_y + half, r.pixels);
   out.x_min = r.x_min;
   out.x_max = r.x_max;
   out.y_min = r.y_min;

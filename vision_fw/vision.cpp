@@ -1,6 +1,7 @@
 #include "vision.hpp"
 
 #include "boards/camera/board.hpp"
+#include "camera.hpp"
 #include "colour_lut.hpp"
 #include "mcu/hal/system.hpp"
 
@@ -22,17 +23,19 @@ struct PatternLine {
   uint8_t ball_first, ball_last;  // first > last: no ball on this line
 };
 
+// The ball's half-width on the lines dy = 0..10 from its centre:
+// floor(sqrt(r^2 - dy^2)), r = 10.
+constexpr uint8_t kBallHalfWidth[kBallRadius + 1] MCU_FLASH = {10, 9, 9, 9, 9, 8, 8, 7, 6, 4, 0};
+
 PatternLine pattern_line(uint8_t y) {
   PatternLine line;
   line.base = lut_class(kDefaultLut.entry, y >= kLineTop && y <= kLineBottom ? kLineCode : kFieldCode);
   line.ball = lut_class(kDefaultLut.entry, kBallCode);
   line.ball_first = 1;
   line.ball_last = 0;
-  int16_t dy = static_cast<int16_t>(y) - kBallY;
-  int16_t rest = kBallRadius * kBallRadius - dy * dy;
-  if (rest >= 0) {
-    uint8_t half = 0;
-    while ((half + 1) * (half + 1) <= rest) ++half;
+  uint8_t dy = static_cast<uint8_t>(y >= kBallY ? y - kBallY : kBallY - y);
+  if (dy <= kBallRadius) {
+    uint8_t half = mcu::flash_read(&kBallHalfWidth[dy]);
     line.ball_first = static_cast<uint8_t>(kBallX - half);
     line.ball_last = static_cast<uint8_t>(kBallX + half);
   }
@@ -47,30 +50,26 @@ void fill_pattern(const PatternLine& line, uint8_t x0, uint8_t count, uint8_t* o
   }
 }
 
-bool same_line(const PatternLine& a, const PatternLine& b) {
-  return a.base == b.base && a.ball_first == b.ball_first && a.ball_last == b.ball_last;
-}
-
-// The pattern stands in for the camera, which will deliver each line at its
-// own pace: so a buffer is only refilled when its pixels change (the ball's
-// lines, the white line's edges), and the frame's cycles are the
-// algorithm's but for that (docs/vision_fw.md).
+// A region frame from the camera (thesis 10.2: READ Line, then the
+// algorithm, line by line). A line that came before the last one was done
+// is counted; the next one takes its place (docs/vision_fw.md).
 void run_regions_frame(State& s) {
   RegionsWork& w = s.work.regions;
   regions_begin_frame(w.regions, RegionSettings{4});
-  PatternLine filled = {0, 0, 1, 0};
+  camera::wait_frame();
   for (uint8_t y = 0; y < kImageHeight; ++y) {
-    PatternLine line = pattern_line(y);
-    if (y == 0 || !same_line(line, filled)) {
-      fill_pattern(line, 0, kImageWidth, w.line);
-      filled = line;
-    }
+    if (!camera::read_line(w.line, kDefaultLut.entry) && s.late_lines != 0xFF) ++s.late_lines;
     regions_add_line(w.regions, w.line);
   }
   regions_end_frame(w.regions);
   s.result_count = w.regions.result_count;
 }
 
+// The grid's frame still runs on the test pattern: its 869 B and a
+// 160-byte line do not fit in 1 KB together (docs/vision_fw.md). The
+// pattern stands in for the camera, so a buffer is only refilled when its
+// pixels change (the ball's lines, the white line's edges), and the
+// frame's cycles are the algorithm's but for that.
 void run_grid_frame(State& s) {
   GridWork& w = s.work.grid;
   grid_begin_frame(w.grid, 3);
@@ -102,11 +101,13 @@ void App::init() {
   s.algorithm = kRegions;
   board::FrameDone::clear();
   board::FrameDone::output();
+  board::Busy::set();
+  board::Busy::output();
   mcu::wake();
 }
 
-// One frame of the selected algorithm, then the other: without a camera
-// and a bus (next slices) this only exercises the code on the chip. The
+// A region frame from the camera, then a grid frame on the test pattern:
+// without a bus slave (next slice) nothing selects the algorithm. The
 // test point toggles after each, so simavr can time the frames: it goes
 // high after a region frame and low after a grid frame.
 void App::poll() {

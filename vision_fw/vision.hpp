@@ -1,7 +1,8 @@
-// vision_fw: the colour vision module (thesis chapter 10). This slice holds
-// the on-line colour algorithms; the camera driver (10.1), the bus slave
-// and the LUT bootloader (10.2) come next (docs/vision_fw.md). Until then
-// the firmware runs the algorithms on a test pattern, frame after frame.
+// vision_fw: the colour vision module (thesis chapter 10): the on-line
+// colour algorithms and the camera interface (10.1, camera.hpp); the bus
+// slave and the LUT bootloader (10.2) come next (docs/vision_fw.md). Until
+// then the firmware runs a region frame on the camera and a grid frame on a
+// test pattern in turn.
 #pragma once
 #include <stdint.h>
 #include "grid.hpp"
@@ -32,6 +33,7 @@ union Work {
 struct State {
   Work work;
   uint8_t algorithm;
+  uint8_t late_lines;  // camera lines lost since reset (saturates at 255)
   uint8_t frame_counter;
   uint8_t result_count;  // regions of the last region frame
 };

@@ -96,6 +96,9 @@ class AvrChip final : public mcu::host::Chip, public mcu::host::SerialEndpoint {
   std::string debug_state() const;
   // Runs the AVR up to `until` (the driver calls this; tests need not).
   void advance_to(Time until);
+  // The simavr core, for parts wired to the chip's pins (camera_part.hpp,
+  // pin_meter.hpp); the same for the chip's life (resets keep it).
+  avr_t* core() const { return avr_; }
 
  private:
   friend class Driver;

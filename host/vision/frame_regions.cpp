@@ -3,6 +3,9 @@
 #include <memory>
 #include <stdexcept>
 
+#include "host/vision/frame_feed.hpp"
+#include "vision_fw/camera.hpp"
+
 namespace host {
 namespace vision {
 
@@ -20,13 +23,29 @@ std::vector<vision_fw::RegionResult> frame_regions(const world::CameraFrame& fra
     throw std::invalid_argument("frame_regions: vision_fw takes 160x120 frames");
   auto state = std::make_unique<vision_fw::RegionState>();
   vision_fw::regions_begin_frame(*state, vision_fw::RegionSettings{min_pixels});
+  // The lines through the host build's READ Line (vision_fw/host/camera.cpp),
+  // the firmware's own camera interface.
+  FrameFeed feed(frame.stream);
+  ScopedFeed scoped(feed);
+  vision_fw::camera::wait_frame();
   uint8_t line[vision_fw::kImageWidth];
   for (int v = 0; v < frame.height; ++v) {
-    for (int u = 0; u < frame.width; ++u) line[u] = vision_fw::lut_class(lut.entry, frame.code_at(u, v));
+    vision_fw::camera::read_line(line, lut.entry);
     vision_fw::regions_add_line(*state, line);
   }
   vision_fw::regions_end_frame(*state);
   return std::vector<vision_fw::RegionResult>(state->results, state->results + state->result_count);
+}
+
+world::CameraFrame busy_field_frame(uint32_t seed) {
+  world::CameraScene scene;
+  scene.ball[0] = 1.9, scene.ball[1] = -0.25, scene.ball[2] = scene.geometry.ball_diameter / 2;
+  constexpr double kDeg = 3.14159265358979323846 / 180.0;
+  world::CameraPose pose = world::camera_looking(1.0, -0.9, 0.57, 25 * kDeg, 15 * kDeg);
+  world::CameraNoise noise;
+  noise.seed = seed;
+  noise.y_sigma = noise.chroma_sigma = 2.0;
+  return world::render(world::pinhole_camera(), pose, scene, noise);
 }
 
 }  // namespace vision

@@ -2,6 +2,7 @@
 // as the firmware will run it: line by line, each pixel's 12-bit code of
 // the 4:2:2 nibble stream (its Y, its pair's Cr and Cb) through the LUT,
 // the line of classes into regions_add_line. The start of tools/vision_run.
+// The busy field scene of the tests and `make bench`: busy_field_frame().
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -17,6 +18,12 @@ std::vector<uint8_t> frame_classes(const world::CameraFrame& frame, const vision
 // The frame's regions (at most kMaxResults, the largest; unordered).
 std::vector<vision_fw::RegionResult> frame_regions(const world::CameraFrame& frame, const vision_fw::Lut& lut,
                                                    uint16_t min_pixels = 1);
+
+// A busy 160x120 view for the tests and benchmarks: from the penalty area's
+// corner towards the yellow goal, 0.57 m up (the 2009 robot), 15 deg down:
+// the goal, the ball, the penalty area and goal-line lines, carpet, the
+// hall beyond; the camera's default noise (sigma 2).
+world::CameraFrame busy_field_frame(uint32_t seed = 1);
 
 }  // namespace vision
 }  // namespace host

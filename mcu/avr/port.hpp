@@ -6,6 +6,10 @@
 #include <string.h>
 
 #define MCU_FLASH PROGMEM
+// Flash data placed first, right after the vectors (the linker script's
+// .progmem.gcc* comes before all other progmem): a large aligned table
+// there costs no padding in the middle of the others (vision_fw's LUT).
+#define MCU_FLASH_FIRST __attribute__((section(".progmem.gcc_first")))
 
 namespace mcu {
 namespace port {

@@ -12,6 +12,7 @@
 #include <type_traits>
 
 #define MCU_FLASH
+#define MCU_FLASH_FIRST
 
 namespace mcu {
 namespace host {

@@ -10,7 +10,10 @@
 //   PD3 (INT1)            HREF, a line's pixels valid
 //   PC4 SDA, PC5 SCL      the camera's register port (TWI)
 //   PB1                   test point: toggles at the end of every frame
-// The camera driver is not written yet: only the bus pin is used.
+//   PB2                   test point: low while waiting for the camera
+//                         (VSYNC, HREF), high while working
+//   PD4..PD7, PD2, PD3 are inputs (the reset default); vision_fw/avr/camera.cpp
+//   reads them.
 #pragma once
 #include <stdint.h>
 #include "mcu/hal/gpio.hpp"
@@ -28,6 +31,7 @@ using CameraVsync = mcu::gpio::Pin<mcu::gpio::PortD, 2>;
 using CameraHref = mcu::gpio::Pin<mcu::gpio::PortD, 3>;
 constexpr uint8_t kCameraDataMask = 0xF0;  // PIND's upper nibble
 using FrameDone = mcu::gpio::Pin<mcu::gpio::PortB, 1>;
+using Busy = mcu::gpio::Pin<mcu::gpio::PortB, 2>;
 
 }  // namespace board
 }  // namespace vision_fw

@@ -1,0 +1,34 @@
+// The camera interface (thesis 10.1 and 10.2, "READ Line"): the 4 MSBs of
+// each YCrCb 4:2:2 byte on PIND's upper nibble, HREF and VSYNC polled. The
+// camera is clocked from the MCU's crystal (10.1), so once a line's HREF is
+// seen the bytes come every kCameraCyclesPerByte cycles and no pixel clock
+// is needed (10.2: "it remains synchronous at least for one line").
+//
+// The contract; the backend is picked by the build (vision_fw/avr: the
+// port read in an exactly timed loop; vision_fw/host: the same stream from
+// a host feed, vision_fw/host/camera_feed.hpp).
+#pragma once
+#include <stdint.h>
+#include "image_format.hpp"
+
+namespace vision_fw {
+namespace camera {
+
+// Bytes every 9 MCU cycles: the camera's pixel clock is the 16 MHz crystal
+// divided by 9 (1.78 MHz); a 4:2:2 pixel pair (4 bytes) is 36 cycles, the
+// time the READ Line loop needs for two LUT look-ups (camera.cpp).
+constexpr uint8_t kCyclesPerByte = 9;
+constexpr uint16_t kBytesPerLine = 2 * kImageWidth;  // Cb Y Cr Y per pixel pair
+
+// Waits for the start of the next frame (VSYNC high, then low).
+void wait_frame();
+
+// Waits for the next line (HREF rising) and reads it: the class of each of
+// its 160 pixels through the 4096-entry LUT at `lut` (in flash; 64-byte
+// aligned), pixel 2i and 2i+1 from the pair's Cb, Y, Cr, Y. Returns false
+// when the line had started already (the caller was late): then it waited
+// for the one after, and that one is in `classes`.
+bool read_line(uint8_t* classes, const uint8_t* lut);
+
+}  // namespace camera
+}  // namespace vision_fw
