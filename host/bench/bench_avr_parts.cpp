@@ -1,6 +1,8 @@
 // vision_fw and cm5_os on their real images in simavr:
-//   vision_fw.regions_cycles_per_frame, vision_fw.grid_cycles_per_frame
-//     (the frames of its built-in test pattern; target 533,000 = 30 fps)
+//   vision_fw.regions_cycles_per_frame (the camera on a busy view),
+//     vision_fw.grid_cycles_per_frame (its built-in test pattern; target
+//     533,000 = 30 fps), vision_fw.regions_longest_line_cycles
+//     (READ Line and one line's growing: the camera's line period must be longer)
 //   cm5_os.context_switch_cycles (a yield() to the other thread, end to
 //     end; target 120), cm5_os.preempt_switch_cycles, cm5_os.ram_per_thread_bytes,
 //     cm5_os.irq_off_max_cycles (the longest wait of a Timer1 compare
@@ -15,6 +17,8 @@
 #include "cm5_os/os/config.hpp"
 #include "host/simavr/avr_chip.hpp"
 #include "host/simavr/probe.hpp"
+#include "host/vision/frame_regions.hpp"
+#include "host/vision/simavr_frames.hpp"
 #include "tests/avr/cm5_os_test/report.hpp"
 
 namespace {
@@ -26,20 +30,19 @@ void result(const char* name, double value, const char* unit, const char* limit)
   std::printf("RESULT %s %.2f %s %s\n", name, value, unit, limit);
 }
 
+// vision_fw with the simulated camera on its pins, on the busy field view
+// (host/vision/frame_regions.hpp): the cycles PB2 is high in a region frame
+// (READ Line and region growing) and in a grid frame (the test pattern).
 void vision() {
-  mcu::host::Scheduler scheduler;
-  host::simavr::AvrChip chip(scheduler, host::simavr::avr_image_dir() + "/vision_fw.elf", "vision");
-  chip.power_on();
-  // PB1 rises after a region frame, falls after a grid frame (vision_fw/vision.cpp).
-  auto edges = host::simavr::pin_edges(scheduler, chip, 'B', 1, 5, 5 * kUs, 2 * mcu::host::kS);
-  if (edges.size() < 5) throw std::runtime_error("vision_fw: no frames in 2 s");
-  uint64_t regions = 0, grid = 0;
-  for (std::size_t i = 2; i < edges.size(); ++i)
-    (edges[i].level ? regions : grid) = edges[i].cycle - edges[i - 1].cycle;
-  result("vision_fw.regions_cycles_per_frame", static_cast<double>(regions), "cycles", "533000");
-  result("vision_fw.grid_cycles_per_frame", static_cast<double>(grid), "cycles", "533000");
-  result("vision_fw.stack_bytes", chip.stack_high_water(), "bytes", "null");
-  result("vision_fw.ram_margin_bytes", chip.stack_margin(), "bytes", "null");
+  host::vision::SimavrVisionRun run =
+      host::vision::run_vision_simavr(host::vision::vision_fw_elf(), host::vision::busy_field_frame(1).stream, 3);
+  const host::vision::SimavrRegionFrame& f = run.frames.back();
+  result("vision_fw.regions_cycles_per_frame", static_cast<double>(f.busy_cycles), "cycles", "533000");
+  result("vision_fw.regions_longest_line_cycles", static_cast<double>(f.worst_line_cycles), "cycles", "null");
+  result("vision_fw.grid_cycles_per_frame", static_cast<double>(f.grid_cycles), "cycles", "533000");
+  result("vision_fw.late_lines", run.late_lines, "lines", "0");
+  result("vision_fw.stack_bytes", run.stack_high_water, "bytes", "null");
+  result("vision_fw.ram_margin_bytes", run.stack_margin, "bytes", "null");
 }
 
 // One power-on of the scheduler's test image in `scenario`, 55 ms; its value[].

@@ -1,0 +1,102 @@
+#include "host/vision/simavr_frames.hpp"
+
+#include <stdexcept>
+
+#include "host/simavr/avr_chip.hpp"
+#include "host/simavr/pin_meter.hpp"
+#include "host/simavr/probe.hpp"
+
+namespace host {
+namespace vision {
+namespace {
+
+// vision_fw::State on the AVR (no padding): the Work union, then algorithm,
+// late_lines, frame_counter, result_count; the region results in
+// RegionsWork after the 160-byte line and the RegionState fields before
+// them (regions.hpp: runs 4 B, two counts, previous, line, regions 17 B,
+// free stack, free count). A wrong offset reads results that do not match
+// the host build's, which the simavr tests compare.
+constexpr uint16_t kAvrRegionStateResults =
+    2 * vision_fw::kMaxRunsPerLine * 4 + 4 + vision_fw::kMaxRegions * 17 + vision_fw::kMaxRegions + 1;
+constexpr uint16_t kAvrResultsOffset = vision_fw::kImageWidth + kAvrRegionStateResults;
+constexpr uint16_t kAvrResultBytes = 9;
+
+struct StateView {
+  const simavr::AvrChip& chip;
+  uint16_t base, size;
+  uint8_t byte(uint16_t offset) const { return chip.data(static_cast<uint16_t>(base + offset)); }
+  uint8_t result_count() const { return byte(static_cast<uint16_t>(size - 1)); }
+  uint8_t late_lines() const { return byte(static_cast<uint16_t>(size - 3)); }
+  std::vector<vision_fw::RegionResult> results() const {
+    std::vector<vision_fw::RegionResult> out;
+    for (uint16_t i = 0; i < result_count() && i < vision_fw::kMaxResults; ++i) {
+      uint16_t o = static_cast<uint16_t>(kAvrResultsOffset + i * kAvrResultBytes);
+      vision_fw::RegionResult r;
+      r.object = byte(o);
+      r.pixels = static_cast<uint16_t>(byte(o + 1) | byte(o + 2) << 8);
+      r.centroid_x = byte(o + 3), r.centroid_y = byte(o + 4);
+      r.x_min = byte(o + 5), r.x_max = byte(o + 6), r.y_min = byte(o + 7), r.y_max = byte(o + 8);
+      out.push_back(r);
+    }
+    return out;
+  }
+};
+
+uint64_t longest_high(const std::vector<simavr::PinEdge>& edges, uint64_t from, uint64_t to) {
+  uint64_t longest = 0;
+  for (size_t i = 0; i + 1 < edges.size(); ++i) {
+    if (!edges[i].level || edges[i].cycle < from || edges[i + 1].cycle > to) continue;
+    longest = std::max(longest, edges[i + 1].cycle - edges[i].cycle);
+  }
+  return longest;
+}
+
+}  // namespace
+
+std::string vision_fw_elf() { return simavr::avr_image_dir() + "/vision_fw.elf"; }
+
+SimavrVisionRun run_vision_simavr(const std::string& elf, const std::vector<uint8_t>& stream, int frames,
+                                  const simavr::CameraTiming& timing) {
+  auto symbols = simavr::data_symbols(elf);
+  const char* name = "_ZN3mcu4port8InstanceIN9vision_fw5StateEE6objectE";
+  uint16_t size = simavr::data_symbol_size(elf, "mcu::port::Instance<vision_fw::State>::object");
+  if (!symbols.count(name) || size < 4) throw std::runtime_error(elf + ": no vision_fw::State (not a vision_fw image?)");
+  mcu::host::Scheduler scheduler;
+  simavr::AvrChip chip(scheduler, elf, "vision");
+  StateView state{chip, symbols.at(name), size};
+  simavr::CameraPart camera(chip, timing);
+  camera.set_frame(stream);
+  simavr::PinMeter busy(chip, 'B', 2);
+  simavr::PinMeter done(chip, 'B', 1);
+  SimavrVisionRun run;
+  uint64_t frame_start = 0, grid_cycles = 0;
+  done.on_edge = [&](const simavr::PinEdge& e) {
+    if (e.level) {
+      SimavrRegionFrame f;
+      f.results = state.results();
+      f.busy_cycles = busy.high_cycles(frame_start, e.cycle);
+      f.worst_line_cycles = longest_high(busy.edges(), frame_start, e.cycle);
+      f.grid_cycles = grid_cycles;
+      run.frames.push_back(f);
+    } else {
+      grid_cycles = busy.high_cycles(frame_start, e.cycle);
+    }
+    frame_start = e.cycle;
+  };
+  chip.power_on();
+  const mcu::host::Time limit = scheduler.now() + 5 * mcu::host::kS;
+  while (static_cast<int>(run.frames.size()) < frames && scheduler.now() < limit)
+    scheduler.run_until(scheduler.now() + mcu::host::kMs);
+  done.on_edge = nullptr;
+  if (static_cast<int>(run.frames.size()) < frames)
+    throw std::runtime_error(elf + ": " + std::to_string(run.frames.size()) + " of " + std::to_string(frames) +
+                             " region frames in 5 s");
+  run.late_lines = state.late_lines();
+  run.static_ram = chip.static_ram();
+  run.stack_high_water = chip.stack_high_water();
+  run.stack_margin = chip.stack_margin();
+  return run;
+}
+
+}  // namespace vision
+}  // namespace host

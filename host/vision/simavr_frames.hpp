@@ -1,0 +1,41 @@
+// The real vision_fw image in simavr with the simulated camera on its pins
+// (host/simavr/camera_part.hpp), run for a few frames and read back from
+// the chip: the region frames' results as the firmware had them when its
+// frame ended, and what they cost. For the simavr tests, `make bench` and
+// `vision_run --backend simavr`.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "host/simavr/camera_part.hpp"
+#include "vision_fw/regions.hpp"
+
+namespace host {
+namespace vision {
+
+struct SimavrRegionFrame {
+  std::vector<vision_fw::RegionResult> results;  // unordered, as on the chip
+  uint64_t busy_cycles = 0;        // PB2 high from the frame's start to its end (PB1 rising)
+  uint64_t worst_line_cycles = 0;  // the longest stretch of PB2 high within it (READ Line and a line's growing)
+  uint64_t grid_cycles = 0;        // PB2 high in the grid frame (test pattern) before it; 0 for the first
+};
+
+struct SimavrVisionRun {
+  std::vector<SimavrRegionFrame> frames;
+  uint8_t late_lines = 0;  // State::late_lines at the end
+  uint16_t static_ram = 0, stack_high_water = 0;
+  int stack_margin = 0;
+};
+
+// Runs `elf` with `stream` (120 x 320 nibbles) on the camera until `frames`
+// region frames ended (or 5 s of simulated time); throws std::runtime_error
+// when the image has no vision_fw::State or never ends a frame.
+SimavrVisionRun run_vision_simavr(const std::string& elf, const std::vector<uint8_t>& stream, int frames,
+                                  const simavr::CameraTiming& timing = {});
+
+// The default image: $FUMANOID_AVR_DIR or build/avr, vision_fw.elf.
+std::string vision_fw_elf();
+
+}  // namespace vision
+}  // namespace host
