@@ -1,7 +1,7 @@
 # make deps: the project's Debian packages. Quick when all are installed.
 DEB_PACKAGES := make g++ gcc-avr avr-libc binutils-avr avrdude simavr libsimavr-dev \
   libelf-dev libode-dev libeigen3-dev googletest libgtest-dev clang libclang-rt-dev \
-  gnuplot-nox
+  gnuplot-nox libpng-dev
 
 deps:
 	@missing=$$(for p in $(DEB_PACKAGES); do \

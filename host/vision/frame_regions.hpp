@@ -18,6 +18,14 @@ std::vector<uint8_t> frame_classes(const world::CameraFrame& frame, const vision
 // The frame's regions (at most kMaxResults, the largest; unordered).
 std::vector<vision_fw::RegionResult> frame_regions(const world::CameraFrame& frame, const vision_fw::Lut& lut,
                                                    uint16_t min_pixels = 1);
+// The same from a stream (120 x 320 nibbles: a rendered frame's or an image
+// file's, host/vision/image_file.hpp); throws std::invalid_argument on
+// another size.
+std::vector<vision_fw::RegionResult> stream_regions(const std::vector<uint8_t>& stream, const vision_fw::Lut& lut,
+                                                    uint16_t min_pixels = 1);
+// vision_fw's gridding (10.2.2) of a stream: 24 rows of 32 cells, each the
+// foreground object << 4 | the background object.
+std::vector<uint8_t> stream_grid(const std::vector<uint8_t>& stream, const vision_fw::Lut& lut, uint8_t threshold);
 
 // A busy 160x120 view for the tests and benchmarks: from the penalty area's
 // corner towards the yellow goal, 0.57 m up (the 2009 robot), 15 deg down:
