@@ -11,7 +11,7 @@
 //                     frame's cycles
 //
 //   build/host/vision_run [--image F.ppm|F.png] [--lut F] [--algo regions|grid|edges]
-//       [--backend host|simavr] [--min-pixels N] [--threshold N]
+//       [--backend host|simavr] [--min-pixels N] [--threshold N (grid)] [--edge-threshold N]
 //       [--camera x,y,z,yaw_deg,pitch_deg] [--ball x,y] [--lens pinhole|fisheye]
 //       [--seed N] [--noise sigma] [--ppm view.ppm]
 //
@@ -21,6 +21,7 @@
 // firmware's built-in kDefaultLut. --ppm writes the stream as the port sees
 // it (nibbles back to 8 bits, BT.601 to RGB). Bad arguments: a message on
 // stderr and exit status 2; an unreadable file: exit status 1.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -47,7 +48,7 @@ struct Options {
   double cam[5] = {-1.0, 0.0, 0.57, 0.0, 20.0}, ball[2] = {0.0, 0.0};
   bool fisheye = false;
   host::world::CameraNoise noise;
-  unsigned min_pixels = 4, threshold = 3;
+  unsigned min_pixels = 4, threshold = 3, edge_threshold = 6;
 };
 
 struct Usage {
@@ -58,8 +59,9 @@ int usage(const std::string& error = "") {
   if (!error.empty()) std::fprintf(stderr, "vision_run: %s\n", error.c_str());
   std::fprintf(stderr,
                "usage: vision_run [--image F.ppm|F.png] [--lut F] [--algo regions|grid|edges] [--backend host|simavr]\n"
-               "                  [--min-pixels N] [--threshold N] [--camera x,y,z,yaw_deg,pitch_deg] [--ball x,y]\n"
-               "                  [--lens pinhole|fisheye] [--seed N] [--noise sigma] [--ppm view.ppm]\n");
+               "                  [--min-pixels N] [--threshold N] [--edge-threshold N] [--camera x,y,z,yaw_deg,pitch_deg]\n"
+               "                  [--ball x,y]"
+               " [--lens pinhole|fisheye] [--seed N] [--noise sigma] [--ppm view.ppm]\n");
   return 2;
 }
 
@@ -91,6 +93,7 @@ Options parse(int argc, char** argv) {
       o.backend = v;
     } else if (a == "--min-pixels") o.min_pixels = whole_number(a, value, 0, 19200);
     else if (a == "--threshold") o.threshold = whole_number(a, value, 1, vision_fw::kMaxGridThreshold);
+    else if (a == "--edge-threshold") o.edge_threshold = whole_number(a, value, 1, 90);
     else if (a == "--camera") {
       if (std::sscanf(value, "%lf,%lf,%lf,%lf,%lf%n", &o.cam[0], &o.cam[1], &o.cam[2], &o.cam[3], &o.cam[4], &used) != 5 ||
           value[used] != '\0')
@@ -110,7 +113,6 @@ Options parse(int argc, char** argv) {
       o.noise.y_sigma = o.noise.chroma_sigma = sigma;
     } else throw Usage{"unknown option '" + a + "'"};
   }
-  if (o.algo == "edges") throw Usage{"--algo edges: on-line edge clustering (10.2.3) is not built yet"};
   if (o.backend == "simavr" && o.algo != "regions")
     throw Usage{"--backend simavr runs regions only: the image's grid frame runs on its built-in test pattern "
                 "(docs/vision_fw.md)"};
@@ -163,6 +165,16 @@ void print_regions(const std::vector<vision_fw::RegionResult>& regions) {
   std::printf("\n]");
 }
 
+void print_segments(const std::vector<vision_fw::EdgeResult>& segments) {
+  std::printf(", \"direction_unit_deg\": 22.5, \"segments\": [");
+  for (size_t i = 0; i < segments.size(); ++i) {
+    const vision_fw::EdgeResult& s = segments[i];
+    std::printf("%s\n  {\"from\": [%u, %u], \"to\": [%u, %u], \"direction\": %u, \"pixels\": %u}", i ? "," : "", s.x0,
+                s.y0, s.x1, s.y1, s.direction, s.pixels);
+  }
+  std::printf("\n]");
+}
+
 void print_grid(const std::vector<uint8_t>& cells) {
   std::printf(", \"grid_cell\": \"foreground << 4 | background\", \"grid\": [");
   for (int r = 0; r < vision_fw::kGridRows; ++r) {
@@ -183,6 +195,7 @@ int run(const Options& o) {
   // no half a JSON object on stdout.
   std::vector<vision_fw::RegionResult> regions;
   std::vector<uint8_t> grid;
+  std::vector<vision_fw::EdgeResult> segments;
   host::vision::SimavrVisionRun sim;
   if (o.backend == "simavr") {
     // libsimavr's loader prints on stdout: sent to stderr, the JSON stays clean.
@@ -203,6 +216,9 @@ int run(const Options& o) {
     regions = sim.frames.back().results;
   } else if (o.algo == "grid") {
     grid = host::vision::stream_grid(stream, lut, static_cast<uint8_t>(o.threshold));
+  } else if (o.algo == "edges") {
+    segments = host::vision::stream_edges(
+        stream, vision_fw::EdgeSettings{static_cast<uint8_t>(o.edge_threshold), static_cast<uint8_t>(std::min(o.min_pixels, 255u))});
   } else {
     regions = host::vision::stream_regions(stream, lut, static_cast<uint16_t>(o.min_pixels));
   }
@@ -214,6 +230,7 @@ int run(const Options& o) {
                 sim.late_lines);
   }
   if (o.algo == "grid") print_grid(grid);
+  else if (o.algo == "edges") print_segments(segments);
   else print_regions(regions);
   std::printf("}\n");
   return 0;

@@ -66,6 +66,16 @@ std::vector<uint8_t> stream_grid(const std::vector<uint8_t>& stream, const visio
   return std::vector<uint8_t>(cells, cells + vision_fw::kGridRows * vision_fw::kGridColumns);
 }
 
+std::vector<vision_fw::EdgeResult> stream_edges(const std::vector<uint8_t>& stream, const vision_fw::EdgeSettings& settings) {
+  if (stream.size() != kStreamSize) throw std::invalid_argument("stream_edges: a stream is 120 x 320 nibbles");
+  auto state = std::make_unique<vision_fw::EdgeState>();
+  vision_fw::edges_begin_frame(*state, settings);
+  for (int v = 0; v < vision_fw::kImageHeight; ++v)
+    vision_fw::edges_add_line(*state, &stream[static_cast<size_t>(v) * 2 * vision_fw::kImageWidth]);
+  vision_fw::edges_end_frame(*state);
+  return std::vector<vision_fw::EdgeResult>(state->results, state->results + state->result_count);
+}
+
 world::CameraFrame busy_field_frame(uint32_t seed) {
   world::CameraScene scene;
   scene.ball[0] = 1.9, scene.ball[1] = -0.25, scene.ball[2] = scene.geometry.ball_diameter / 2;

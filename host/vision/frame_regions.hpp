@@ -8,6 +8,7 @@
 #include <vector>
 #include "host/world/camera.hpp"
 #include "vision_fw/colour_lut.hpp"
+#include "vision_fw/edges.hpp"
 #include "vision_fw/regions.hpp"
 
 namespace host {
@@ -26,6 +27,9 @@ std::vector<vision_fw::RegionResult> stream_regions(const std::vector<uint8_t>& 
 // vision_fw's gridding (10.2.2) of a stream: 24 rows of 32 cells, each the
 // foreground object << 4 | the background object.
 std::vector<uint8_t> stream_grid(const std::vector<uint8_t>& stream, const vision_fw::Lut& lut, uint8_t threshold);
+// vision_fw's on-line edge clustering (10.2.3) of a stream (no LUT: the
+// three channels' gradients).
+std::vector<vision_fw::EdgeResult> stream_edges(const std::vector<uint8_t>& stream, const vision_fw::EdgeSettings& settings);
 
 // A busy 160x120 view for the tests and benchmarks: from the penalty area's
 // corner towards the yellow goal, 0.57 m up (the 2009 robot), 15 deg down:

@@ -178,7 +178,7 @@ std::string regions_part(const std::string& json) {
 }
 
 TEST(VisionRunTool, BadArgumentsExitWith2AndBadFilesWith1) {
-  for (const char* args : {"--algo hough", "--backend fpga", "--threshold 16", "--threshold x", "--algo edges",
+  for (const char* args : {"--algo hough", "--backend fpga", "--threshold 16", "--threshold x", "--edge-threshold 0",
                            "--backend simavr --algo grid", "--backend simavr --min-pixels 2", "--image", "--bogus 1"}) {
     ToolRun r = vision_run(args);
     EXPECT_EQ(r.status, 2) << args;
@@ -223,6 +223,11 @@ TEST(VisionRunTool, ImageLutAndBothBackendsAgree) {
   // corner: field on field (table 10.2: a lone object is both).
   EXPECT_EQ(rows[18][8], 0x11);
   EXPECT_EQ(rows[0][0], 0x44);
+  // Edges: the ball's outline, segments within its box (33..47, 83..97).
+  ToolRun edges = vision_run("--image " + temp_path("tool.png") + " --algo edges");
+  ASSERT_EQ(edges.status, 0);
+  EXPECT_NE(edges.out.find("\"segments\": [\n  {\"from\": [3"), std::string::npos) << edges.out;
+  EXPECT_EQ(edges.out.find("\"from\": [1"), std::string::npos) << "no segment outside the ball: " << edges.out;
 }
 
 }  // namespace
