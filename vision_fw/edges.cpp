@@ -12,9 +12,11 @@ constexpr uint8_t kRunTolerance = 2;  // bins: see encode_runs
 
 uint8_t abs8(int8_t v) { return static_cast<uint8_t>(v < 0 ? -v : v); }
 
-// The bin borders' tangents x 256 (11.25, 33.75, 56.25, 78.75 degrees):
-// the look-up of eq. 10.4's angle within a quadrant.
-constexpr uint16_t kBorderTan[4] MCU_FLASH = {51, 171, 383, 1287};
+// The bin borders' tangents x 64 (11.25, 33.75, 56.25, 78.75 degrees):
+// the look-up of eq. 10.4's angle within a quadrant. x 64 keeps the
+// products in 16 bits for |dx|, |dy| <= 127 (322 x 127 = 40,894), as the
+// AVR's unsigned int is.
+constexpr uint16_t kBorderTan[4] MCU_FLASH = {13, 43, 96, 322};
 
 // Unit vectors of the 16 directions x 16 (x, y up).
 constexpr int8_t kUnitX[kEdgeDirections] MCU_FLASH = {16, 15, 11, 6, 0, -6, -11, -15, -16, -15, -11, -6, 0, 6, 11, 15};
@@ -31,41 +33,51 @@ bool master_y(uint8_t direction) {
   return direction_distance(direction, 0) <= 2 || direction_distance(direction, 8) <= 2;
 }
 
-uint8_t nibble(const uint8_t* packed, uint16_t i) {
-  return static_cast<uint8_t>((packed[i >> 1] >> ((i & 1) << 2)) & 0x0F);
-}
-
-// Byte offsets of pixel u's Y, Cr and Cb in a stream line (Cb Y0 Cr Y1).
-uint16_t y_at(uint8_t u) { return static_cast<uint16_t>(4 * (u >> 1) + 1 + 2 * (u & 1)); }
-uint16_t cr_at(uint8_t u) { return static_cast<uint16_t>(4 * (u >> 1) + 2); }
-uint16_t cb_at(uint8_t u) { return static_cast<uint16_t>(4 * (u >> 1)); }
+// The line above, packed: stream byte i in byte i / 2, the high nibble for
+// odd i. A pixel's Y is at an odd offset, Cr and Cb at even ones (Cb Y0 Cr
+// Y1), so each is a fixed nibble: no variable shift on the AVR.
+uint8_t high_nibble(const uint8_t* packed, uint8_t i) { return static_cast<uint8_t>(packed[i] >> 4); }
+uint8_t low_nibble(const uint8_t* packed, uint8_t i) { return static_cast<uint8_t>(packed[i] & 0x0F); }
 
 struct Gradient {
   uint8_t magnitude;  // eq. 10.3, Manhattan, the three channels summed
-  uint8_t direction;  // of the channel with the largest magnitude
+  int8_t gx, gy;      // eqs. 10.1, 10.2 of the channel with the largest magnitude
 };
 
-// Roberts cross (eqs. 10.1, 10.2) on the 2x2 block of pixels x, x + 1 of
-// the line above (a, b) and this one (c, d): Gx = a - d, Gy = b - c. The
-// image gradient is then d/dx = (Gy - Gx) / 2, d/dy (up) = (Gx + Gy) / 2:
-// eq. 10.4's rotation by pi/4.
+// One channel's Roberts cross on a = top left, b = top right, c = bottom
+// left, d = bottom right: Gx = a - d, Gy = b - c (eqs. 10.1, 10.2).
+inline void cross(Gradient& g, uint8_t& best, uint8_t a, uint8_t b, uint8_t c, uint8_t d) {
+  int8_t gx = static_cast<int8_t>(a - d), gy = static_cast<int8_t>(b - c);
+  uint8_t m = static_cast<uint8_t>(abs8(gx) + abs8(gy));
+  g.magnitude = static_cast<uint8_t>(g.magnitude + m);
+  if (m > best) best = m, g.gx = gx, g.gy = gy;
+}
+
+// The 2x2 block of pixels x, x + 1 in the line above and this one, on Y,
+// Cr and Cb (a pixel pair shares its Cr and Cb: within a pair only Y
+// changes).
 Gradient gradient(const uint8_t* above, const uint8_t* line, uint8_t x) {
-  uint16_t at[3][2] = {{y_at(x), y_at(static_cast<uint8_t>(x + 1))},
-                       {cr_at(x), cr_at(static_cast<uint8_t>(x + 1))},
-                       {cb_at(x), cb_at(static_cast<uint8_t>(x + 1))}};
-  Gradient g = {0, 0};
+  Gradient g = {0, 0, 0};
   uint8_t best = 0;
-  int8_t best_gx = 0, best_gy = 0;
-  for (uint8_t c = 0; c < 3; ++c) {
-    int8_t a = static_cast<int8_t>(nibble(above, at[c][0])), b = static_cast<int8_t>(nibble(above, at[c][1]));
-    int8_t cc = static_cast<int8_t>(line[at[c][0]] & 0x0F), d = static_cast<int8_t>(line[at[c][1]] & 0x0F);
-    int8_t gx = static_cast<int8_t>(a - d), gy = static_cast<int8_t>(b - cc);
-    uint8_t m = static_cast<uint8_t>(abs8(gx) + abs8(gy));
-    g.magnitude = static_cast<uint8_t>(g.magnitude + m);
-    if (m > best) best = m, best_gx = gx, best_gy = gy;
-  }
-  g.direction = edge_direction(static_cast<int8_t>(best_gy - best_gx), static_cast<int8_t>(best_gx + best_gy));
+  const uint8_t x1 = static_cast<uint8_t>(x + 1);
+  const uint8_t p0 = static_cast<uint8_t>(x >> 1), p1 = static_cast<uint8_t>(x1 >> 1);  // pairs
+  const uint8_t* l0 = line + 4 * p0;
+  const uint8_t* l1 = line + 4 * p1;
+  const uint8_t y0 = static_cast<uint8_t>(1 + 2 * (x & 1)), y1 = static_cast<uint8_t>(1 + 2 * (x1 & 1));
+  // Packed above: pair p's Cb, Y0 in byte 2p (low, high), Cr, Y1 in 2p + 1.
+  cross(g, best, high_nibble(above, static_cast<uint8_t>(2 * p0 + (y0 >> 1))), high_nibble(above, static_cast<uint8_t>(2 * p1 + (y1 >> 1))),
+        static_cast<uint8_t>(l0[y0] & 0x0F), static_cast<uint8_t>(l1[y1] & 0x0F));
+  cross(g, best, low_nibble(above, static_cast<uint8_t>(2 * p0 + 1)), low_nibble(above, static_cast<uint8_t>(2 * p1 + 1)),
+        static_cast<uint8_t>(l0[2] & 0x0F), static_cast<uint8_t>(l1[2] & 0x0F));
+  cross(g, best, low_nibble(above, static_cast<uint8_t>(2 * p0)), low_nibble(above, static_cast<uint8_t>(2 * p1)),
+        static_cast<uint8_t>(l0[0] & 0x0F), static_cast<uint8_t>(l1[0] & 0x0F));
   return g;
+}
+
+// The image gradient's direction from the Roberts pair: d/dx = (Gy - Gx) / 2,
+// d/dy (up) = (Gx + Gy) / 2, eq. 10.4's rotation by pi/4.
+uint8_t direction_of_cross(const Gradient& g) {
+  return edge_direction(static_cast<int8_t>(g.gy - g.gx), static_cast<int8_t>(g.gx + g.gy));
 }
 
 // The direction of a sum of unit vectors.
@@ -89,16 +101,19 @@ uint8_t encode_runs(EdgeState& s, const uint8_t* line) {
   int16_t sum_x = 0, sum_y = 0;
   for (uint8_t x = 0; x + 1 < kImageWidth; ++x) {
     Gradient g = gradient(s.above, line, x);
-    bool edge = g.magnitude >= s.settings.threshold;
-    if (edge && open && direction_distance(g.direction, run->direction) <= kRunTolerance) {
+    if (g.magnitude < s.settings.threshold) {  // most pixels: no direction needed
+      open = false;
+      continue;
+    }
+    const uint8_t direction = direction_of_cross(g);
+    if (open && direction_distance(direction, run->direction) <= kRunTolerance) {
       ++run->length;
-      sum_x = static_cast<int16_t>(sum_x + mcu::flash_read(&kUnitX[g.direction]));
-      sum_y = static_cast<int16_t>(sum_y + mcu::flash_read(&kUnitY[g.direction]));
+      sum_x = static_cast<int16_t>(sum_x + mcu::flash_read(&kUnitX[direction]));
+      sum_y = static_cast<int16_t>(sum_y + mcu::flash_read(&kUnitY[direction]));
       run->direction = direction_of(sum_x, sum_y);
       continue;
     }
     open = false;
-    if (!edge) continue;
     if (count == kMaxEdgeRuns) {
       if (s.dropped_runs != 0xFF) ++s.dropped_runs;
       continue;
@@ -106,9 +121,9 @@ uint8_t encode_runs(EdgeState& s, const uint8_t* line) {
     run = &s.runs[count++];
     run->start = x;
     run->length = 1;
-    run->direction = g.direction;
-    sum_x = mcu::flash_read(&kUnitX[g.direction]);
-    sum_y = mcu::flash_read(&kUnitY[g.direction]);
+    run->direction = direction;
+    sum_x = mcu::flash_read(&kUnitX[direction]);
+    sum_y = mcu::flash_read(&kUnitY[direction]);
     open = true;
   }
   return count;
@@ -146,7 +161,9 @@ bool continues(const EdgeSegment& seg, const EdgeRun& run, uint8_t y) {
   uint8_t lines = static_cast<uint8_t>(y - 1 - seg.first_line);  // lines from its first to the one above
   if (lines == 0) return true;
   int16_t last_centre = static_cast<int16_t>(seg.last_start + seg.last_end);
-  int16_t predicted = static_cast<int16_t>(last_centre + (last_centre - seg.first_centre) / lines);  // x 2
+  // int16 throughout: on the AVR int is 16 bits, and int16 - uint16 would be unsigned.
+  int16_t slope = static_cast<int16_t>((last_centre - static_cast<int16_t>(seg.first_centre)) / static_cast<int16_t>(lines));
+  int16_t predicted = static_cast<int16_t>(last_centre + slope);  // x 2
   return predicted >= 2 * run.start - 4 && predicted <= 2 * last + 4;
 }
 
@@ -198,7 +215,7 @@ void start_segment(EdgeState& s, const EdgeRun& run, uint8_t y) {
     seg.flags = static_cast<uint8_t>(kSegmentInUse | (master_y(run.direction) ? kSegmentMasterY : 0));
     seg.direction = run.direction;
     seg.first_line = y;
-    seg.first_centre = static_cast<uint8_t>(run.start + last);
+    seg.first_centre = static_cast<uint16_t>(run.start + last);
     seg.x0 = run.start, seg.x1 = last, seg.y0 = y, seg.y1 = y;
     if (seg.flags & kSegmentMasterY) seg.x0 = seg.x1 = static_cast<uint8_t>(seg.first_centre >> 1);
     join(seg, run, y);
@@ -213,7 +230,7 @@ uint8_t edge_direction(int8_t dx, int8_t dy) {
   uint8_t ax = abs8(dx), ay = abs8(dy);
   uint8_t q = 0;  // the bin within the quadrant, 0..4
   for (uint8_t i = 0; i < 4; ++i)
-    if (static_cast<uint16_t>(ay) * 256u > static_cast<uint16_t>(mcu::flash_read(&kBorderTan[i])) * ax) ++q;
+    if (static_cast<uint16_t>(ay * 64u) > static_cast<uint16_t>(mcu::flash_read(&kBorderTan[i]) * ax)) ++q;
   if (dx >= 0 && dy >= 0) return q;
   if (dx < 0 && dy >= 0) return static_cast<uint8_t>(8 - q);
   if (dx < 0) return static_cast<uint8_t>(8 + q);

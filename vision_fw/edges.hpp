@@ -41,7 +41,7 @@ struct EdgeSegment {
   int8_t sum_x, sum_y;        // the first runs' unit vectors (x 16) summed
   uint8_t runs;               // runs joined, saturating at 255
   uint8_t first_line;
-  uint8_t first_centre;       // centre of its first line's runs, x 2
+  uint16_t first_centre;      // centre of its first line's runs, x 2 (up to 316)
   uint8_t last_start, last_end;  // its runs in the line above
   uint8_t now_start, now_end;    // its runs in this line
   uint16_t pixels;

@@ -2,7 +2,9 @@
 //   vision_fw.regions_cycles_per_frame (the camera on a busy view),
 //     vision_fw.grid_cycles_per_frame (its built-in test pattern; target
 //     533,000 = 30 fps), vision_fw.regions_longest_line_cycles
-//     (READ Line and one line's growing: the camera's line period must be longer)
+//     (READ Line and one line's growing: the camera's line period must be longer),
+//     vision_fw.edges_cycles_per_frame (edge clustering, on the ATmega128 test
+//     image tests/avr/vision_edges_bench: not in the module's flash yet)
 //   cm5_os.context_switch_cycles (a yield() to the other thread, end to
 //     end; target 120), cm5_os.preempt_switch_cycles, cm5_os.ram_per_thread_bytes,
 //     cm5_os.irq_off_max_cycles (the longest wait of a Timer1 compare
@@ -41,6 +43,12 @@ void vision() {
   result("vision_fw.regions_longest_line_cycles", static_cast<double>(f.worst_line_cycles), "cycles", "null");
   result("vision_fw.grid_cycles_per_frame", static_cast<double>(f.grid_cycles), "cycles", "533000");
   result("vision_fw.late_lines", run.late_lines, "lines", "0");
+  // Edge clustering: the ATmega128 test image (no flash for it in the
+  // module yet), lines slow enough for its C (some 64,000 cycles a line).
+  host::simavr::CameraTiming slow;
+  slow.line_cycles = 100000;
+  auto edges = host::vision::run_edges_simavr(host::vision::busy_field_frame(1).stream, 2, slow);
+  result("vision_fw.edges_cycles_per_frame", static_cast<double>(edges.back().busy_cycles), "cycles", "533000");
   result("vision_fw.stack_bytes", run.stack_high_water, "bytes", "null");
   result("vision_fw.ram_margin_bytes", run.stack_margin, "bytes", "null");
 }

@@ -22,7 +22,7 @@ PinMeter::~PinMeter() { avr_irq_unregister_notify(irq_, &PinMeter::notify, this)
 void PinMeter::notify(avr_irq_t*, uint32_t value, void* param) {
   auto* self = static_cast<PinMeter*>(param);
   bool level = value != 0;
-  if (level == self->level_ && !self->edges_.empty()) return;
+  if (level == self->level_) return;  // the pin starts low (reset): only changes
   self->level_ = level;
   self->edges_.push_back({level, self->chip_.core()->cycle});
   if (self->on_edge) self->on_edge(self->edges_.back());

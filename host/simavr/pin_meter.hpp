@@ -20,7 +20,7 @@ class PinMeter {
   ~PinMeter();
   PinMeter(const PinMeter&) = delete;
   PinMeter& operator=(const PinMeter&) = delete;
-  // Every change of level since the meter was made, in order.
+  // Every change of level since the meter was made (the pin low before), in order.
   const std::vector<PinEdge>& edges() const { return edges_; }
   // Called at each edge, with the AVR stopped on that cycle (a test reads
   // RAM there, before the firmware goes on).

@@ -98,5 +98,43 @@ SimavrVisionRun run_vision_simavr(const std::string& elf, const std::vector<uint
   return run;
 }
 
+std::vector<SimavrEdgeFrame> run_edges_simavr(const std::vector<uint8_t>& stream, int frames,
+                                              const simavr::CameraTiming& timing) {
+  const std::string elf = simavr::avr_image_dir() + "/vision_edges_bench.elf";
+  auto symbols = simavr::data_symbols(elf);
+  if (!symbols.count("edges_report")) throw std::runtime_error(elf + ": no edges_report");
+  const uint16_t report = symbols.at("edges_report");
+  mcu::host::Scheduler scheduler;
+  simavr::AvrChip chip(scheduler, elf, "edges");
+  simavr::CameraPart camera(chip, timing);
+  camera.set_frame(stream);
+  simavr::PinMeter busy(chip, 'B', 2);
+  simavr::PinMeter done(chip, 'B', 1);
+  std::vector<SimavrEdgeFrame> out;
+  uint64_t frame_start = 0;
+  done.on_edge = [&](const simavr::PinEdge& e) {
+    SimavrEdgeFrame f;
+    auto byte = [&](int offset) { return chip.data(static_cast<uint16_t>(report + offset)); };
+    for (int i = 0; i < byte(0) && i < vision_fw::kMaxEdgeResults; ++i) {
+      int o = 1 + 7 * i;
+      vision_fw::EdgeResult r;
+      r.x0 = byte(o), r.y0 = byte(o + 1), r.x1 = byte(o + 2), r.y1 = byte(o + 3), r.direction = byte(o + 4);
+      r.pixels = static_cast<uint16_t>(byte(o + 5) | byte(o + 6) << 8);
+      f.segments.push_back(r);
+    }
+    f.busy_cycles = busy.high_cycles(frame_start, e.cycle);
+    f.worst_line_cycles = longest_high(busy.edges(), frame_start, e.cycle);
+    out.push_back(f);
+    frame_start = e.cycle;
+  };
+  chip.power_on();
+  const mcu::host::Time limit = scheduler.now() + 5 * mcu::host::kS;
+  while (static_cast<int>(out.size()) < frames && scheduler.now() < limit)
+    scheduler.run_until(scheduler.now() + mcu::host::kMs);
+  done.on_edge = nullptr;
+  if (static_cast<int>(out.size()) < frames) throw std::runtime_error(elf + ": no frame in 5 s");
+  return out;
+}
+
 }  // namespace vision
 }  // namespace host

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "host/simavr/camera_part.hpp"
+#include "vision_fw/edges.hpp"
 #include "vision_fw/regions.hpp"
 
 namespace host {
@@ -36,6 +37,17 @@ SimavrVisionRun run_vision_simavr(const std::string& elf, const std::vector<uint
 
 // The default image: $FUMANOID_AVR_DIR or build/avr, vision_fw.elf.
 std::string vision_fw_elf();
+
+// The edge clustering test image (tests/avr/vision_edges_bench, an
+// ATmega128: no room in the module's flash yet) on the camera's stream:
+// each frame's segments and its PB2-high cycles.
+struct SimavrEdgeFrame {
+  std::vector<vision_fw::EdgeResult> segments;
+  uint64_t busy_cycles = 0;
+  uint64_t worst_line_cycles = 0;
+};
+std::vector<SimavrEdgeFrame> run_edges_simavr(const std::vector<uint8_t>& stream, int frames,
+                                              const simavr::CameraTiming& timing = {});
 
 }  // namespace vision
 }  // namespace host

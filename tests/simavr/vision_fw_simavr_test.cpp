@@ -78,6 +78,27 @@ TEST(SimavrVision, LinesComingFasterThanTheyAreProcessedAreCounted) {
   EXPECT_GE(run.stack_margin, 40);
 }
 
+TEST(SimavrVision, EdgeClusteringOnTheAvrCoreGivesTheHostBuildsSegments) {
+  host::world::CameraFrame frame = host::vision::busy_field_frame(1);
+  // 100,000-cycle lines: the edge clustering's C takes some 64,000 cycles a
+  // line on the AVR (docs/vision_fw.md), up to 95,000.
+  host::simavr::CameraTiming slow;
+  slow.line_cycles = 100000;
+  auto frames = host::vision::run_edges_simavr(frame.stream, 2, slow);
+  ASSERT_EQ(frames.size(), 2u);
+  auto host_segments = host::vision::stream_edges(frame.stream, vision_fw::EdgeSettings{6, 4});
+  ASSERT_GE(host_segments.size(), 8u) << "the busy view has goal posts, a crossbar, lines";
+  auto k = [](const vision_fw::EdgeResult& r) { return std::make_tuple(r.x0, r.y0, r.x1, r.y1, r.direction, r.pixels); };
+  for (const auto& f : frames) {
+    ASSERT_EQ(f.segments.size(), host_segments.size());
+    for (size_t i = 0; i < f.segments.size(); ++i) EXPECT_EQ(k(f.segments[i]), k(host_segments[i])) << i;
+  }
+  std::printf("vision_edges_bench simavr: busy scene, %zu segments, %llu busy cycles a frame, longest line %llu\n",
+              host_segments.size(), static_cast<unsigned long long>(frames[1].busy_cycles),
+              static_cast<unsigned long long>(frames[1].worst_line_cycles));
+  EXPECT_LT(frames[1].worst_line_cycles, slow.line_cycles);
+}
+
 TEST(SimavrVision, ImagesWithoutAVisionStateAreRefused) {
   EXPECT_THROW(host::vision::run_vision_simavr(host::simavr::avr_image_dir() + "/io_fw.elf",
                                                std::vector<uint8_t>(120 * 320), 1),

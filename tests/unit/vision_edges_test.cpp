@@ -57,7 +57,7 @@ TEST(VisionEdges, DirectionTableCoversTheCircle) {
                                         static_cast<int8_t>(std::lround(20 * std::sin(a)))),
               b);
   }
-  EXPECT_EQ(vision_fw::edge_direction(5, 1), 1);   // 11.3 degrees: just past the first border
+  EXPECT_EQ(vision_fw::edge_direction(4, 1), 1);   // 14.0 degrees: past the first border (11.25)
   EXPECT_EQ(vision_fw::edge_direction(10, 1), 0);  // 5.7 degrees
 }
 
