@@ -61,10 +61,6 @@ $(eval $(call atmega8_image,vision_fw,$(VISION_SRC),-Ivision_fw -Ivision_fw/boar
 # vision_edges_bench: vision_fw's edge clustering on the camera's stream in
 # simavr, an ATmega128 test image (tests/avr/vision_edges_bench/main.cpp).
 $(eval $(call atmega128_image,vision_edges_bench,tests/avr/vision_edges_bench/main.cpp vision_fw/edges.cpp,-Ivision_fw -Itests/avr/cm5_board))
-# <fw>.cflags: an image's own code-generation flags. vision_fw's code has
-# 4 KB beside the LUT: shared prologues and epilogues save some 150 B
-# (docs/vision_fw.md).
-vision_fw.cflags :=
 # cm5_os (docs/cm5_os.md); cm5_os_test is the scheduler's test image for
 # simavr (tests/avr/cm5_os_test: the scenario is read from port A at reset).
 CM5_OS_SRC := $(wildcard cm5_os/os/*.cpp)
@@ -77,9 +73,9 @@ $(1).obj := $$(patsubst %.cpp,$(AVR_DIR)/$(1)/%.o,$$($(1).src) $(MCU_AVR_SRC))
 $(AVR_DIR)/$(1)/%.o: %.cpp mk/avr.mk
 	@mkdir -p $$(@D)
 	@echo "  AVR  $(1) $$<"
-	@$(AVR_CXX) $(AVR_CXXFLAGS) -mmcu=$$($(1).mcu) -Imcu/avr $$($(1).inc) $$($(1).cflags) -MMD -MP -c $$< -o $$@
+	@$(AVR_CXX) $(AVR_CXXFLAGS) -mmcu=$$($(1).mcu) -Imcu/avr $$($(1).inc) -MMD -MP -c $$< -o $$@
 $(AVR_DIR)/$(1).elf: $$($(1).obj)
-	$(AVR_CXX) -mmcu=$$($(1).mcu) $(AVR_LDFLAGS) $$($(1).cflags) $$^ -o $$@
+	$(AVR_CXX) -mmcu=$$($(1).mcu) $(AVR_LDFLAGS) $$^ -o $$@
 $(AVR_DIR)/$(1).hex: $(AVR_DIR)/$(1).elf
 	$(AVR_OBJCOPY) -O ihex -R .eeprom -R .mmcu -R .fuse -R .lock $$< $$@
 -include $$($(1).obj:.o=.d)
