@@ -16,6 +16,9 @@ CameraPart::CameraPart(AvrChip& chip, CameraTiming timing)
     : chip_(chip), timing_(timing), pending_(kStreamLines * kStreamBytesPerLine, 0) {
   if (timing_.cycles_per_byte == 0 || timing_.cycles_per_byte * kStreamBytesPerLine > timing_.line_cycles)
     throw std::invalid_argument("camera: a line's 320 bytes must fit in its line period");
+  if (timing_.data_delay_cycles < -static_cast<int32_t>(timing_.cycles_per_byte) * 4 ||
+      timing_.data_delay_cycles > static_cast<int32_t>(timing_.cycles_per_byte) * 4)
+    throw std::invalid_argument("camera: the data's delay is within 4 bytes of HREF");
   if (timing_.first_active_line < timing_.vsync_lines ||
       timing_.first_active_line + kStreamLines > timing_.lines_per_frame)
     throw std::invalid_argument("camera: the 120 active lines must follow VSYNC within the frame");
@@ -52,11 +55,15 @@ uint8_t CameraPart::port_bits(uint64_t cycle) {
   uint64_t line_slot = in_frame / timing_.line_cycles;
   uint64_t in_line = in_frame % timing_.line_cycles;
   uint8_t bits = line_slot < timing_.vsync_lines ? kVsyncBit : 0;
-  if (line_slot >= timing_.first_active_line && line_slot < timing_.first_active_line + kStreamLines &&
-      in_line < static_cast<uint64_t>(timing_.cycles_per_byte) * kStreamBytesPerLine) {
+  const uint64_t href_cycles = static_cast<uint64_t>(timing_.cycles_per_byte) * kStreamBytesPerLine;
+  if (line_slot >= timing_.first_active_line && line_slot < timing_.first_active_line + kStreamLines) {
     size_t line = static_cast<size_t>(line_slot - timing_.first_active_line);
-    size_t byte = static_cast<size_t>(in_line / timing_.cycles_per_byte);
-    bits = static_cast<uint8_t>(bits | kHrefBit | (current_[line * kStreamBytesPerLine + byte] & 0x0F) << 4);
+    if (in_line < href_cycles) bits |= kHrefBit;
+    int64_t at = static_cast<int64_t>(in_line) - timing_.data_delay_cycles;
+    if (at >= 0 && at < static_cast<int64_t>(href_cycles)) {
+      size_t byte = static_cast<size_t>(at / timing_.cycles_per_byte);
+      bits = static_cast<uint8_t>(bits | (current_[line * kStreamBytesPerLine + byte] & 0x0F) << 4);
+    }
   }
   return bits;
 }

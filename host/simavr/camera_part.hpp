@@ -33,6 +33,10 @@ struct CameraTiming {
   uint32_t lines_per_frame = 140;
   uint32_t vsync_lines = 3;
   uint32_t first_active_line = 10;
+  // The data's lag behind HREF (cycles; negative: ahead): byte k on the port
+  // during [k, k + 1) * cycles_per_byte + data_delay_cycles, to test READ
+  // Line's margins (a real camera's data and HREF change on the same clock).
+  int32_t data_delay_cycles = 0;
   uint32_t frame_cycles() const { return line_cycles * lines_per_frame; }
 };
 

@@ -65,6 +65,24 @@ TEST(SimavrVision, CameraFramesGiveTheHostBuildsRegions) {
   EXPECT_GE(run.stack_margin, 40);
 }
 
+// READ Line samples each byte 3..5 cycles into its 9 (the HREF poll's 0..2
+// cycles of lag): data up to 3 cycles late or early against HREF still
+// reads right; 5 cycles late, the first read lands before its byte.
+TEST(SimavrVision, ReadLineHasThreeCyclesOfMarginEachSide) {
+  host::world::CameraFrame frame = host::vision::busy_field_frame(1);
+  auto expected = sorted(host::vision::frame_regions(frame, vision_fw::kDefaultLut, 4));
+  for (int delay : {-3, 3, 5}) {
+    host::simavr::CameraTiming t;
+    t.data_delay_cycles = delay;
+    auto run = host::vision::run_vision_simavr(host::vision::vision_fw_elf(), frame.stream, 1, t);
+    ASSERT_EQ(run.frames.size(), 1u);
+    auto got = sorted(run.frames[0].results);
+    bool same = got.size() == expected.size();
+    for (size_t i = 0; same && i < got.size(); ++i) same = key(got[i]) == key(expected[i]);
+    EXPECT_EQ(same, delay != 5) << "data " << delay << " cycles after HREF";
+  }
+}
+
 TEST(SimavrVision, LinesComingFasterThanTheyAreProcessedAreCounted) {
   // 4,000-cycle lines: READ Line takes 2,880 of them, so a line after one
   // with many runs to grow is late; the frame goes on with the next.
