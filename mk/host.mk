@@ -78,7 +78,6 @@ endef
 
 $(foreach f,$(host_flavours),$(eval $(call host_rules,$(f))))
 
-# libpng: host/vision/image_file.cpp reads PNG camera images.
 HOST_LIBS := $(SIMAVR_LIBS) $(ODE_LIBS) -lpng -lpthread -lutil
 
 $(BUILD)/host/robot_sim: $(BUILD)/host/obj/host/robot_sim.o $(BUILD)/host/libfumanoid.a
