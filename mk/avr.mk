@@ -13,7 +13,8 @@ AVR_DIR := $(BUILD)/avr
 MCU_AVR_SRC := $(wildcard mcu/avr/*.cpp) $(wildcard mcu/dxl/*.cpp)
 SERVO_SRC := $(wildcard servo_fw/*.cpp)
 IO_SRC := $(wildcard io_fw/*.cpp)
-VISION_SRC := $(wildcard vision_fw/*.cpp)
+# vision_fw's camera backend: vision_fw/avr on the chip, vision_fw/host on the PC.
+VISION_SRC := $(wildcard vision_fw/*.cpp) $(wildcard vision_fw/avr/*.cpp)
 
 # Each image: name, MCU, flash budget, RAM budget, sources, include dirs, fuses.
 # The servo and IO boards: an ATmega8 @16 MHz with 8 KB flash and 1 KB RAM.
@@ -51,12 +52,15 @@ endef
 # servo_fw is the AX-12 build; the RX boards differ only in their board
 # header. io_fw is the IO board (thesis 3.2.6). vision_fw is the vision
 # module (thesis 10): its 4 KB colour LUT counts in its flash.
-FIRMWARES := servo_fw servo_fw_rx28 servo_fw_rx64 io_fw vision_fw cm5_os cm5_os_test cm5_csbp
+FIRMWARES := servo_fw servo_fw_rx28 servo_fw_rx64 io_fw vision_fw vision_edges_bench cm5_os cm5_os_test cm5_csbp
 $(eval $(call atmega8_image,servo_fw,$(SERVO_SRC),-Iservo_fw -Iservo_fw/boards/ax12))
 $(eval $(call atmega8_image,servo_fw_rx28,$(SERVO_SRC),-Iservo_fw -Iservo_fw/boards/rx28))
 $(eval $(call atmega8_image,servo_fw_rx64,$(SERVO_SRC),-Iservo_fw -Iservo_fw/boards/rx64))
 $(eval $(call atmega8_image,io_fw,$(IO_SRC),-Iio_fw -Iio_fw/boards/gpio))
 $(eval $(call atmega8_image,vision_fw,$(VISION_SRC),-Ivision_fw -Ivision_fw/boards/camera))
+# vision_edges_bench: vision_fw's edge clustering on the camera's stream in
+# simavr, an ATmega128 test image (tests/avr/vision_edges_bench/main.cpp).
+$(eval $(call atmega128_image,vision_edges_bench,tests/avr/vision_edges_bench/main.cpp vision_fw/edges.cpp,-Ivision_fw -Itests/avr/cm5_board))
 # cm5_os (docs/cm5_os.md); cm5_os_test is the scheduler's test image for
 # simavr (tests/avr/cm5_os_test: the scenario is read from port A at reset).
 # os/ is the portable kernel, os/avr its AVR port (os/host the host's, mk/host.mk).

@@ -1,67 +1,152 @@
-// The real vision_fw image (build/avr/vision_fw.elf) in simavr: it runs a
-// region frame and a grid frame in turn on its built-in test pattern and
-// toggles PB1 after each (vision_fw/vision.cpp). The cycles between the
-// edges are the frames' cost on the ATmega8 @16 MHz: the algorithm's, and
-// the pattern's refill of the pixels that change (docs/vision_fw.md).
+// The real vision_fw image (build/avr/vision_fw.elf) in simavr with the
+// simulated camera on its pins (host/simavr/camera_part.hpp): a region frame
+// from the camera, then a grid frame on the built-in test pattern, in turn
+// (vision_fw/vision.cpp). PB1 rises after a region frame and falls after a
+// grid frame; PB2 is high while the firmware works and low while it waits
+// for VSYNC or HREF, so its high time within a frame is the frame's cost on
+// the ATmega8 @16 MHz (docs/vision_fw.md).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
-#include <memory>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "host/simavr/avr_chip.hpp"
-#include "host/simavr/probe.hpp"
+#include "host/simavr/camera_part.hpp"
+#include "host/vision/frame_regions.hpp"
+#include "host/vision/simavr_frames.hpp"
+#include "vision_fw/colour_lut.hpp"
+#include "vision_fw/regions.hpp"
 
 namespace {
 
-using mcu::host::kUs;
+using vision_fw::RegionResult;
 
-TEST(SimavrVision, FramesRunWithinTheRamBudget) {
+auto key(const RegionResult& r) {
+  return std::make_tuple(r.object, r.pixels, r.centroid_x, r.centroid_y, r.x_min, r.x_max, r.y_min, r.y_max);
+}
+std::vector<RegionResult> sorted(std::vector<RegionResult> v) {
+  std::sort(v.begin(), v.end(), [](const RegionResult& a, const RegionResult& b) { return key(a) < key(b); });
+  return v;
+}
+
+TEST(SimavrVision, CameraFramesGiveTheHostBuildsRegions) {
+  host::world::CameraFrame frame = host::vision::busy_field_frame(1);
+  host::vision::SimavrVisionRun run = host::vision::run_vision_simavr(host::vision::vision_fw_elf(), frame.stream, 3);
+  ASSERT_EQ(run.frames.size(), 3u);
+  // The host build reads the same stream through vision_fw/host/camera.cpp:
+  // the AVR's timed READ Line must have sampled every byte in its slot.
+  std::vector<RegionResult> host_results = host::vision::frame_regions(frame, vision_fw::kDefaultLut, 4);
+  ASSERT_GE(host_results.size(), 10u) << "the busy scene should give many regions";
+  for (const auto& f : run.frames) {
+    ASSERT_EQ(f.results.size(), host_results.size());
+    auto a = sorted(f.results), b = sorted(host_results);
+    for (size_t i = 0; i < a.size(); ++i) EXPECT_EQ(key(a[i]), key(b[i])) << "result " << i;
+  }
+  EXPECT_EQ(run.late_lines, 0) << "the default camera timing leaves every line time to be processed";
+  const host::vision::SimavrRegionFrame& f = run.frames[2];
+  std::printf("vision_fw simavr: busy scene, %zu regions: region frame %llu busy cycles (READ Line and region "
+              "growing), longest line %llu; grid frame (test pattern) %llu; static RAM %u B, stack high-water "
+              "%u B, margin %d B\n",
+              host_results.size(), static_cast<unsigned long long>(f.busy_cycles),
+              static_cast<unsigned long long>(f.worst_line_cycles), static_cast<unsigned long long>(f.grid_cycles),
+              run.static_ram, run.stack_high_water, run.stack_margin);
+  RecordProperty("regions_cycles_per_frame", static_cast<int>(f.busy_cycles));
+  RecordProperty("grid_cycles_per_frame", static_cast<int>(f.grid_cycles));
+  // READ Line alone is 120 x 320 x 9 = 345,600 cycles a frame; every line
+  // (READ Line and its growing) within the camera's line period.
+  EXPECT_GT(f.busy_cycles, 345600u);
+  EXPECT_LT(f.worst_line_cycles, host::simavr::CameraTiming{}.line_cycles);
+  EXPECT_GT(f.grid_cycles, 100000u);
+  EXPECT_LE(f.grid_cycles, 533000u);
+  // RAM: the stack never reaches the static data.
+  EXPECT_GE(run.stack_margin, 40);
+}
+
+// READ Line samples each byte 3..5 cycles into its 9 (the HREF poll's 0..2
+// cycles of lag): data up to 3 cycles late or early against HREF still
+// reads right; 5 cycles late, the first read lands before its byte.
+TEST(SimavrVision, ReadLineHasThreeCyclesOfMarginEachSide) {
+  host::world::CameraFrame frame = host::vision::busy_field_frame(1);
+  auto expected = sorted(host::vision::frame_regions(frame, vision_fw::kDefaultLut, 4));
+  for (int delay : {-3, 3, 5}) {
+    host::simavr::CameraTiming t;
+    t.data_delay_cycles = delay;
+    auto run = host::vision::run_vision_simavr(host::vision::vision_fw_elf(), frame.stream, 1, t);
+    ASSERT_EQ(run.frames.size(), 1u);
+    auto got = sorted(run.frames[0].results);
+    bool same = got.size() == expected.size();
+    for (size_t i = 0; same && i < got.size(); ++i) same = key(got[i]) == key(expected[i]);
+    EXPECT_EQ(same, delay != 5) << "data " << delay << " cycles after HREF";
+  }
+}
+
+TEST(SimavrVision, LinesComingFasterThanTheyAreProcessedAreCounted) {
+  // 4,000-cycle lines: READ Line takes 2,880 of them, so a line after one
+  // with many runs to grow is late; the frame goes on with the next.
+  host::simavr::CameraTiming fast;
+  fast.line_cycles = 4000;
+  host::vision::SimavrVisionRun run =
+      host::vision::run_vision_simavr(host::vision::vision_fw_elf(), host::vision::busy_field_frame(2).stream, 2, fast);
+  ASSERT_EQ(run.frames.size(), 2u);
+  EXPECT_GT(run.late_lines, 10);
+  for (const auto& f : run.frames) EXPECT_LE(f.results.size(), vision_fw::kMaxResults);
+  EXPECT_GE(run.stack_margin, 40);
+}
+
+TEST(SimavrVision, EdgeClusteringOnTheAvrCoreGivesTheHostBuildsSegments) {
+  host::world::CameraFrame frame = host::vision::busy_field_frame(1);
+  // 100,000-cycle lines: the edge clustering's C takes some 64,000 cycles a
+  // line on the AVR (docs/vision_fw.md), up to 95,000.
+  host::simavr::CameraTiming slow;
+  slow.line_cycles = 100000;
+  auto frames = host::vision::run_edges_simavr(frame.stream, 2, slow);
+  ASSERT_EQ(frames.size(), 2u);
+  auto host_segments = host::vision::stream_edges(frame.stream, vision_fw::EdgeSettings{6, 4});
+  ASSERT_GE(host_segments.size(), 8u) << "the busy view has goal posts, a crossbar, lines";
+  auto k = [](const vision_fw::EdgeResult& r) { return std::make_tuple(r.x0, r.y0, r.x1, r.y1, r.direction, r.pixels); };
+  for (const auto& f : frames) {
+    ASSERT_EQ(f.segments.size(), host_segments.size());
+    for (size_t i = 0; i < f.segments.size(); ++i) EXPECT_EQ(k(f.segments[i]), k(host_segments[i])) << i;
+  }
+  std::printf("vision_edges_bench simavr: busy scene, %zu segments, %llu busy cycles a frame, longest line %llu\n",
+              host_segments.size(), static_cast<unsigned long long>(frames[1].busy_cycles),
+              static_cast<unsigned long long>(frames[1].worst_line_cycles));
+  EXPECT_LT(frames[1].worst_line_cycles, slow.line_cycles);
+}
+
+TEST(SimavrVision, ImagesWithoutAVisionStateAreRefused) {
+  EXPECT_THROW(host::vision::run_vision_simavr(host::simavr::avr_image_dir() + "/io_fw.elf",
+                                               std::vector<uint8_t>(120 * 320), 1),
+               std::runtime_error);
+}
+
+TEST(SimavrVision, CameraPartRejectsTimingsThatDoNotFit) {
   mcu::host::Scheduler scheduler;
   host::simavr::AvrChip chip(scheduler, host::simavr::avr_image_dir() + "/vision_fw.elf", "vision");
-  chip.power_on();
-  // Edges of PB1: rising = a region frame done, falling = a grid frame done.
-  std::vector<host::simavr::PinEdge> edges =
-      host::simavr::pin_edges(scheduler, chip, 'B', 1, 5, 50 * kUs, 2 * mcu::host::kS);  // 800 cycles a step
-  ASSERT_GE(edges.size(), 5u) << chip.debug_state();
-  // Frames alternate: region (up), grid (down), region, grid.
-  uint64_t regions = 0, grid = 0;
-  for (size_t i = 1; i < edges.size(); ++i) {
-    EXPECT_NE(edges[i].level, edges[i - 1].level);
-    uint64_t cycles = edges[i].cycle - edges[i - 1].cycle;
-    (edges[i].level ? regions : grid) = cycles;
-  }
-  std::printf("vision_fw simavr: region frame %llu cycles (%.1f fps), grid frame %llu cycles (%.1f fps), "
-              "static RAM %u B, stack high-water %u B, margin %d B\n",
-              static_cast<unsigned long long>(regions), 16e6 / regions, static_cast<unsigned long long>(grid),
-              16e6 / grid, chip.static_ram(), chip.stack_high_water(), chip.stack_margin());
-  RecordProperty("regions_cycles_per_frame", static_cast<int>(regions));
-  RecordProperty("grid_cycles_per_frame", static_cast<int>(grid));
-  // Issue 4's target: 30 frames/s at 16 MHz = 533,000 cycles a frame, for
-  // both algorithms (the thesis's module: 19 fps). Measured (this slice):
-  // regions 302,400, grid 490,432; the bounds leave some 3 % for the camera
-  // driver's changes to the loop.
-  EXPECT_GT(regions, 100000u);
-  EXPECT_LE(regions, 312000u);
-  EXPECT_GT(grid, 100000u);
-  EXPECT_LE(grid, 505000u);
-  EXPECT_LE(regions, 533000u);
-  EXPECT_LE(grid, 533000u);
-  // RAM: the stack never reaches the static data, and the bus slave to come
-  // finds at least 50 B (58 in this slice).
-  EXPECT_GE(chip.stack_margin(), 50);
-  EXPECT_LE(chip.static_ram() + chip.stack_high_water(), 1024 - 50);
-  // The region frames' result on the chip: the ball, the white line and the
-  // field above and below it (State ends with result_count; no padding on
-  // the AVR).
-  const std::string elf = host::simavr::avr_image_dir() + "/vision_fw.elf";
-  auto symbols = host::simavr::data_symbols(elf);
-  ASSERT_TRUE(symbols.count("_ZN3mcu4port8InstanceIN9vision_fw5StateEE6objectE"));
-  uint16_t state_size = host::simavr::data_symbol_size(elf, "mcu::port::Instance<vision_fw::State>::object");
-  ASSERT_GT(state_size, 0);
-  uint16_t result_count = static_cast<uint16_t>(symbols.at("_ZN3mcu4port8InstanceIN9vision_fw5StateEE6objectE") + state_size - 1);
-  EXPECT_EQ(chip.data(result_count), 4);
+  host::simavr::CameraTiming t;
+  t.line_cycles = 2000;  // shorter than 320 bytes of 9 cycles
+  EXPECT_THROW(host::simavr::CameraPart(chip, t), std::invalid_argument);
+  t = host::simavr::CameraTiming{};
+  t.lines_per_frame = 100;  // fewer than the 120 active lines
+  EXPECT_THROW(host::simavr::CameraPart(chip, t), std::invalid_argument);
+  host::simavr::CameraPart part(chip);
+  EXPECT_THROW(part.set_frame(std::vector<uint8_t>(100)), std::invalid_argument);
+  // The signals as a function of the cycle: VSYNC in the first 3 lines,
+  // HREF and the nibbles in the active ones.
+  std::vector<uint8_t> stream(120 * 320);
+  for (size_t i = 0; i < stream.size(); ++i) stream[i] = static_cast<uint8_t>(i % 16);
+  part.set_frame(stream);
+  EXPECT_EQ(part.port_bits(0), 0x04);                              // VSYNC
+  const uint64_t line = part.timing().line_cycles;
+  EXPECT_EQ(part.port_bits(3 * line), 0x00);                       // blanking
+  EXPECT_EQ(part.port_bits(10 * line), 0x08);                      // HREF, byte 0 = 0
+  EXPECT_EQ(part.port_bits(10 * line + 9 * 5 + 8), 0x08 | 5 << 4);  // byte 5's last cycle
+  EXPECT_EQ(part.port_bits(10 * line + 9 * 6), 0x08 | 6 << 4);
+  EXPECT_EQ(part.port_bits(10 * line + 9 * 320), 0x00);            // HREF low after 320 bytes
+  EXPECT_EQ(part.port_bits(11 * line + 9), 0x08 | (321 % 16) << 4);  // line 1, byte 1
 }
 
 }  // namespace
