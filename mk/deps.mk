@@ -1,7 +1,7 @@
 # make deps: the project's Debian packages. Quick when all are installed.
 DEB_PACKAGES := make g++ gcc-avr avr-libc binutils-avr avrdude simavr libsimavr-dev \
   libelf-dev libode-dev libeigen3-dev googletest libgtest-dev clang libclang-rt-dev \
-  gnuplot-nox
+  gnuplot-nox libpng-dev
 
 deps:
 	@missing=$$(for p in $(DEB_PACKAGES); do \
@@ -19,3 +19,13 @@ deps:
 	fi
 
 .PHONY: deps
+
+# make deps-bench: what only `make bench` needs (OpenCV, the reference the
+# shape-based vision is measured against; docs/shape_vision.md). `make test`
+# never asks for it.
+BENCH_DEB_PACKAGES := libopencv-dev
+
+deps-bench:
+	@$(MAKE) --no-print-directory deps DEB_PACKAGES="$(BENCH_DEB_PACKAGES)"
+
+.PHONY: deps-bench

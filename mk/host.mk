@@ -76,7 +76,7 @@ endef
 
 $(foreach f,$(host_flavours),$(eval $(call host_rules,$(f))))
 
-HOST_LIBS := $(SIMAVR_LIBS) $(ODE_LIBS) -lpthread -lutil
+HOST_LIBS := $(SIMAVR_LIBS) $(ODE_LIBS) -lpng -lpthread -lutil
 
 $(BUILD)/host/robot_sim: $(BUILD)/host/obj/host/robot_sim.o $(BUILD)/host/libfumanoid.a
 	@echo "  LINK $@"

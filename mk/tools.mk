@@ -22,7 +22,7 @@ tools: $(TOOL_BIN)
 
 # make bench: each benchmark prints lines "RESULT <name> <value> <unit> <limit|null>";
 # tools/bench.sh gathers them into a table and build/bench/results.json.
-bench: deps
+bench: deps deps-bench
 	@$(MAKE) --no-print-directory -j$(JOBS) avr host $(BENCH_BIN)
 	@tools/bench.sh $(BUILD)/bench $(BENCH_BIN)
 

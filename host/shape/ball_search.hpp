@@ -1,0 +1,49 @@
+// Ball detection by edge-orientation histograms (thesis 11.2, fig. 11.9):
+// the overlapped binary search of algorithm 2 over windows of the
+// histogram integral image, a memo table for the windows the overlap
+// reaches twice, the depth limit, then the outlier tests 11.11 (uniform
+// histogram) and 11.12 (edge count against the window's size).
+#pragma once
+#include <cstdint>
+#include <vector>
+#include "host/shape/ball_edges.hpp"
+#include "host/shape/histogram_integral.hpp"
+#include "host/shape/image.hpp"
+
+namespace host {
+namespace shape {
+
+struct BallOptions {
+  BallEdgeOptions edges;
+  int max_zero_bins = 0;    // 11.2.3: zeros a window's histogram may have and still hold a ball
+  int max_level = 5;        // algorithm 2: "if level > 5 return false"
+  int min_window = 8;       // pixels: no window smaller than the smallest ball
+  double alpha = 0.6;       // eq. 11.11: sigma < alpha mu
+  double beta = 0.35;       // eq. 11.12: pi/2 d (1 - beta) < n < 4 d (1 + beta)
+  bool outlier_tests = true;
+};
+
+struct BallCandidate {
+  int x = 0, y = 0, size = 0;  // the window: top-left corner and side, pixels
+  int level = 0;
+  int edge_pixels = 0;         // n of eq. 11.12
+  double uniformity = 0;       // sigma / mu of eq. 11.11
+  // From the window's edge pixels: their centroid, and the distance from it
+  // that 80 % of them are within (the ball's own markings lie inside).
+  double centre_x = 0, centre_y = 0, radius = 0;
+};
+
+struct BallResult {
+  std::vector<BallCandidate> candidates;  // after the outlier tests and merging, best first
+  int raw_candidates = 0;                 // pushed by algorithm 2, before the outlier tests
+  int calls = 0;                          // references to search_ball, memo hits included (fig. 11.14)
+  int windows_evaluated = 0;              // of those, the ones whose histogram was computed
+  int64_t edge_pixels = 0;
+};
+
+BallResult detect_balls(const GreyImage& luma, const BallOptions& options);
+// The search on an edge image already made (the bench times the stages apart).
+BallResult search_balls(const OrientationImage& edges, const HistogramIntegral& integral, const BallOptions& options);
+
+}  // namespace shape
+}  // namespace host

@@ -1,0 +1,129 @@
+#include "host/shape/run_options.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+
+namespace host {
+namespace shape {
+
+const char* const kShapeRunUsage =
+    "usage: shape_run --image F.ppm|F.png [--algo gvg|ball] [--opt LIST] [--overlay out.png]\n"
+    "  GVG (thesis 11.1):\n"
+    "    --opt LIST          table 11.1's optimisations, comma-separated: all (default), none,\n"
+    "                        quarter, horizon, circle, random to switch one on, -NAME to switch it off\n"
+    "    --horizon ROW       the horizon's top-most row (over-horizon skip)\n"
+    "    --circle X,Y,R      the fish-eye's image circle (out-of-circle skip)\n"
+    "    --gradient roberts|sobel   --overlapped   --threshold N   --seed N\n"
+    "  ball (thesis 11.2):\n"
+    "    --threshold N       edge magnitude after non-maxima suppression\n"
+    "    --max-zeros N  --depth N  --min-window N  --alpha A  --beta B  --no-outlier-tests\n";
+
+namespace {
+
+long whole_number(const std::string& option, const std::string& value, long lo, long hi) {
+  char* end = nullptr;
+  errno = 0;
+  long n = std::strtol(value.c_str(), &end, 10);
+  if (value.empty() || *end != '\0' || errno != 0 || n < lo || n > hi)
+    throw UsageError(option + " '" + value + "': expected a whole number " + std::to_string(lo) + ".." +
+                     std::to_string(hi));
+  return n;
+}
+
+double real_number(const std::string& option, const std::string& value, double lo, double hi) {
+  char* end = nullptr;
+  double v = std::strtod(value.c_str(), &end);
+  if (value.empty() || *end != '\0' || !std::isfinite(v) || v < lo || v > hi) {
+    std::ostringstream s;
+    s << option << " '" << value << "': expected a number " << lo << ".." << hi;
+    throw UsageError(s.str());
+  }
+  return v;
+}
+
+void set_optimisations(const std::string& list, GvgOptimisations& o) {
+  std::stringstream items(list);
+  std::string item;
+  bool any = false;
+  while (std::getline(items, item, ',')) {
+    any = true;
+    const bool on = item.empty() || item[0] != '-';
+    const std::string name = on ? item : item.substr(1);
+    if (name == "all" && on) o = GvgOptimisations{};
+    else if (name == "none" && on) o = GvgOptimisations{false, false, false, false};
+    else if (name == "quarter") o.quarter_resolution = on;
+    else if (name == "horizon") o.horizon_skip = on;
+    else if (name == "circle") o.circle_skip = on;
+    else if (name == "random") o.random_line_skip = on;
+    else
+      throw UsageError("--opt '" + item + "': expected all, none, quarter, horizon, circle or random (or -NAME)");
+  }
+  if (!any) throw UsageError("--opt '': expected a comma-separated list");
+}
+
+}  // namespace
+
+RunOptions parse_run_options(const std::vector<std::string>& args) {
+  RunOptions r;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "--help" || a == "-h") {
+      r.help = true;
+      return r;
+    }
+    if (a == "--overlapped") {
+      r.gvg.overlapped_grid = true;
+      continue;
+    }
+    if (a == "--no-outlier-tests") {
+      r.ball.outlier_tests = false;
+      continue;
+    }
+    if (a.rfind("--", 0) != 0) throw UsageError("unexpected argument '" + a + "'");
+    static const char* const kValued[] = {"--image", "--algo", "--opt", "--overlay", "--horizon", "--circle",
+                                          "--gradient", "--threshold", "--seed", "--max-zeros", "--depth",
+                                          "--min-window", "--alpha", "--beta"};
+    bool known = false;
+    for (const char* k : kValued) known = known || a == k;
+    if (!known) throw UsageError("unknown option '" + a + "'");
+    if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
+    const std::string& v = args[++i];
+    if (a == "--image") r.image = v;
+    else if (a == "--overlay") r.overlay = v;
+    else if (a == "--algo") {
+      if (v == "gvg") r.algo = Algorithm::kGvg;
+      else if (v == "ball") r.algo = Algorithm::kBall;
+      else throw UsageError("--algo '" + v + "': expected gvg or ball");
+    } else if (a == "--opt") set_optimisations(v, r.gvg.optimise);
+    else if (a == "--horizon") r.gvg.horizon_row = static_cast<int>(whole_number(a, v, 0, kMaxImageSide));
+    else if (a == "--circle") {
+      double x, y, radius;
+      int used = 0;
+      if (std::sscanf(v.c_str(), "%lf,%lf,%lf%n", &x, &y, &radius, &used) != 3 || v[used] != '\0' ||
+          !(radius > 0) || !std::isfinite(x + y + radius))
+        throw UsageError("--circle '" + v + "': expected X,Y,R in pixels, R > 0");
+      r.gvg.circle_x = x, r.gvg.circle_y = y, r.gvg.circle_radius = radius;
+    } else if (a == "--gradient") {
+      if (v == "roberts") r.gvg.gradient = GradientOperator::kRoberts;
+      else if (v == "sobel") r.gvg.gradient = GradientOperator::kSobel;
+      else throw UsageError("--gradient '" + v + "': expected roberts or sobel");
+    } else if (a == "--threshold") {
+      int t = static_cast<int>(whole_number(a, v, 1, 4080));
+      r.gvg.edge_threshold = t;
+      r.ball.edges.threshold = t;
+    } else if (a == "--seed") r.gvg.random_seed = static_cast<uint32_t>(whole_number(a, v, 1, 4294967295L));
+    else if (a == "--max-zeros") r.ball.max_zero_bins = static_cast<int>(whole_number(a, v, 0, kOrientationBins - 1));
+    else if (a == "--depth") r.ball.max_level = static_cast<int>(whole_number(a, v, 0, 8));
+    else if (a == "--min-window") r.ball.min_window = static_cast<int>(whole_number(a, v, 2, kMaxImageSide));
+    else if (a == "--alpha") r.ball.alpha = real_number(a, v, 0, 10);
+    else if (a == "--beta") r.ball.beta = real_number(a, v, 0, 1);
+  }
+  if (r.image.empty()) throw UsageError("--image is required");
+  return r;
+}
+
+}  // namespace shape
+}  // namespace host
