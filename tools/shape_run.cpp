@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
       json = gvg_json(o.image, image.width, image.height, result);
       draw_traces(image, result);
     } else {
-      const BallResult result = detect_balls(luma, o.ball);
+      const BallResult result = detect_balls(image, o.ball);
       json = ball_json(o.image, image.width, image.height, result);
       draw_balls(image, result);
     }

@@ -13,34 +13,53 @@ int orientation_bin(int gx, int gy) {
   return bin >= kOrientationBins ? kOrientationBins - 1 : bin;
 }
 
-OrientationImage ball_edges(const GreyImage& luma, const BallEdgeOptions& o) {
-  const int w = luma.width, h = luma.height;
+namespace {
+
+// One channel (or the luma) smoothed: [1 2 1] x [1 2 1] / 16, the border as it is.
+std::vector<int> smoothed(const std::vector<int>& in, int w, int h, bool smooth) {
+  if (!smooth) return in;
+  std::vector<int> t(in), s(in);
+  for (int y = 0; y < h; ++y)
+    for (int x = 1; x + 1 < w; ++x) t[y * w + x] = in[y * w + x - 1] + 2 * in[y * w + x] + in[y * w + x + 1];
+  for (int y = 1; y + 1 < h; ++y)
+    for (int x = 1; x + 1 < w; ++x) s[y * w + x] = (t[(y - 1) * w + x] + 2 * t[y * w + x] + t[(y + 1) * w + x] + 8) / 16;
+  return s;
+}
+
+}  // namespace
+
+OrientationImage ball_edges(const RgbImage& image, const BallEdgeOptions& o) {
+  const int w = image.width, h = image.height;
   const size_t n = static_cast<size_t>(w) * h;
   OrientationImage out;
   out.width = w, out.height = h;
   out.bin.assign(n, kNoEdge);
   if (w < 5 || h < 5) return out;
-  // Smoothing: [1 2 1] x [1 2 1] / 16; the border keeps its value.
-  std::vector<int> s(luma.value.begin(), luma.value.end());
-  if (o.smooth) {
-    std::vector<int> t(s);
-    for (int y = 0; y < h; ++y)
-      for (int x = 1; x + 1 < w; ++x) t[y * w + x] = s[y * w + x - 1] + 2 * s[y * w + x] + s[y * w + x + 1];
-    for (int y = 1; y + 1 < h; ++y)
-      for (int x = 1; x + 1 < w; ++x) s[y * w + x] = (t[(y - 1) * w + x] + 2 * t[y * w + x] + t[(y + 1) * w + x] + 8) / 16;
+  std::vector<std::vector<int>> planes;
+  if (o.colour) {
+    for (int c = 0; c < 3; ++c) {
+      std::vector<int> p(n);
+      for (size_t i = 0; i < n; ++i) p[i] = image.rgb[3 * i + c];
+      planes.push_back(smoothed(p, w, h, o.smooth));
+    }
+  } else {
+    const GreyImage luma = luma_of(image);
+    planes.push_back(smoothed(std::vector<int>(luma.value.begin(), luma.value.end()), w, h, o.smooth));
   }
   std::vector<int16_t> gx(n, 0), gy(n, 0);
   std::vector<int32_t> mag(n, 0);
-  for (int y = 1; y + 1 < h; ++y) {
-    for (int x = 1; x + 1 < w; ++x) {
-      const int* a = &s[(y - 1) * w + x];
-      const int* b = &s[y * w + x];
-      const int* c = &s[(y + 1) * w + x];
-      int dx = (a[1] + 2 * b[1] + c[1]) - (a[-1] + 2 * b[-1] + c[-1]);
-      int dy = (c[-1] + 2 * c[0] + c[1]) - (a[-1] + 2 * a[0] + a[1]);
-      size_t i = static_cast<size_t>(y) * w + x;
-      gx[i] = static_cast<int16_t>(dx), gy[i] = static_cast<int16_t>(dy);
-      mag[i] = std::abs(dx) + std::abs(dy);
+  for (const std::vector<int>& s : planes) {
+    for (int y = 1; y + 1 < h; ++y) {
+      for (int x = 1; x + 1 < w; ++x) {
+        const int* a = &s[(y - 1) * w + x];
+        const int* b = &s[y * w + x];
+        const int* c = &s[(y + 1) * w + x];
+        int dx = (a[1] + 2 * b[1] + c[1]) - (a[-1] + 2 * b[-1] + c[-1]);
+        int dy = (c[-1] + 2 * c[0] + c[1]) - (a[-1] + 2 * a[0] + a[1]);
+        size_t i = static_cast<size_t>(y) * w + x;
+        int m = std::abs(dx) + std::abs(dy);
+        if (m > mag[i]) gx[i] = static_cast<int16_t>(dx), gy[i] = static_cast<int16_t>(dy), mag[i] = m;
+      }
     }
   }
   // Non-maxima suppression along the gradient, quantised to 4 directions

@@ -123,8 +123,8 @@ BallResult search_balls(const OrientationImage& edges, const HistogramIntegral& 
   return result;
 }
 
-BallResult detect_balls(const GreyImage& luma, const BallOptions& o) {
-  OrientationImage edges = ball_edges(luma, o.edges);
+BallResult detect_balls(const RgbImage& image, const BallOptions& o) {
+  OrientationImage edges = ball_edges(image, o.edges);
   HistogramIntegral integral(edges);
   return search_balls(edges, integral, o);
 }

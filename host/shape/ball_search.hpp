@@ -41,7 +41,7 @@ struct BallResult {
   int64_t edge_pixels = 0;
 };
 
-BallResult detect_balls(const GreyImage& luma, const BallOptions& options);
+BallResult detect_balls(const RgbImage& image, const BallOptions& options);
 // The search on an edge image already made (the bench times the stages apart).
 BallResult search_balls(const OrientationImage& edges, const HistogramIntegral& integral, const BallOptions& options);
 

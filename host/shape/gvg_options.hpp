@@ -32,7 +32,7 @@ struct GvgOptions {
   double join_angle_deg = 40;
   // Fig. 11.5's two tests: neighbour ERs in the same direction, and the
   // vector joining them along both their edges.
-  double same_direction_deg = 30;
+  double same_direction_deg = 45;
   double connecting_angle_deg = 40;
   // An ER with fewer pixels than this (scanned ones) is left out.
   int min_er_pixels = 4;

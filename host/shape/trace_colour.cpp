@@ -1,6 +1,8 @@
 #include "host/shape/trace_colour.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace host {
 namespace shape {
@@ -52,14 +54,24 @@ void add_colour(const RgbImage& image, const CellGrid& grid, const ErChain& chai
   else if (b == Colour::kWhite && upright) trace.kind = TraceKind::kGoal;
   else trace.kind = TraceKind::kOther;
   if (trace.kind != TraceKind::kLine) return;
-  // A line's middle: walk from the edge into the white to its far side.
-  double width_sum = 0;
+  // A line's middle: walk from the edge into the white to its far side,
+  // then take the median of 5 neighbouring widths so that one probe
+  // through a gap or a crossing does not move the middle.
+  std::vector<double> widths;
   for (size_t i = 0; i < chain.size(); ++i) {
     const Point2 p = trace.points[i], n = normals[i];
     int t = 1;
     while (t < kMaxLineWidth && colour_at(image, p.x + t * n.x, p.y + t * n.y) == Colour::kWhite) ++t;
-    double width = t - 0.5;  // the last white pixel's far half
+    widths.push_back(t - 0.5);  // the last white pixel's far half
+  }
+  double width_sum = 0;
+  for (size_t i = 0; i < chain.size(); ++i) {
+    size_t lo = i >= 2 ? i - 2 : 0, hi = std::min(chain.size(), i + 3);
+    std::vector<double> near(widths.begin() + lo, widths.begin() + hi);
+    std::nth_element(near.begin(), near.begin() + near.size() / 2, near.end());
+    const double width = near[near.size() / 2];
     width_sum += width;
+    const Point2 p = trace.points[i], n = normals[i];
     trace.centre.push_back({p.x + 0.5 * width * n.x, p.y + 0.5 * width * n.y});
   }
   trace.width_px = width_sum / chain.size();
