@@ -61,6 +61,7 @@ class Search {
     for (int32_t v : h) sum += v, sum2 += static_cast<double>(v) * v;
     const double mu = sum / kOrientationBins, var = sum2 / kOrientationBins - mu * mu;
     c.edge_pixels = static_cast<int>(sum);
+    if (o_.horizon_row >= 0 && y + side <= o_.horizon_row) return;
     c.uniformity = mu > 0 ? std::sqrt(std::max(var, 0.0)) / mu : 1e9;
     if (o_.outlier_tests) {
       if (!(c.uniformity < o_.alpha)) return;  // eq. 11.11
@@ -94,14 +95,14 @@ void refine(const OrientationImage& edges, BallCandidate& c) {
   c.radius = *k;
 }
 
-// Overlapping candidates are one ball: keep the most uniform of each group.
+// Candidates whose windows overlap are one object: keep the most uniform.
 std::vector<BallCandidate> merge(std::vector<BallCandidate> all) {
   std::sort(all.begin(), all.end(), [](const BallCandidate& a, const BallCandidate& b) { return a.uniformity < b.uniformity; });
   std::vector<BallCandidate> kept;
   for (const BallCandidate& c : all) {
     bool same = false;
     for (const BallCandidate& k : kept)
-      same = same || std::hypot(c.centre_x - k.centre_x, c.centre_y - k.centre_y) < std::max(c.radius, k.radius);
+      same = same || (c.x < k.x + k.size && k.x < c.x + c.size && c.y < k.y + k.size && k.y < c.y + c.size);
     if (!same) kept.push_back(c);
   }
   return kept;

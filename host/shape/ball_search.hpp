@@ -21,6 +21,9 @@ struct BallOptions {
   double alpha = 0.6;       // eq. 11.11: sigma < alpha mu
   double beta = 0.35;       // eq. 11.12: pi/2 d (1 - beta) < n < 4 d (1 + beta)
   bool outlier_tests = true;
+  // A ball lies on the carpet: a candidate wholly above the horizon's
+  // top-most row is dropped (11.1.5's over-horizon argument); -1: none.
+  int horizon_row = -1;
 };
 
 struct BallCandidate {

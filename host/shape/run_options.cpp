@@ -19,6 +19,8 @@ const char* const kShapeRunUsage =
     "    --gradient roberts|sobel   --overlapped   --threshold N   --seed N\n"
     "  ball (thesis 11.2):\n"
     "    --threshold N       edge magnitude after non-maxima suppression\n"
+    "    --horizon ROW       no candidate wholly above it (a ball lies on the carpet)\n"
+    "    --luma              edges of the luma only (a black and white ball), not the strongest colour channel\n"
     "    --max-zeros N  --depth N  --min-window N  --alpha A  --beta B  --no-outlier-tests\n";
 
 namespace {
@@ -82,6 +84,10 @@ RunOptions parse_run_options(const std::vector<std::string>& args) {
       r.ball.outlier_tests = false;
       continue;
     }
+    if (a == "--luma") {
+      r.ball.edges.colour = false;
+      continue;
+    }
     if (a.rfind("--", 0) != 0) throw UsageError("unexpected argument '" + a + "'");
     static const char* const kValued[] = {"--image", "--algo", "--opt", "--overlay", "--horizon", "--circle",
                                           "--gradient", "--threshold", "--seed", "--max-zeros", "--depth",
@@ -98,7 +104,7 @@ RunOptions parse_run_options(const std::vector<std::string>& args) {
       else if (v == "ball") r.algo = Algorithm::kBall;
       else throw UsageError("--algo '" + v + "': expected gvg or ball");
     } else if (a == "--opt") set_optimisations(v, r.gvg.optimise);
-    else if (a == "--horizon") r.gvg.horizon_row = static_cast<int>(whole_number(a, v, 0, kMaxImageSide));
+    else if (a == "--horizon") r.gvg.horizon_row = r.ball.horizon_row = static_cast<int>(whole_number(a, v, 0, kMaxImageSide));
     else if (a == "--circle") {
       double x, y, radius;
       int used = 0;

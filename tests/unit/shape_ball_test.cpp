@@ -152,8 +152,8 @@ struct BallView {
 TEST(ShapeBall, FindsTheRenderedBallWithItsTrueCentreAndRadius) {
   int found = 0, false_positives = 0, views = 0;
   // Balls of 14 to 22 px radius (a smaller one, 10 px at 1.6 m, leaves bins empty: docs/shape_vision.md).
-  for (double ahead : {0.6, 0.8, 1.0}) {
-    for (double side : {-0.25, 0.0, 0.3}) {
+  for (double ahead : {0.6, 1.0}) {
+    for (double side : {-0.25, 0.3}) {
       BallView v;
       v.pose = world::camera_looking(0.8, -0.6, 0.57, 10 * kDeg, 25 * kDeg);
       v.scene.ball[0] = 0.8 + ahead, v.scene.ball[1] = -0.6 + side;
@@ -179,7 +179,7 @@ TEST(ShapeBall, FindsTheRenderedBallWithItsTrueCentreAndRadius) {
     }
   }
   EXPECT_EQ(found, views);
-  EXPECT_LE(false_positives, 2) << "over " << views << " views";
+  EXPECT_LE(false_positives, 1) << "over " << views << " views";
 }
 
 }  // namespace

@@ -1,0 +1,131 @@
+// shape_run's inputs (host/shape/image, run_options): PPM and PNG read and
+// written, and every bad file or argument an error that says what is wrong.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "host/shape/image.hpp"
+#include "host/shape/run_options.hpp"
+
+namespace {
+
+using namespace host::shape;
+
+std::string temp_path(const char* name) { return testing::TempDir() + "shape_io_" + name; }
+
+void write_bytes(const std::string& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary) << bytes;
+}
+
+RgbImage gradient_image(int w, int h) {
+  RgbImage im;
+  im.width = w, im.height = h;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) im.rgb.insert(im.rgb.end(), {uint8_t(x * 7), uint8_t(y * 13), uint8_t(x ^ y)});
+  return im;
+}
+
+std::string error_of(const std::string& path) {
+  try {
+    read_image(path);
+  } catch (const ImageError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ShapeIo, PngAndPpmRoundTrip) {
+  const RgbImage im = gradient_image(37, 23);
+  write_png(temp_path("a.png"), im);
+  const RgbImage back = read_image(temp_path("a.png"));
+  EXPECT_EQ(back.width, 37);
+  EXPECT_EQ(back.height, 23);
+  EXPECT_EQ(back.rgb, im.rgb);
+  std::string ppm = "P6\n# a comment\n37 23\n255\n" + std::string(im.rgb.begin(), im.rgb.end());
+  write_bytes(temp_path("a.ppm"), ppm);
+  EXPECT_EQ(read_image(temp_path("a.ppm")).rgb, im.rgb);
+}
+
+TEST(ShapeIo, LumaIsBt601) {
+  RgbImage im;
+  im.width = 3, im.height = 1;
+  im.rgb = {255, 0, 0, 0, 255, 0, 255, 255, 255};
+  const GreyImage g = luma_of(im);
+  EXPECT_EQ(g.value, (std::vector<uint8_t>{76, 149, 255}));  // 0.299, 0.587, 0.114 of 255, truncated
+}
+
+TEST(ShapeIo, BadFilesSayWhatIsWrong) {
+  EXPECT_NE(error_of(temp_path("missing.ppm")).find("cannot open"), std::string::npos);
+  write_bytes(temp_path("text.txt"), "hello world");
+  EXPECT_NE(error_of(temp_path("text.txt")).find("neither a binary PPM"), std::string::npos);
+  write_bytes(temp_path("short.ppm"), "P6\n4 4\n255\nabc");
+  EXPECT_NE(error_of(temp_path("short.ppm")).find("truncated"), std::string::npos);
+  write_bytes(temp_path("max.ppm"), "P6\n4 4\n65535\n");
+  EXPECT_NE(error_of(temp_path("max.ppm")).find("maxval"), std::string::npos);
+  write_bytes(temp_path("huge.ppm"), "P6\n99999999 4\n255\n");
+  EXPECT_NE(error_of(temp_path("huge.ppm")).find("width"), std::string::npos);
+  write_bytes(temp_path("zero.ppm"), "P6\n0 4\n255\n");
+  EXPECT_NE(error_of(temp_path("zero.ppm")).find("empty"), std::string::npos);
+  // A PNG signature and then garbage; a good PNG cut in half.
+  write_bytes(temp_path("bad.png"), std::string("\x89PNG\r\n\x1a\n", 8) + "garbage garbage garbage");
+  EXPECT_NE(error_of(temp_path("bad.png")).find("bad PNG"), std::string::npos);
+  write_png(temp_path("b.png"), gradient_image(64, 64));
+  std::ifstream in(temp_path("b.png"), std::ios::binary);
+  std::string whole((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  write_bytes(temp_path("cut.png"), whole.substr(0, whole.size() / 2));
+  EXPECT_NE(error_of(temp_path("cut.png")).find("bad PNG"), std::string::npos);
+  EXPECT_THROW(write_png("/nonexistent-dir/x.png", gradient_image(4, 4)), ImageError);
+  EXPECT_THROW(write_png(temp_path("e.png"), RgbImage{}), ImageError);
+}
+
+RunOptions parse(std::vector<std::string> args) { return parse_run_options(args); }
+
+std::string usage_error(std::vector<std::string> args) {
+  try {
+    parse_run_options(args);
+  } catch (const UsageError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ShapeIo, CommandLine) {
+  RunOptions o = parse({"--image", "f.png", "--algo", "ball", "--overlay", "o.png", "--threshold", "80", "--luma"});
+  EXPECT_EQ(o.image, "f.png");
+  EXPECT_EQ(o.algo, Algorithm::kBall);
+  EXPECT_EQ(o.overlay, "o.png");
+  EXPECT_EQ(o.ball.edges.threshold, 80);
+  EXPECT_FALSE(o.ball.edges.colour);
+  o = parse({"--image", "f.ppm", "--opt", "none,quarter,horizon", "--horizon", "120", "--circle", "320,240,280.5"});
+  EXPECT_TRUE(o.gvg.optimise.quarter_resolution);
+  EXPECT_TRUE(o.gvg.optimise.horizon_skip);
+  EXPECT_FALSE(o.gvg.optimise.circle_skip);
+  EXPECT_FALSE(o.gvg.optimise.random_line_skip);
+  EXPECT_EQ(o.gvg.horizon_row, 120);
+  EXPECT_DOUBLE_EQ(o.gvg.circle_radius, 280.5);
+  o = parse({"--image", "f.ppm", "--opt", "-random", "--gradient", "sobel", "--overlapped"});
+  EXPECT_TRUE(o.gvg.optimise.quarter_resolution);
+  EXPECT_FALSE(o.gvg.optimise.random_line_skip);
+  EXPECT_EQ(o.gvg.gradient, GradientOperator::kSobel);
+  EXPECT_TRUE(o.gvg.overlapped_grid);
+  EXPECT_TRUE(parse({"--help"}).help);
+}
+
+TEST(ShapeIo, BadArgumentsNameThemselves) {
+  EXPECT_EQ(usage_error({}), "--image is required");
+  EXPECT_EQ(usage_error({"--image"}), "--image needs a value");
+  EXPECT_NE(usage_error({"--image", "f", "--algo", "canny"}).find("--algo 'canny'"), std::string::npos);
+  EXPECT_NE(usage_error({"--image", "f", "--opt", "quater"}).find("--opt 'quater'"), std::string::npos);
+  EXPECT_NE(usage_error({"--image", "f", "--threshold", "-3"}).find("--threshold '-3'"), std::string::npos);
+  EXPECT_NE(usage_error({"--image", "f", "--threshold", "12x"}).find("whole number"), std::string::npos);
+  EXPECT_NE(usage_error({"--image", "f", "--circle", "1,2"}).find("X,Y,R"), std::string::npos);
+  EXPECT_NE(usage_error({"--image", "f", "--circle", "1,2,-5"}).find("R > 0"), std::string::npos);
+  EXPECT_NE(usage_error({"--image", "f", "--alpha", "nan"}).find("--alpha 'nan'"), std::string::npos);
+  EXPECT_NE(usage_error({"--image", "f", "--frobnicate"}).find("unknown option '--frobnicate'"), std::string::npos);
+  EXPECT_NE(usage_error({"--image", "f", "stray"}).find("unexpected argument 'stray'"), std::string::npos);
+}
+
+}  // namespace
