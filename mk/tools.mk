@@ -36,3 +36,16 @@ docs: $(BUILD)/host/regmap
 .PHONY: docs
 # Header dependencies of the programs' own objects.
 -include $(patsubst host/bench/%.cpp,$(BUILD)/host/obj/host/bench/%.d,$(BENCH_SRC)) $(BUILD)/host/obj/host/robot_sim.d
+
+# bench_shape measures host/shape against OpenCV: its own compile and link
+# rules add OpenCV (deps-bench installs it; `make test` never builds this).
+OPENCV_CFLAGS = $(shell pkg-config --cflags opencv4 2>/dev/null)
+OPENCV_LIBS = -lopencv_imgproc -lopencv_core
+$(BUILD)/host/obj/host/bench/bench_shape.o: host/bench/bench_shape.cpp mk/host.mk
+	@mkdir -p $(@D)
+	@echo "  HOST host $<"
+	@$(HOST_CXX) $(HOST_STD) $(HOST_WARN) $(host.flags) $(HOST_INC) $(OPENCV_CFLAGS) -MMD -MP -c $< -o $@
+$(BUILD)/host/bench/bench_shape: $(BUILD)/host/obj/host/bench/bench_shape.o $(BUILD)/host/libfumanoid.a
+	@mkdir -p $(@D)
+	@echo "  LINK $@"
+	@$(HOST_CXX) $(host.flags) $^ $(HOST_LIBS) $(OPENCV_LIBS) -o $@
