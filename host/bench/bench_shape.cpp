@@ -4,7 +4,8 @@
 //   shape.gvg_vs_canny_speedup   cv::Canny's time over GVG's (gradients, ERs,
 //                                graph, traces and their colour), summed over
 //                                the HULKs frames and two rendered views, both
-//                                from the same luma plane (table 11.2: ~10x)
+//                                from the same luma plane (table 11.2: ~10x);
+//                                _unoptimised_ the same without table 11.1's skips
 //   shape.gvg_<row>_us           table 11.1's rows on its test view (the robot
 //                                on a penalty mark facing the far goal, the
 //                                fish-eye), each adding one optimisation
@@ -124,17 +125,21 @@ std::vector<Frame> frames() {
 }
 
 void gvg_against_canny(const std::vector<Frame>& all) {
-  double gvg_total = 0, canny_total = 0;
+  double gvg_total = 0, canny_total = 0, plain_total = 0;
   for (const Frame& f : all) {
     cv::Mat grey(f.luma.height, f.luma.width, CV_8UC1, const_cast<uint8_t*>(f.luma.value.data())), edges;
     size_t traces = 0;
     const double gvg = median_us(300, [&] { traces = run_gvg(f.image, f.luma, f.options).traces.size(); });
+    GvgOptions plain = f.options;
+    plain.optimise = GvgOptimisations{false, false, false, false};
+    plain_total += median_us(100, [&] { run_gvg(f.image, f.luma, plain); });
     const double canny = median_us(60, [&] { cv::Canny(grey, edges, 50, 150, 3, false); });
     std::printf("  %-18s GVG %7.1f us (%3zu traces)   Canny %7.1f us (%d edge pixels)   %5.1fx\n", f.name.c_str(), gvg,
                 traces, canny, cv::countNonZero(edges), canny / gvg);
     gvg_total += gvg, canny_total += canny;
   }
   result("shape.gvg_vs_canny_speedup", canny_total / gvg_total, "x", 10);
+  result("shape.gvg_unoptimised_vs_canny_speedup", canny_total / plain_total, "x");
   result("shape.gvg_us_per_frame", gvg_total / all.size(), "us");
   result("shape.canny_us_per_frame", canny_total / all.size(), "us");
 }
