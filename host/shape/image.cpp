@@ -111,6 +111,7 @@ RgbImage read_png(const std::string& path) {
   png_set_expand_gray_1_2_4_to_8(png);
   png_set_gray_to_rgb(png);
   png_set_strip_alpha(png);
+  png_set_interlace_handling(png);  // Adam7 files decode whole by png_read_image
   png_read_update_info(png, info);
   if (png_get_channels(png, info) != 3 || png_get_bit_depth(png, info) != 8) {
     png_destroy_read_struct(&png, &info, nullptr);
