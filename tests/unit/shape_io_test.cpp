@@ -3,11 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <string>
 #include <vector>
 
 #include "host/shape/image.hpp"
+#include "host/shape/overlay.hpp"
+#include "host/shape/report_json.hpp"
 #include "host/shape/run_options.hpp"
 
 namespace {
@@ -126,6 +129,62 @@ TEST(ShapeIo, BadArgumentsNameThemselves) {
   EXPECT_NE(usage_error({"--image", "f", "--alpha", "nan"}).find("--alpha 'nan'"), std::string::npos);
   EXPECT_NE(usage_error({"--image", "f", "--frobnicate"}).find("unknown option '--frobnicate'"), std::string::npos);
   EXPECT_NE(usage_error({"--image", "f", "stray"}).find("unexpected argument 'stray'"), std::string::npos);
+}
+
+size_t count(const std::string& text, const std::string& what) {
+  size_t n = 0;
+  for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+// A white bar on green: one line of two edges.
+RgbImage bar_image() {
+  RgbImage im;
+  im.width = 128, im.height = 96;
+  for (int y = 0; y < im.height; ++y)
+    for (int x = 0; x < im.width; ++x) {
+      bool white = x >= 60 && x < 68;
+      im.rgb.insert(im.rgb.end(), {uint8_t(white ? 240 : 30), uint8_t(white ? 240 : 140), uint8_t(white ? 240 : 40)});
+    }
+  return im;
+}
+
+TEST(ShapeIo, JsonHasEveryTraceAndCandidate) {
+  RgbImage im = bar_image();
+  GvgOptions o;
+  o.optimise = GvgOptimisations{false, false, false, false};
+  const GvgResult r = run_gvg(im, luma_of(im), o);
+  ASSERT_EQ(r.traces.size(), 2u);  // the bar's two edges
+  const std::string json = gvg_json("a \"quoted\" name", im.width, im.height, r);
+  EXPECT_EQ(count(json, "\"kind\": \"line\""), 2u);
+  EXPECT_EQ(count(json, "\"centre\": [["), 2u);
+  EXPECT_NE(json.find("\"image\": \"a \\\"quoted\\\" name\""), std::string::npos);
+  EXPECT_NE(json.find("\"grid\": [8, 6]"), std::string::npos);
+  EXPECT_EQ(count(json, "{"), count(json, "}"));
+  EXPECT_EQ(count(json, "["), count(json, "]"));
+  // Both edges' middles are the bar's middle, 63.5.
+  for (const EdgeTrace& t : r.traces)
+    for (const Point2& c : t.centre) EXPECT_NEAR(c.x, 63.5, 1.0);
+  BallResult b;
+  b.calls = 17;
+  b.candidates.resize(3);
+  const std::string bj = ball_json("f", 8, 8, b);
+  EXPECT_NE(bj.find("\"calls\": 17"), std::string::npos);
+  EXPECT_EQ(count(bj, "\"radius\""), 3u);
+}
+
+TEST(ShapeIo, OverlayDrawsOnTheTraces) {
+  RgbImage im = bar_image();
+  const RgbImage before = im;
+  GvgOptions o;
+  o.optimise = GvgOptimisations{false, false, false, false};
+  const GvgResult r = run_gvg(im, luma_of(im), o);
+  draw_traces(im, r);
+  const Point2 p = r.traces[0].points[1];
+  const uint8_t* px = im.pixel(static_cast<int>(p.x + 0.5), static_cast<int>(p.y + 0.5));
+  EXPECT_EQ(px[0], 255);  // a line is drawn red
+  EXPECT_EQ(px[1], 0);
+  EXPECT_EQ(std::memcmp(im.pixel(10, 10), before.pixel(10, 10), 3), 0);  // away from it nothing changes
 }
 
 }  // namespace
