@@ -90,9 +90,29 @@ void refine(const OrientationImage& edges, BallCandidate& c) {
   std::vector<double> r;
   r.reserve(pts.size());
   for (auto& p : pts) r.push_back(std::hypot(p.first - c.centre_x, p.second - c.centre_y));
-  auto k = r.begin() + static_cast<long>(0.8 * (r.size() - 1));
-  std::nth_element(r.begin(), k, r.end());
+  std::vector<double> sorted = r;
+  auto k = sorted.begin() + static_cast<long>(0.8 * (sorted.size() - 1));
+  std::nth_element(sorted.begin(), k, sorted.end());
   c.radius = *k;
+  // Radial agreement: of the edge pixels on the outer ring, the share whose
+  // gradient bin is within one of the radial direction's (in or out).
+  int ring = 0, radial = 0;
+  for (size_t i = 0; i < pts.size(); ++i) {
+    if (r[i] < 0.6 * c.radius || r[i] > 1.3 * c.radius) continue;
+    ++ring;
+    const int bin = edges.at(pts[i].first, pts[i].second);
+    const int out = orientation_bin(static_cast<int>(std::lround(16 * (pts[i].first - c.centre_x))),
+                                    static_cast<int>(std::lround(16 * (pts[i].second - c.centre_y))));
+    for (int towards : {out, (out + kOrientationBins / 2) % kOrientationBins}) {
+      int d = std::abs(bin - towards);
+      d = std::min(d, kOrientationBins - d);
+      if (d <= 1) {
+        ++radial;
+        break;
+      }
+    }
+  }
+  c.radial = ring ? static_cast<double>(radial) / ring : 0;
 }
 
 // Candidates whose windows overlap are one object: keep the most uniform.
@@ -118,8 +138,12 @@ BallResult search_balls(const OrientationImage& edges, const HistogramIntegral& 
   Search search(integral, o, root);
   search.search_ball(0, 0, 0);
   BallResult result = search.result;
-  for (BallCandidate& c : result.candidates) refine(edges, c);
-  result.candidates = merge(std::move(result.candidates));
+  std::vector<BallCandidate> kept;
+  for (BallCandidate& c : result.candidates) {
+    refine(edges, c);
+    if (!o.outlier_tests || c.radial >= o.min_radial) kept.push_back(c);
+  }
+  result.candidates = merge(std::move(kept));
   result.edge_pixels = edges.edge_pixels;
   return result;
 }

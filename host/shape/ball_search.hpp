@@ -2,7 +2,8 @@
 // the overlapped binary search of algorithm 2 over windows of the
 // histogram integral image, a memo table for the windows the overlap
 // reaches twice, the depth limit, then the outlier tests 11.11 (uniform
-// histogram) and 11.12 (edge count against the window's size).
+// histogram) and 11.12 (edge count against the window's size), and ours:
+// the outline's gradients point along the radius.
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -20,6 +21,10 @@ struct BallOptions {
   int min_window = 8;       // pixels: no window smaller than the smallest ball
   double alpha = 0.6;       // eq. 11.11: sigma < alpha mu
   double beta = 0.35;       // eq. 11.12: pi/2 d (1 - beta) < n < 4 d (1 + beta)
+  // Not in the thesis: of the edge pixels on the candidate's outer ring,
+  // at least this share has a gradient within one bin of the radius (in
+  // or out). Chance is 6 bins of 18, a third; a ball's outline is radial.
+  double min_radial = 0.55;
   bool outlier_tests = true;
   // A ball lies on the carpet: a candidate wholly above the horizon's
   // top-most row is dropped (11.1.5's over-horizon argument); -1: none.
@@ -34,6 +39,9 @@ struct BallCandidate {
   // From the window's edge pixels: their centroid, and the distance from it
   // that 80 % of them are within (the ball's own markings lie inside).
   double centre_x = 0, centre_y = 0, radius = 0;
+  // The share of the edge pixels between 0.6 and 1.3 radii whose gradient
+  // is radial within one bin (min_radial's measure).
+  double radial = 0;
 };
 
 struct BallResult {

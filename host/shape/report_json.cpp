@@ -70,7 +70,7 @@ std::string ball_json(const std::string& image, int width, int height, const Bal
            "], \"radius\": " + number(c.radius) + ", \"window\": [" + std::to_string(c.x) + ", " +
            std::to_string(c.y) + ", " + std::to_string(c.size) + "], \"level\": " + std::to_string(c.level) +
            ", \"edge_pixels\": " + std::to_string(c.edge_pixels) + ", \"uniformity\": " + number(c.uniformity * 100) +
-           "e-2}";
+           "e-2, \"radial\": " + number(c.radial * 100) + "e-2}";
   }
   return out + "\n]}\n";
 }

@@ -21,7 +21,7 @@ const char* const kShapeRunUsage =
     "    --threshold N       edge magnitude after non-maxima suppression\n"
     "    --horizon ROW       no candidate wholly above it (a ball lies on the carpet)\n"
     "    --luma              edges of the luma only (a black and white ball), not the strongest colour channel\n"
-    "    --max-zeros N  --depth N  --min-window N  --alpha A  --beta B  --no-outlier-tests\n";
+    "    --max-zeros N  --depth N  --min-window N  --alpha A  --beta B  --min-radial R  --no-outlier-tests\n";
 
 namespace {
 
@@ -91,7 +91,7 @@ RunOptions parse_run_options(const std::vector<std::string>& args) {
     if (a.rfind("--", 0) != 0) throw UsageError("unexpected argument '" + a + "'");
     static const char* const kValued[] = {"--image", "--algo", "--opt", "--overlay", "--horizon", "--circle",
                                           "--gradient", "--threshold", "--seed", "--max-zeros", "--depth",
-                                          "--min-window", "--alpha", "--beta"};
+                                          "--min-window", "--alpha", "--beta", "--min-radial"};
     bool known = false;
     for (const char* k : kValued) known = known || a == k;
     if (!known) throw UsageError("unknown option '" + a + "'");
@@ -126,6 +126,7 @@ RunOptions parse_run_options(const std::vector<std::string>& args) {
     else if (a == "--min-window") r.ball.min_window = static_cast<int>(whole_number(a, v, 2, kMaxImageSide));
     else if (a == "--alpha") r.ball.alpha = real_number(a, v, 0, 10);
     else if (a == "--beta") r.ball.beta = real_number(a, v, 0, 1);
+    else if (a == "--min-radial") r.ball.min_radial = real_number(a, v, 0, 1);
   }
   if (r.image.empty()) throw UsageError("--image is required");
   return r;

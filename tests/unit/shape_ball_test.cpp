@@ -143,6 +143,31 @@ TEST(ShapeBall, OutlierTestsRejectWhatIsNotRound) {
   EXPECT_TRUE(detect_balls(half.im, strict).candidates.empty());
 }
 
+TEST(ShapeBall, RadialTestRejectsAClusterOfSmallBlobs) {
+  // 3x3 blobs of 5 px radius: a window over them has every orientation, a
+  // uniform histogram and an edge count 11.12 accepts, but the cluster's
+  // outline is not one circle.
+  Grey g = flat(256, 256, 60);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) disc(g, 110 + 13 * i, 100 + 13 * j, 5, 200);
+  BallOptions o;
+  o.min_window = 64;  // no window small enough for one blob alone
+  o.min_radial = 0;
+  const BallResult loose = detect_balls(g.im, o);
+  ASSERT_FALSE(loose.candidates.empty());
+  EXPECT_LT(loose.candidates[0].radial, 0.55);
+  o.min_radial = 0.55;
+  const BallResult strict = detect_balls(g.im, o);
+  for (const BallCandidate& c : strict.candidates)
+    ADD_FAILURE() << c.x << "," << c.y << " " << c.size << " radial " << c.radial << " r " << c.radius << " n " << c.edge_pixels;
+  // A disc's outline is radial.
+  Grey d = flat(256, 256, 60);
+  disc(d, 120, 110, 15, 200);
+  const BallResult one = detect_balls(d.im, o);
+  ASSERT_EQ(one.candidates.size(), 1u);
+  EXPECT_GT(one.candidates[0].radial, 0.9);
+}
+
 struct BallView {
   world::CameraIntrinsics k = vga_pinhole();
   world::CameraPose pose;

@@ -141,8 +141,16 @@ TEST_F(ShapeRealImages, TheBallIsFoundWithFewFalsePositives) {
     std::printf("  %s: %zu candidates, %d calls\n", name, none.candidates.size(), none.calls);
     false_positives += static_cast<int>(none.candidates.size());
   }
-  // Measured 21: the NAO robots' round white parts and boxes beside the field (docs/shape_vision.md).
-  EXPECT_LE(false_positives, 25) << "over five frames without a ball";
+  // Measured 1 (21 without the radial test: the NAO robots' round white
+  // parts, boxes beyond the field; docs/shape_vision.md).
+  EXPECT_LE(false_positives, 3) << "over five frames without a ball";
+  o.min_radial = 0;
+  int without_radial = 0;
+  for (const char* name : kFieldImages) {
+    o.horizon_row = horizon_of(name);
+    without_radial += static_cast<int>(detect_balls(read_image(path_of(name, ".ppm")), o).candidates.size());
+  }
+  EXPECT_GT(without_radial, false_positives);
 }
 
 }  // namespace
