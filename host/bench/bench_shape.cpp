@@ -67,12 +67,6 @@ struct Frame {
 // Table 11.1's test: on a penalty mark (1.8 m before the blue goal), facing
 // the yellow goal across the field, the 2009 head's 0.57 m, 10 deg down;
 // the fish-eye's 180-degree image circle inscribed in the frame's height.
-world::CameraIntrinsics fisheye_in_height() {
-  world::CameraIntrinsics k = vga_fisheye();
-  k.horizontal_fov_deg = 240;  // f = 320 / (120 deg) = 152.8 px: the circle's radius f pi/2 = 240 px
-  return k;
-}
-
 Frame rendered(const char* name, const world::CameraIntrinsics& k, bool fisheye) {
   world::CameraScene scene;
   scene.ball[0] = -0.6, scene.ball[1] = 0.3;
@@ -120,7 +114,7 @@ std::vector<Frame> frames() {
   } catch (const ImageError&) {
   }
   out.push_back(rendered("rendered_pinhole", vga_pinhole(), false));
-  out.push_back(rendered("rendered_fisheye", fisheye_in_height(), true));
+  out.push_back(rendered("rendered_fisheye", vga_fisheye(), true));
   return out;
 }
 

@@ -29,6 +29,9 @@ world::CameraIntrinsics vga_pinhole() {
 world::CameraIntrinsics vga_fisheye() {
   world::CameraIntrinsics k = world::fisheye_camera();
   k.width = 640, k.height = 480;
+  // The 180-degree image circle inscribed in the 480 rows, black around it
+  // (thesis fig. 11.8): f = 320 px / 120 deg = 152.8 px, radius f pi/2 = 240 px.
+  k.horizontal_fov_deg = 240;
   return k;
 }
 

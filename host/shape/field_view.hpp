@@ -19,7 +19,8 @@ struct ViewNoise {
   bool blur = true;    // a 3x3 binomial kernel: the lens's spot, so edges are not single pixel steps
 };
 
-// VGA by default: a 64-degree pinhole (f = 512 px) or the 160-degree fish-eye.
+// VGA: a 64-degree pinhole (f = 512 px), or the equidistant fish-eye with
+// its 180-degree image circle inscribed in the frame's height (fig. 11.8).
 world::CameraIntrinsics vga_pinhole();
 world::CameraIntrinsics vga_fisheye();
 
