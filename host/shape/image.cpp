@@ -74,7 +74,17 @@ RgbImage read_ppm(const std::string& path) {
   int maxval = ppm_number(f.get(), path, "maxval");
   check_size(path, image.width, image.height);
   if (maxval != 255) throw ImageError(path + ": PPM maxval " + std::to_string(maxval) + ", only 255 is supported");
-  image.rgb.resize(3 * static_cast<size_t>(image.width) * image.height);
+  // What the header promises must be in the file before it is allocated.
+  const size_t need = 3 * static_cast<size_t>(image.width) * image.height;
+  const long here = std::ftell(f.get());
+  if (here >= 0 && std::fseek(f.get(), 0, SEEK_END) == 0) {
+    const long end = std::ftell(f.get());
+    if (end - here < static_cast<long>(need))
+      throw ImageError(path + ": truncated PPM: " + std::to_string(end - here) + " of " + std::to_string(need) +
+                       " pixel bytes");
+    std::fseek(f.get(), here, SEEK_SET);
+  }
+  image.rgb.resize(need);
   size_t got = std::fread(image.rgb.data(), 1, image.rgb.size(), f.get());
   if (got != image.rgb.size())
     throw ImageError(path + ": truncated PPM: " + std::to_string(got) + " of " + std::to_string(image.rgb.size()) +

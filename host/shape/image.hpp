@@ -29,8 +29,9 @@ struct GreyImage {
   uint8_t at(int x, int y) const { return value[static_cast<size_t>(y) * width + x]; }
 };
 
-// The largest side read: 16384 pixels (a 16k x 16k RGB is 768 MB).
-constexpr int kMaxImageSide = 16384;
+// The largest side read: 8192 pixels (an 8k x 8k RGB is 192 MB; robot
+// cameras are far smaller).
+constexpr int kMaxImageSide = 8192;
 
 RgbImage read_ppm(const std::string& path);
 RgbImage read_png(const std::string& path);  // 8-bit grey, grey+alpha, RGB, RGBA, palette; alpha dropped

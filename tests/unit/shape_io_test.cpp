@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -82,6 +83,38 @@ TEST(ShapeIo, BadFilesSayWhatIsWrong) {
   EXPECT_NE(error_of(temp_path("cut.png")).find("bad PNG"), std::string::npos);
   EXPECT_THROW(write_png("/nonexistent-dir/x.png", gradient_image(4, 4)), ImageError);
   EXPECT_THROW(write_png(temp_path("e.png"), RgbImage{}), ImageError);
+}
+
+// Bytes of good files flipped, cut and grown at random: every read either
+// succeeds with a consistent image or throws ImageError (ASan and UBSan
+// watch the rest).
+TEST(ShapeIo, MutatedFilesNeverCrash) {
+  write_png(temp_path("m.png"), gradient_image(40, 30));
+  std::ifstream in(temp_path("m.png"), std::ios::binary);
+  const std::string png((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const RgbImage im = gradient_image(40, 30);
+  const std::string ppm = "P6\n40 30\n255\n" + std::string(im.rgb.begin(), im.rgb.end());
+  std::mt19937 rng(11);
+  int errors = 0, reads = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    std::string bytes = trial % 2 ? png : ppm;
+    const int flips = 1 + static_cast<int>(rng() % 4);
+    for (int i = 0; i < flips; ++i) {
+      size_t at = rng() % std::min<size_t>(bytes.size(), trial % 3 ? 64 : bytes.size());  // headers more often
+      bytes[at] = static_cast<char>(rng());
+    }
+    if (trial % 5 == 0) bytes.resize(rng() % bytes.size());
+    write_bytes(temp_path("mutated"), bytes);
+    try {
+      const RgbImage r = read_image(temp_path("mutated"));
+      EXPECT_EQ(r.rgb.size(), 3 * static_cast<size_t>(r.width) * r.height);
+      ++reads;
+    } catch (const ImageError&) {
+      ++errors;
+    }
+  }
+  EXPECT_GT(errors, 30);  // the mutations did reach the checks
+  EXPECT_GT(reads, 0);
 }
 
 RunOptions parse(std::vector<std::string> args) { return parse_run_options(args); }
