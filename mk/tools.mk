@@ -22,7 +22,7 @@ tools: $(TOOL_BIN)
 
 # make bench: each benchmark prints lines "RESULT <name> <value> <unit> <limit|null>";
 # tools/bench.sh gathers them into a table and build/bench/results.json.
-bench: deps deps-bench
+bench: deps
 	@$(MAKE) --no-print-directory -j$(JOBS) avr host $(BENCH_BIN)
 	@tools/bench.sh $(BUILD)/bench $(BENCH_BIN)
 
@@ -39,6 +39,7 @@ docs: $(BUILD)/host/regmap
 
 # bench_shape measures host/shape against OpenCV: its own compile and link
 # rules add OpenCV (deps-bench installs it; `make test` never builds this).
+bench: deps-bench
 OPENCV_CFLAGS = $(shell pkg-config --cflags opencv4 2>/dev/null)
 OPENCV_LIBS = -lopencv_imgproc -lopencv_core
 $(BUILD)/host/obj/host/bench/bench_shape.o: host/bench/bench_shape.cpp mk/host.mk
