@@ -2,7 +2,6 @@
 
 #include <png.h>
 
-#include <csetjmp>
 #include <cstdio>
 #include <cstring>
 #include <memory>
@@ -49,18 +48,6 @@ void check_size(const std::string& path, long width, long height) {
                      std::to_string(kMaxImageSide) + " a side");
 }
 
-// libpng reports errors through longjmp; its message is kept for the exception.
-struct PngErrors {
-  std::jmp_buf jump;
-  char message[200] = "";
-};
-void png_error_fn(png_structp png, png_const_charp message) {
-  auto* errors = static_cast<PngErrors*>(png_get_error_ptr(png));
-  std::snprintf(errors->message, sizeof errors->message, "%s", message);
-  std::longjmp(errors->jump, 1);
-}
-void png_warning_fn(png_structp, png_const_charp) {}
-
 }  // namespace
 
 RgbImage read_ppm(const std::string& path) {
@@ -92,49 +79,36 @@ RgbImage read_ppm(const std::string& path) {
   return image;
 }
 
+// libpng's simplified API (as host/view/png.cpp): any PNG to 8-bit RGB,
+// errors as messages, no longjmp through our frames; the size is checked
+// between the header and the pixels.
 RgbImage read_png(const std::string& path) {
-  File f = open_or_throw(path, "rb");
-  unsigned char signature[8];
-  if (std::fread(signature, 1, 8, f.get()) != 8 || png_sig_cmp(signature, 0, 8) != 0)
-    throw ImageError(path + ": not a PNG file");
-  PngErrors errors;
-  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &errors, png_error_fn, png_warning_fn);
-  png_infop info = png ? png_create_info_struct(png) : nullptr;
-  if (!info) {
-    png_destroy_read_struct(&png, nullptr, nullptr);
-    throw ImageError(path + ": out of memory for the PNG decoder");
+  {
+    File f = open_or_throw(path, "rb");
+    unsigned char signature[8];
+    if (std::fread(signature, 1, 8, f.get()) != 8 || png_sig_cmp(signature, 0, 8) != 0)
+      throw ImageError(path + ": not a PNG file");
   }
+  png_image png;
+  std::memset(&png, 0, sizeof png);
+  png.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&png, path.c_str())) throw ImageError(path + ": bad PNG: " + png.message);
+  try {
+    check_size(path, png.width, png.height);
+  } catch (...) {
+    png_image_free(&png);
+    throw;
+  }
+  png.format = PNG_FORMAT_RGB;
   RgbImage image;
-  std::vector<png_bytep> rows;
-  // Nothing with a destructor is created between setjmp and the decoding below.
-  if (setjmp(errors.jump)) {
-    png_destroy_read_struct(&png, &info, nullptr);
-    throw ImageError(path + ": bad PNG: " + errors.message);
+  image.width = static_cast<int>(png.width);
+  image.height = static_cast<int>(png.height);
+  image.rgb.resize(PNG_IMAGE_SIZE(png));
+  if (!png_image_finish_read(&png, nullptr, image.rgb.data(), 0, nullptr)) {
+    const std::string message = png.message;
+    png_image_free(&png);
+    throw ImageError(path + ": bad PNG: " + message);
   }
-  png_init_io(png, f.get());
-  png_set_sig_bytes(png, 8);
-  png_set_user_limits(png, kMaxImageSide, kMaxImageSide);
-  png_read_info(png, info);
-  png_uint_32 width = png_get_image_width(png, info), height = png_get_image_height(png, info);
-  png_set_strip_16(png);
-  png_set_palette_to_rgb(png);
-  png_set_expand_gray_1_2_4_to_8(png);
-  png_set_gray_to_rgb(png);
-  png_set_strip_alpha(png);
-  png_set_interlace_handling(png);  // Adam7 files decode whole by png_read_image
-  png_read_update_info(png, info);
-  if (png_get_channels(png, info) != 3 || png_get_bit_depth(png, info) != 8) {
-    png_destroy_read_struct(&png, &info, nullptr);
-    throw ImageError(path + ": PNG colour type not supported");
-  }
-  image.width = static_cast<int>(width);
-  image.height = static_cast<int>(height);
-  image.rgb.resize(3 * static_cast<size_t>(width) * height);
-  rows.resize(height);
-  for (png_uint_32 y = 0; y < height; ++y) rows[y] = image.pixel(0, static_cast<int>(y));
-  png_read_image(png, rows.data());
-  png_read_end(png, nullptr);
-  png_destroy_read_struct(&png, &info, nullptr);
   return image;
 }
 
@@ -152,28 +126,14 @@ RgbImage read_image(const std::string& path) {
 void write_png(const std::string& path, const RgbImage& image) {
   if (image.width <= 0 || image.height <= 0 || image.rgb.size() != 3 * static_cast<size_t>(image.width) * image.height)
     throw ImageError(path + ": nothing to write (empty or inconsistent image)");
-  File f = open_or_throw(path, "wb");
-  PngErrors errors;
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &errors, png_error_fn, png_warning_fn);
-  png_infop info = png ? png_create_info_struct(png) : nullptr;
-  if (!info) {
-    png_destroy_write_struct(&png, nullptr);
-    throw ImageError(path + ": out of memory for the PNG encoder");
-  }
-  std::vector<png_bytep> rows(image.height);
-  for (int y = 0; y < image.height; ++y) rows[y] = const_cast<png_bytep>(image.pixel(0, y));
-  if (setjmp(errors.jump)) {
-    png_destroy_write_struct(&png, &info);
-    throw ImageError(path + ": cannot write PNG: " + errors.message);
-  }
-  png_init_io(png, f.get());
-  png_set_IHDR(png, info, image.width, image.height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
-               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_write_info(png, info);
-  png_write_image(png, rows.data());
-  png_write_end(png, nullptr);
-  png_destroy_write_struct(&png, &info);
-  if (std::fflush(f.get()) != 0) throw ImageError(path + ": cannot write (" + std::strerror(errno) + ")");
+  png_image png;
+  std::memset(&png, 0, sizeof png);
+  png.version = PNG_IMAGE_VERSION;
+  png.width = static_cast<png_uint_32>(image.width);
+  png.height = static_cast<png_uint_32>(image.height);
+  png.format = PNG_FORMAT_RGB;
+  if (!png_image_write_to_file(&png, path.c_str(), 0, image.rgb.data(), 0, nullptr))
+    throw ImageError(path + ": cannot write PNG: " + png.message);
 }
 
 GreyImage luma_of(const RgbImage& image) {
