@@ -62,6 +62,11 @@ $(eval $(call atmega8_image,vision_fw,$(VISION_SRC),-Ivision_fw -Ivision_fw/boar
 CM5_OS_SRC := $(wildcard cm5_os/os/*.cpp)
 CM5_OS_INC := -Icm5_os -Icm5_os/boards/cm5
 $(eval $(call atmega128_image,cm5_os,cm5_os/main.cpp $(CM5_OS_SRC),$(CM5_OS_INC)))
+# walk_kin_test: the leg kinematics in fixed point and float on the
+# ATmega128 for simavr (tests/avr/walk_kin_test, docs/kinematics.md).
+WALK_KIN_SRC := $(addprefix cm5_os/walk/,dh.cpp pieper.cpp pik.cpp fixed.cpp)
+$(eval $(call atmega128_image,walk_kin_test,$(wildcard tests/avr/walk_kin_test/*.cpp) $(WALK_KIN_SRC),-Icm5_os -Itests/avr/cm5_board -Itests/avr/walk_kin_test))
+FIRMWARES += walk_kin_test
 $(eval $(call atmega128_image,cm5_os_test,$(wildcard tests/avr/cm5_os_test/*.cpp) $(CM5_OS_SRC),$(CM5_OS_INC) -Itests/avr/cm5_os_test))
 
 define avr_image
