@@ -4,6 +4,7 @@
 // results drawn on the image with --overlay. docs/shape_vision.md.
 //
 //   build/host/shape_run --image F.ppm|F.png [--algo gvg|ball] [--opt LIST] [--overlay out.png]
+//   build/host/shape_run --render X,Y,Z,YAW,PITCH [--lens fisheye] [--ball X,Y] ...  (the simulated field)
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -15,9 +16,9 @@
 int main(int argc, char** argv) {
   using namespace host::shape;
   try {
-    const RunOptions o = parse_run_options(std::vector<std::string>(argv + 1, argv + argc));
+    RunOptions o = parse_run_options(std::vector<std::string>(argv + 1, argv + argc));
     if (o.help) return std::fputs(kShapeRunUsage, stdout), 0;
-    RgbImage image = read_image(o.image);
+    RgbImage image = load_input(o);
     const GreyImage luma = luma_of(image);
     std::string json;
     if (o.algo == Algorithm::kGvg) {

@@ -6,11 +6,15 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "host/shape/field_view.hpp"
+
 namespace host {
 namespace shape {
 
 const char* const kShapeRunUsage =
     "usage: shape_run --image F.ppm|F.png [--algo gvg|ball] [--opt LIST] [--overlay out.png]\n"
+    "       shape_run --render X,Y,Z,YAW,PITCH [--lens pinhole|fisheye] [--ball X,Y] ...   the simulated field\n"
+    "                 (camera in m and degrees, pitch down; VGA; horizon and fish-eye circle from the pose)\n"
     "  GVG (thesis 11.1):\n"
     "    --opt LIST          table 11.1's optimisations, comma-separated: all (default), none,\n"
     "                        quarter, horizon, circle, random to switch one on, -NAME to switch it off\n"
@@ -91,7 +95,8 @@ RunOptions parse_run_options(const std::vector<std::string>& args) {
     if (a.rfind("--", 0) != 0) throw UsageError("unexpected argument '" + a + "'");
     static const char* const kValued[] = {"--image", "--algo", "--opt", "--overlay", "--horizon", "--circle",
                                           "--gradient", "--threshold", "--seed", "--max-zeros", "--depth",
-                                          "--min-window", "--alpha", "--beta", "--min-radial"};
+                                          "--min-window", "--alpha", "--beta", "--min-radial", "--render",
+                                          "--lens", "--ball"};
     bool known = false;
     for (const char* k : kValued) known = known || a == k;
     if (!known) throw UsageError("unknown option '" + a + "'");
@@ -127,9 +132,42 @@ RunOptions parse_run_options(const std::vector<std::string>& args) {
     else if (a == "--alpha") r.ball.alpha = real_number(a, v, 0, 10);
     else if (a == "--beta") r.ball.beta = real_number(a, v, 0, 1);
     else if (a == "--min-radial") r.ball.min_radial = real_number(a, v, 0, 1);
+    else if (a == "--render") {
+      RenderRequest& q = r.render;
+      int used = 0;
+      if (std::sscanf(v.c_str(), "%lf,%lf,%lf,%lf,%lf%n", &q.x, &q.y, &q.z, &q.yaw_deg, &q.pitch_deg, &used) != 5 ||
+          v[used] != '\0' || !std::isfinite(q.x + q.y + q.z + q.yaw_deg + q.pitch_deg) || !(q.z > 0 && q.z < 10) ||
+          std::fabs(q.pitch_deg) > 90)
+        throw UsageError("--render '" + v + "': expected X,Y,Z,YAW,PITCH (m, degrees; 0 < Z < 10, |PITCH| <= 90)");
+      q.on = true;
+    } else if (a == "--lens") {
+      if (v == "fisheye") r.render.fisheye = true;
+      else if (v == "pinhole") r.render.fisheye = false;
+      else throw UsageError("--lens '" + v + "': expected pinhole or fisheye");
+    } else if (a == "--ball") {
+      int used = 0;
+      if (std::sscanf(v.c_str(), "%lf,%lf%n", &r.render.ball_x, &r.render.ball_y, &used) != 2 || v[used] != '\0' ||
+          !std::isfinite(r.render.ball_x + r.render.ball_y))
+        throw UsageError("--ball '" + v + "': expected X,Y (m)");
+    }
   }
-  if (r.image.empty()) throw UsageError("--image is required");
+  if (r.image.empty() == !r.render.on) throw UsageError("one of --image and --render is required");
   return r;
+}
+
+RgbImage load_input(RunOptions& r) {
+  if (!r.render.on) return read_image(r.image);
+  const RenderRequest& q = r.render;
+  constexpr double kDeg = 3.14159265358979323846 / 180;
+  const world::CameraIntrinsics k = q.fisheye ? vga_fisheye() : vga_pinhole();
+  const world::CameraPose pose = world::camera_looking(q.x, q.y, q.z, q.yaw_deg * kDeg, q.pitch_deg * kDeg);
+  world::CameraScene scene;
+  scene.ball[0] = q.ball_x, scene.ball[1] = q.ball_y;
+  if (r.gvg.horizon_row < 0) r.gvg.horizon_row = r.ball.horizon_row = horizon_row(k, pose);
+  if (q.fisheye && r.gvg.circle_radius <= 0)
+    r.gvg.circle_x = k.cx(), r.gvg.circle_y = k.cy(), r.gvg.circle_radius = k.focal_px() * 1.5707963267948966;
+  r.image = "render:" + std::to_string(q.x) + "," + std::to_string(q.y) + "," + std::to_string(q.z);
+  return render_view(k, pose, scene);
 }
 
 }  // namespace shape

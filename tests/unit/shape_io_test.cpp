@@ -150,8 +150,27 @@ TEST(ShapeIo, CommandLine) {
   EXPECT_TRUE(parse({"--help"}).help);
 }
 
+TEST(ShapeIo, RenderedInputCarriesItsHorizonAndCircle) {
+  RunOptions o = parse({"--render", "-1.2,0,0.57,0,10", "--lens", "fisheye", "--ball", "-0.6,0.3"});
+  const RgbImage im = load_input(o);
+  EXPECT_EQ(im.width, 640);
+  EXPECT_EQ(im.height, 480);
+  EXPECT_GT(o.gvg.horizon_row, 0);
+  EXPECT_EQ(o.ball.horizon_row, o.gvg.horizon_row);
+  EXPECT_NEAR(o.gvg.circle_radius, 240, 0.5);  // the fish-eye's circle inscribed in the height
+  o = parse({"--render", "-1.2,0,0.57,0,10", "--horizon", "33"});
+  load_input(o);
+  EXPECT_EQ(o.gvg.horizon_row, 33);  // given wins
+  EXPECT_EQ(o.gvg.circle_radius, 0);
+}
+
 TEST(ShapeIo, BadArgumentsNameThemselves) {
-  EXPECT_EQ(usage_error({}), "--image is required");
+  EXPECT_EQ(usage_error({}), "one of --image and --render is required");
+  EXPECT_EQ(usage_error({"--image", "f", "--render", "0,0,0.5,0,10"}), "one of --image and --render is required");
+  EXPECT_NE(usage_error({"--render", "0,0,0.5,0"}).find("X,Y,Z,YAW,PITCH"), std::string::npos);
+  EXPECT_NE(usage_error({"--render", "0,0,-1,0,10"}).find("0 < Z < 10"), std::string::npos);
+  EXPECT_NE(usage_error({"--render", "0,0,0.5,0,10", "--lens", "zoom"}).find("--lens 'zoom'"), std::string::npos);
+  EXPECT_NE(usage_error({"--render", "0,0,0.5,0,10", "--ball", "1"}).find("--ball '1'"), std::string::npos);
   EXPECT_EQ(usage_error({"--image"}), "--image needs a value");
   EXPECT_NE(usage_error({"--image", "f", "--algo", "canny"}).find("--algo 'canny'"), std::string::npos);
   EXPECT_NE(usage_error({"--image", "f", "--opt", "quater"}).find("--opt 'quater'"), std::string::npos);
