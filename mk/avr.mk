@@ -51,7 +51,7 @@ endef
 # servo_fw is the AX-12 build; the RX boards differ only in their board
 # header. io_fw is the IO board (thesis 3.2.6). vision_fw is the vision
 # module (thesis 10): its 4 KB colour LUT counts in its flash.
-FIRMWARES := servo_fw servo_fw_rx28 servo_fw_rx64 io_fw vision_fw cm5_os cm5_os_test
+FIRMWARES := servo_fw servo_fw_rx28 servo_fw_rx64 io_fw vision_fw cm5_os cm5_os_test cm5_csbp
 $(eval $(call atmega8_image,servo_fw,$(SERVO_SRC),-Iservo_fw -Iservo_fw/boards/ax12))
 $(eval $(call atmega8_image,servo_fw_rx28,$(SERVO_SRC),-Iservo_fw -Iservo_fw/boards/rx28))
 $(eval $(call atmega8_image,servo_fw_rx64,$(SERVO_SRC),-Iservo_fw -Iservo_fw/boards/rx64))
@@ -59,15 +59,21 @@ $(eval $(call atmega8_image,io_fw,$(IO_SRC),-Iio_fw -Iio_fw/boards/gpio))
 $(eval $(call atmega8_image,vision_fw,$(VISION_SRC),-Ivision_fw -Ivision_fw/boards/camera))
 # cm5_os (docs/cm5_os.md); cm5_os_test is the scheduler's test image for
 # simavr (tests/avr/cm5_os_test: the scenario is read from port A at reset).
-CM5_OS_SRC := $(wildcard cm5_os/os/*.cpp)
-CM5_OS_INC := -Icm5_os -Icm5_os/boards/cm5
-$(eval $(call atmega128_image,cm5_os,cm5_os/main.cpp $(CM5_OS_SRC),$(CM5_OS_INC)))
+# os/ is the portable kernel, os/avr its AVR port (os/host the host's, mk/host.mk).
+CM5_OS_SRC := $(wildcard cm5_os/os/*.cpp) $(wildcard cm5_os/os/avr/*.cpp)
+CM5_BUS_SRC := $(wildcard cm5_os/bus/*.cpp)
+CM5_OS_INC := -Icm5_os -Icm5_os/os/avr -Icm5_os/boards/cm5
+$(eval $(call atmega128_image,cm5_os,cm5_os/main.cpp $(CM5_OS_SRC) $(CM5_BUS_SRC),$(CM5_OS_INC)))
 # walk_kin_test: the leg kinematics in fixed point and float on the
 # ATmega128 for simavr (tests/avr/walk_kin_test, docs/kinematics.md).
 WALK_KIN_SRC := $(addprefix cm5_os/walk/,dh.cpp pieper.cpp pik.cpp fixed.cpp)
 $(eval $(call atmega128_image,walk_kin_test,$(wildcard tests/avr/walk_kin_test/*.cpp) $(WALK_KIN_SRC),-Icm5_os -Itests/avr/cm5_board -Itests/avr/walk_kin_test))
 FIRMWARES += walk_kin_test
 $(eval $(call atmega128_image,cm5_os_test,$(wildcard tests/avr/cm5_os_test/*.cpp) $(CM5_OS_SRC),$(CM5_OS_INC) -Itests/avr/cm5_os_test))
+# cm5_csbp: the world model, team station and CSBP engines on the OS's
+# threads (tests/avr/cm5_csbp), for simavr and make size.
+CM5_CSBP_SRC := $(foreach d,world comm csbp,$(wildcard cm5_os/$(d)/*.cpp))
+$(eval $(call atmega128_image,cm5_csbp,$(wildcard tests/avr/cm5_csbp/*.cpp) $(CM5_OS_SRC) $(CM5_CSBP_SRC),$(CM5_OS_INC) -Itests/avr/cm5_csbp))
 
 define avr_image
 $(1).obj := $$(patsubst %.cpp,$(AVR_DIR)/$(1)/%.o,$$($(1).src) $(MCU_AVR_SRC))
@@ -98,7 +104,6 @@ $(AVR_DIR)/atmega128/%.o: %.cpp mk/avr.mk
 # ATmega128 so that it stays freestanding C++14 that avr-gcc 5.4 accepts.
 WALK_AVR_OBJ := $(patsubst %.cpp,$(AVR_DIR)/atmega128/%.o,$(wildcard cm5_os/walk/*.cpp))
 -include $(WALK_AVR_OBJ:.o=.d)
-
 avr: $(AVR_IMAGES) $(M128_OBJ) $(WALK_AVR_OBJ)
 
 # make size: flash = .text + .data, RAM = .data + .bss + .noinit (static
