@@ -19,3 +19,13 @@ deps:
 	fi
 
 .PHONY: deps
+
+# make deps-bench: what only `make bench` needs (OpenCV, the reference the
+# shape-based vision is measured against; docs/shape_vision.md). `make test`
+# never asks for it.
+BENCH_DEB_PACKAGES := libopencv-dev
+
+deps-bench:
+	@$(MAKE) --no-print-directory deps DEB_PACKAGES="$(BENCH_DEB_PACKAGES)"
+
+.PHONY: deps-bench
