@@ -1,0 +1,70 @@
+// The walking engine's bench image for simavr (ATmega128, no OS): the
+// cm5_os walking engine in float, as the CM5 runs it, for 3 s of 10 ms
+// control cycles walking forward at 0.4 m/s in closed_loop.hpp's loop, each
+// step timed by Timer1 at the CPU clock. The figure is one
+// control cycle's engine work (issue 6: at most 1 ms = 16,000 cycles of the
+// 10 ms cycle), in walk_engine_bench_report, then `done`.
+#include <avr/interrupt.h>
+#include <avr/io.h>
+#include <avr/sleep.h>
+#include <stdint.h>
+
+#include "closed_loop.hpp"
+#include "report.hpp"
+
+extern "C" {
+__attribute__((used)) volatile walk_engine_bench::Report walk_engine_bench_report;
+}
+
+namespace {
+
+volatile uint16_t g_overflows;
+
+uint32_t now_cycles() {
+  const uint8_t sreg = SREG;
+  cli();
+  uint16_t low = TCNT1;
+  uint16_t high = g_overflows;
+  if ((TIFR & (1 << TOV1)) && low < 0x8000) ++high;  // wrapped, handler not run yet
+  SREG = sreg;
+  return static_cast<uint32_t>(high) << 16 | low;
+}
+
+walk_engine_bench::ClosedLoop<float> g_loop;
+
+}  // namespace
+
+ISR(TIMER1_OVF_vect) { ++g_overflows; }
+
+int main() {
+  TCCR1A = 0;
+  TCCR1B = 1 << CS10;  // the CPU clock
+  TIMSK = 1 << TOIE1;
+  sei();
+  const uint32_t overhead = [] {
+    uint32_t a = now_cycles();
+    return now_cycles() - a;
+  }();
+
+  uint32_t max = 0, total = 0;
+  for (uint16_t n = 0; n < walk_engine_bench::kSteps; ++n) {
+    g_loop.sense();
+    const uint32_t start = now_cycles();
+    asm volatile("" ::: "memory");
+    g_loop.step();
+    asm volatile("" ::: "memory");
+    uint32_t took = now_cycles() - start - overhead;
+    if (took > max) max = took;
+    total += took;
+    g_loop.act();
+  }
+  walk_engine_bench_report.max_cycles = max;
+  walk_engine_bench_report.total_cycles = total;
+  walk_engine_bench_report.steps_taken = g_loop.engine.state().steps;
+  for (uint8_t s = 0; s < 2; ++s)
+    for (uint8_t j = 0; j < walk::kLegServos; ++j)
+      walk_engine_bench_report.last_goal_mrad[s][j] = static_cast<int16_t>(g_loop.out.joints[s][j] * 1000.0f);
+  walk_engine_bench_report.done = 1;
+  cli();
+  for (;;) sleep_cpu();
+}

@@ -1,0 +1,22 @@
+// What the walking engine's bench image (main.cpp) leaves in RAM for
+// host/bench/bench_walk_avr.cpp and tests/simavr/walk_engine_simavr_test.cpp:
+// the symbol walk_engine_bench_report. Laid out without padding on the AVR
+// and on x86-64 alike (the 4-byte members first).
+#pragma once
+#include <stdint.h>
+
+namespace walk_engine_bench {
+
+constexpr uint16_t kSteps = 300;  // 3 s of control cycles at 10 ms
+
+struct Report {
+  uint32_t max_cycles;    // the longest step
+  uint32_t total_cycles;  // all kSteps steps
+  uint32_t steps_taken;   // the engine's step count (legs exchanged) at the end
+  int16_t last_goal_mrad[2][7];  // the last goals, 1/1000 rad, [side][servo]
+  uint8_t done;
+  uint8_t pad[3];  // 44 bytes on both: no padding anywhere
+};
+static_assert(sizeof(Report) == 44, "the same layout on the AVR and the host");
+
+}  // namespace walk_engine_bench
