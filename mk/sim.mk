@@ -2,8 +2,9 @@
 # with its 22 servos and two IO boards on one bus, commanded only by
 # Dynamixel packets (host/sim/robot_script.hpp): standing, then the scripted
 # sequence (squat, lean, stand on one leg) with a push at the end, on the
-# host backend; the same sequence with every device's real AVR image in
-# simavr; and the servo bench. Report in build/sim/.
+# host backend; the walking engine walking (walk.args below); the scripted
+# sequence with every device's real AVR image in simavr; and the servo
+# bench. Report in build/sim/.
 SIM_DIR := $(BUILD)/sim
 SIM_DEVICES := --device servo:1 --device servo:2:rx28 --device servo:3:rx64
 SIM_ROBOT := $(BUILD)/host/robot_sim --world field --robot fumanoid2009 --seed 1
@@ -36,20 +37,24 @@ sim: deps
 else
 sim: deps
 	@$(MAKE) --no-print-directory -j$(JOBS) avr host $(BUILD)/host/robot_view
-	@rm -rf $(SIM_DIR) && mkdir -p $(SIM_DIR)/stand $(SIM_DIR)/simavr $(SIM_DIR)/bench
+	@rm -rf $(SIM_DIR) && mkdir -p $(SIM_DIR)/stand $(SIM_DIR)/walk $(SIM_DIR)/simavr $(SIM_DIR)/bench
 	$(SIM_ROBOT) --script stand --duration 5 \
 	  --summary $(SIM_DIR)/stand/summary.json --log $(SIM_DIR)/stand/log.csv --plot $(SIM_DIR)/stand
 	$(SIM_ROBOT) --script scripted --duration 20 --push 19:0.3,0,0 \
 	  --summary $(SIM_DIR)/summary.json --log $(SIM_DIR)/log.csv --plot $(SIM_DIR) --monitor $(SIM_DIR)/bus.log \
 	  --scene $(SIM_DIR)/run.scene
 	$(BUILD)/host/robot_view --scene $(SIM_DIR)/run.scene --at 12 --png $(SIM_DIR)/view.png
+	$(SIM_ROBOT) --controller walk $(walk.args) --summary $(SIM_DIR)/walk/summary.json --plot $(SIM_DIR)/walk \
+	  --scene $(SIM_DIR)/walk/run.scene
+	$(BUILD)/host/robot_view --scene $(SIM_DIR)/walk/run.scene --at 5 --png $(SIM_DIR)/walk/view.png
 	$(SIM_ROBOT) --backend simavr --avr-dir $(AVR_DIR) --script scripted --duration 20 \
 	  --summary $(SIM_DIR)/simavr/summary.json --log $(SIM_DIR)/simavr/log.csv --plot $(SIM_DIR)/simavr | $(SIM_QUIET)
 	$(BUILD)/host/robot_sim --world bench $(SIM_DEVICES) --duration 10 --seed 1 \
 	  --summary $(SIM_DIR)/bench/summary.json --log $(SIM_DIR)/bench/log.csv --plot $(SIM_DIR)/bench
 	@echo "sim: report in $(SIM_DIR)/: summary.json, log.csv, bus.log, trunk.png, com.png, contacts.png,"
 	@echo "     view.png (the robot on one leg, 12 s; build/host/robot_view --scene $(SIM_DIR)/run.scene for more),"
-	@echo "     joints.png (the scripted sequence); stand/, simavr/ (every device in simavr), bench/ likewise"
+	@echo "     joints.png (the scripted sequence); walk/ (the walking engine at 0.45 m/s for 20 s, its view.png),"
+	@echo "     stand/, simavr/ (every device in simavr), bench/ likewise"
 endif
 
 .PHONY: sim
