@@ -22,9 +22,11 @@
 #include "cm5_os/walk/dh.hpp"
 #include "cm5_os/walk/numeric_ik.hpp"
 #include "cm5_os/walk/pieper.hpp"
+#include "tests/support/leg_samples.hpp"
 
 namespace {
 
+using leg_samples::random_step;
 using Clock = std::chrono::steady_clock;
 using walk::Pose;
 using walk::Side;
@@ -32,18 +34,6 @@ using walk::Side;
 void result(const char* name, double value, const char* unit, double limit = NAN) {
   if (std::isnan(limit)) std::printf("RESULT %s %.6g %s null\n", name, value, unit);
   else std::printf("RESULT %s %.6g %s %.6g\n", name, value, unit, limit);
-}
-
-// Joints around the crouch, as a walk's steps ask for.
-void random_step(std::mt19937& rng, double q[6]) {
-  std::uniform_real_distribution<double> u(-1, 1);
-  walk::walking_crouch(q);
-  q[walk::kHipYaw] += 0.4 * u(rng);
-  q[walk::kHipRoll] += 0.25 * u(rng);
-  q[walk::kHipPitch] += 0.5 * u(rng);
-  q[walk::kKnee] += 0.6 * u(rng);
-  q[walk::kAnklePitch] += 0.5 * u(rng);
-  q[walk::kAnkleRoll] += 0.25 * u(rng);
 }
 
 double seconds_since(Clock::time_point start) {

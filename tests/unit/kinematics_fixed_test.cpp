@@ -13,9 +13,11 @@
 #include "cm5_os/walk/kin_math.hpp"
 #include "cm5_os/walk/pieper.hpp"
 #include "cm5_os/walk/pik.hpp"
+#include "support/leg_samples.hpp"
 
 namespace {
 
+using leg_samples::random_step;
 using walk::Fixed;
 using walk::Pose;
 using walk::Side;
@@ -65,17 +67,6 @@ TEST(KinematicsFixed, FunctionsMatchCmath) {
   EXPECT_LT(worst_atan2, 4e-8);
   EXPECT_EQ(walk::km::sqrt(Fixed(-1)).raw, 0);
   EXPECT_EQ(walk::km::atan2(Fixed(0), Fixed(0)).raw, 0);
-}
-
-void random_step(std::mt19937& rng, double q[6]) {
-  std::uniform_real_distribution<double> u(-1, 1);
-  walk::walking_crouch(q);
-  q[walk::kHipYaw] += 0.4 * u(rng);
-  q[walk::kHipRoll] += 0.25 * u(rng);
-  q[walk::kHipPitch] += 0.5 * u(rng);
-  q[walk::kKnee] += 0.6 * u(rng);
-  q[walk::kAnklePitch] += 0.5 * u(rng);
-  q[walk::kAnkleRoll] += 0.25 * u(rng);
 }
 
 // FK in fixed point -> Pieper in fixed point, against the double build of

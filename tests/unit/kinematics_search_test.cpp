@@ -13,9 +13,11 @@
 #include "cm5_os/walk/numeric_ik.hpp"
 #include "cm5_os/walk/pieper.hpp"
 #include "cm5_os/walk/search_ik.hpp"
+#include "support/leg_samples.hpp"
 
 namespace {
 
+using leg_samples::random_step;
 using walk::NumericMethod;
 using walk::Pose;
 using walk::Side;
@@ -23,18 +25,6 @@ using walk::Side;
 double distance(const Pose<double>& a, const Pose<double>& b) {
   return std::sqrt((a.p[0] - b.p[0]) * (a.p[0] - b.p[0]) + (a.p[1] - b.p[1]) * (a.p[1] - b.p[1]) +
                    (a.p[2] - b.p[2]) * (a.p[2] - b.p[2]));
-}
-
-// Joints around the walking crouch, as a walk's steps ask for them.
-void random_step(std::mt19937& rng, double q[6]) {
-  std::uniform_real_distribution<double> u(-1, 1);
-  walk::walking_crouch(q);
-  q[walk::kHipYaw] += 0.4 * u(rng);
-  q[walk::kHipRoll] += 0.25 * u(rng);
-  q[walk::kHipPitch] += 0.5 * u(rng);
-  q[walk::kKnee] += 0.6 * u(rng);
-  q[walk::kAnklePitch] += 0.5 * u(rng);
-  q[walk::kAnkleRoll] += 0.25 * u(rng);
 }
 
 struct Tally {

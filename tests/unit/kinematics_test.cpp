@@ -12,9 +12,11 @@
 #include "cm5_os/walk/numeric_ik.hpp"
 #include "cm5_os/walk/pieper.hpp"
 #include "cm5_os/walk/pik.hpp"
+#include "support/leg_samples.hpp"
 
 namespace {
 
+using leg_samples::random_step;
 using walk::Pose;
 using walk::Side;
 using Eigen::AngleAxisd;
@@ -262,17 +264,6 @@ TEST(KinematicsNumeric, JacobianMatchesFiniteDifferences) {
     }
   }
   EXPECT_LT(worst, 1e-6);
-}
-
-void random_step(std::mt19937& rng, double q[6]) {
-  std::uniform_real_distribution<double> u(-1, 1);
-  walk::walking_crouch(q);
-  q[walk::kHipYaw] += 0.4 * u(rng);
-  q[walk::kHipRoll] += 0.25 * u(rng);
-  q[walk::kHipPitch] += 0.5 * u(rng);
-  q[walk::kKnee] += 0.6 * u(rng);
-  q[walk::kAnklePitch] += 0.5 * u(rng);
-  q[walk::kAnkleRoll] += 0.25 * u(rng);
 }
 
 void check_method(walk::NumericMethod method, const char* name, int cap) {
