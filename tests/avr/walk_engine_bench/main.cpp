@@ -10,6 +10,7 @@
 #include <stdint.h>
 
 #include "closed_loop.hpp"
+#include "cycle_timer.hpp"
 #include "report.hpp"
 
 extern "C" {
@@ -18,42 +19,28 @@ __attribute__((used)) volatile walk_engine_bench::Report walk_engine_bench_repor
 
 namespace {
 
-volatile uint16_t g_overflows;
-
-uint32_t now_cycles() {
-  const uint8_t sreg = SREG;
-  cli();
-  uint16_t low = TCNT1;
-  uint16_t high = g_overflows;
-  if ((TIFR & (1 << TOV1)) && low < 0x8000) ++high;  // wrapped, handler not run yet
-  SREG = sreg;
-  return static_cast<uint32_t>(high) << 16 | low;
-}
+using cycle_timer::now;
 
 walk_engine_bench::ClosedLoop<float> g_loop;
 
 }  // namespace
 
-ISR(TIMER1_OVF_vect) { ++g_overflows; }
-
 int main() {
-  TCCR1A = 0;
-  TCCR1B = 1 << CS10;  // the CPU clock
-  TIMSK = 1 << TOIE1;
+  cycle_timer::start();
   sei();
   const uint32_t overhead = [] {
-    uint32_t a = now_cycles();
-    return now_cycles() - a;
+    uint32_t a = now();
+    return now() - a;
   }();
 
   uint32_t max = 0, total = 0;
   for (uint16_t n = 0; n < walk_engine_bench::kSteps; ++n) {
     g_loop.sense();
-    const uint32_t start = now_cycles();
+    const uint32_t start = now();
     asm volatile("" ::: "memory");
     g_loop.step();
     asm volatile("" ::: "memory");
-    uint32_t took = now_cycles() - start - overhead;
+    uint32_t took = now() - start - overhead;
     if (took > max) max = took;
     total += took;
     g_loop.act();

@@ -12,6 +12,7 @@
 #include "walk/kin_math.hpp"
 #include "walk/pieper.hpp"
 #include "walk/pik.hpp"
+#include "cycle_timer.hpp"
 #include "report.hpp"
 
 extern "C" {
@@ -22,28 +23,18 @@ namespace {
 
 using namespace walk_kin_test;
 
-volatile uint16_t g_overflows;
-
-uint32_t now_cycles() {
-  const uint8_t sreg = SREG;
-  cli();
-  uint16_t low = TCNT1;
-  uint16_t high = g_overflows;
-  if ((TIFR & (1 << TOV1)) && low < 0x8000) ++high;  // wrapped, handler not run yet
-  SREG = sreg;
-  return static_cast<uint32_t>(high) << 16 | low;
-}
+using cycle_timer::now;
 
 uint32_t g_overhead;
 
 // The compiler must not move work across the time stamps.
 #define MEASURE(figure, statement)                            \
   do {                                                        \
-    const uint32_t start = now_cycles();                      \
+    const uint32_t start = now();                      \
     asm volatile("" ::: "memory");                            \
     statement;                                                \
     asm volatile("" ::: "memory");                            \
-    cycles[figure] = now_cycles() - start - g_overhead;       \
+    cycles[figure] = now() - start - g_overhead;       \
   } while (0)
 
 template <typename Real>
@@ -96,13 +87,9 @@ void primitives(uint32_t* cycles) {
 
 }  // namespace
 
-ISR(TIMER1_OVF_vect) { g_overflows = static_cast<uint16_t>(g_overflows + 1); }
-
 int main() {
   volatile Report& report = walk_kin_test_report;
-  TCCR1A = 0;
-  TCCR1B = 1 << CS10;  // clk/1
-  TIMSK |= 1 << TOIE1;
+  cycle_timer::start();
   sei();
   {
     uint32_t cycles[1];
