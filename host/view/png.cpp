@@ -1,8 +1,8 @@
 #include "host/view/png.hpp"
 
-#include <png.h>
-
 #include <cstring>
+
+#include "host/image/rgb_image.hpp"
 
 namespace host {
 namespace view {
@@ -10,32 +10,27 @@ namespace view {
 static_assert(sizeof(Colour) == 3, "Image pixels are packed RGB");
 
 bool write_png(const std::string& path, const Image& image, std::string& error) {
-  png_image p;
-  std::memset(&p, 0, sizeof p);
-  p.version = PNG_IMAGE_VERSION;
-  p.width = static_cast<png_uint_32>(image.width);
-  p.height = static_cast<png_uint_32>(image.height);
-  p.format = PNG_FORMAT_RGB;
-  if (!png_image_write_to_file(&p, path.c_str(), 0, image.pixels.data(), 0, nullptr)) {
-    error = path + ": " + p.message;
+  image::RgbImage rgb;
+  rgb.width = image.width;
+  rgb.height = image.height;
+  rgb.rgb.resize(3 * image.pixels.size());
+  if (!image.pixels.empty()) std::memcpy(rgb.rgb.data(), image.pixels.data(), rgb.rgb.size());
+  try {
+    image::write_png(path, rgb);
+  } catch (const image::ImageError& e) {
+    error = e.what();
     return false;
   }
   return true;
 }
 
 bool read_png(const std::string& path, Image& image, std::string& error) {
-  png_image p;
-  std::memset(&p, 0, sizeof p);
-  p.version = PNG_IMAGE_VERSION;
-  if (!png_image_begin_read_from_file(&p, path.c_str())) {
-    error = path + ": " + p.message;
-    return false;
-  }
-  p.format = PNG_FORMAT_RGB;
-  image = Image(static_cast<int>(p.width), static_cast<int>(p.height), Colour{});
-  if (!png_image_finish_read(&p, nullptr, image.pixels.data(), 0, nullptr)) {
-    error = path + ": " + p.message;
-    png_image_free(&p);
+  try {
+    const image::RgbImage rgb = image::read_png(path);
+    image = Image(rgb.width, rgb.height, Colour{});
+    std::memcpy(image.pixels.data(), rgb.rgb.data(), rgb.rgb.size());
+  } catch (const image::ImageError& e) {
+    error = e.what();
     return false;
   }
   return true;

@@ -1,7 +1,6 @@
 #include "host/vision/image_file.hpp"
 
-#include <png.h>
-
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <memory>
@@ -21,103 +20,7 @@ File open(const std::string& path, const char* mode) {
   return f;
 }
 
-// A PPM header number: skips whitespace and # comments.
-long header_number(std::FILE* f, const std::string& path, const char* what) {
-  int c = std::fgetc(f);
-  for (;;) {
-    while (c == ' ' || c == '\t' || c == '\n' || c == '\r') c = std::fgetc(f);
-    if (c != '#') break;
-    while (c != '\n' && c != EOF) c = std::fgetc(f);
-  }
-  long n = -1;
-  while (c >= '0' && c <= '9') {
-    n = (n < 0 ? 0 : n * 10) + (c - '0');
-    if (n > 100000) throw ImageError(path + ": PPM " + what + " too large");
-    c = std::fgetc(f);
-  }
-  if (n < 0) throw ImageError(path + ": PPM header: no " + what);
-  return n;
-}
-
-RgbImage read_ppm(std::FILE* f, const std::string& path) {
-  RgbImage image;
-  image.width = static_cast<int>(header_number(f, path, "width"));
-  image.height = static_cast<int>(header_number(f, path, "height"));
-  long maxval = header_number(f, path, "maxval");
-  if (image.width == 0 || image.height == 0) throw ImageError(path + ": PPM of no pixels");
-  if (maxval != 255) throw ImageError(path + ": PPM maxval " + std::to_string(maxval) + ", only 255 is read");
-  image.rgb.resize(static_cast<size_t>(image.width) * image.height * 3);
-  if (std::fread(image.rgb.data(), 1, image.rgb.size(), f) != image.rgb.size())
-    throw ImageError(path + ": PPM ends before its " + std::to_string(image.width) + "x" +
-                     std::to_string(image.height) + " pixels");
-  return image;
-}
-
-// libpng's errors: the message kept for the ImageError, no print.
-struct PngMessage {
-  char text[128] = "";
-};
-void png_error_quiet(png_structp png, png_const_charp message) {
-  auto* m = static_cast<PngMessage*>(png_get_error_ptr(png));
-  std::snprintf(m->text, sizeof m->text, "%s", message);
-  png_longjmp(png, 1);
-}
-void png_warning_quiet(png_structp, png_const_charp) {}
-
-RgbImage read_png(std::FILE* f, const std::string& path) {
-  PngMessage message;
-  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &message, png_error_quiet, png_warning_quiet);
-  png_infop info = png ? png_create_info_struct(png) : nullptr;
-  if (!info) {
-    png_destroy_read_struct(&png, nullptr, nullptr);
-    throw ImageError(path + ": out of memory for libpng");
-  }
-  RgbImage image;
-  std::vector<png_bytep> rows;
-  // libpng reports errors by longjmp: nothing with a destructor is made
-  // between here and the end of the decode.
-  if (setjmp(png_jmpbuf(png))) {
-    png_destroy_read_struct(&png, &info, nullptr);
-    throw ImageError(path + ": not a readable PNG (" + message.text + ")");
-  }
-  png_init_io(png, f);
-  png_read_info(png, info);
-  png_set_strip_16(png);
-  png_set_strip_alpha(png);
-  png_set_palette_to_rgb(png);
-  png_set_expand_gray_1_2_4_to_8(png);
-  png_set_gray_to_rgb(png);
-  png_read_update_info(png, info);
-  image.width = static_cast<int>(png_get_image_width(png, info));
-  image.height = static_cast<int>(png_get_image_height(png, info));
-  if (png_get_rowbytes(png, info) != static_cast<size_t>(image.width) * 3) {
-    png_destroy_read_struct(&png, &info, nullptr);
-    throw ImageError(path + ": PNG not convertible to 8-bit RGB");
-  }
-  image.rgb.resize(static_cast<size_t>(image.width) * image.height * 3);
-  rows.resize(image.height);
-  for (int y = 0; y < image.height; ++y) rows[y] = &image.rgb[static_cast<size_t>(y) * image.width * 3];
-  png_read_image(png, rows.data());
-  png_destroy_read_struct(&png, &info, nullptr);
-  return image;
-}
-
 }  // namespace
-
-RgbImage read_image(const std::string& path) {
-  File f = open(path, "rb");
-  unsigned char magic[8] = {};
-  size_t n = std::fread(magic, 1, sizeof magic, f.get());
-  if (n >= 2 && magic[0] == 'P' && magic[1] == '6') {
-    std::fseek(f.get(), 2, SEEK_SET);
-    return read_ppm(f.get(), path);
-  }
-  if (n == 8 && png_sig_cmp(magic, 0, 8) == 0) {
-    std::fseek(f.get(), 0, SEEK_SET);
-    return read_png(f.get(), path);
-  }
-  throw ImageError(path + ": neither a binary PPM (P6) nor a PNG");
-}
 
 RgbImage fit_to_camera(const RgbImage& image, const std::string& path) {
   int factor = image.width == 160 && image.height == 120   ? 1

@@ -7,27 +7,20 @@
 // Every reader throws ImageError with the path and what is wrong.
 #pragma once
 #include <cstdint>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "host/image/rgb_image.hpp"
 #include "vision_fw/colour_lut.hpp"
 
 namespace host {
 namespace vision {
 
-struct ImageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+// The host's image and its reader (PPM or PNG by its first bytes).
+using image::ImageError;
+using image::read_image;
+using image::RgbImage;
 
-struct RgbImage {
-  int width = 0, height = 0;
-  std::vector<uint8_t> rgb;  // row-major, 3 bytes a pixel
-  const uint8_t* pixel(int x, int y) const { return &rgb[3 * (static_cast<size_t>(y) * width + x)]; }
-};
-
-// PPM or PNG by its first bytes.
-RgbImage read_image(const std::string& path);
 // 160x120 as it is; 320x240 and 640x480 averaged over 2x2 or 4x4 blocks.
 RgbImage fit_to_camera(const RgbImage& image, const std::string& path);
 // The port's stream: per line 320 nibbles Cb0 Y0 Cr0 Y1 ...

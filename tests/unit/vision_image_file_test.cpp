@@ -50,7 +50,9 @@ void write_ppm(const std::string& path, const RgbImage& im, const std::string& h
   std::fclose(f);
 }
 
-void write_png(const std::string& path, const RgbImage& im) {
+// Written with libpng's row API, not the library's writer: the reader is
+// tested against a file it did not write.
+void write_png_rows(const std::string& path, const RgbImage& im) {
   std::FILE* f = std::fopen(path.c_str(), "wb");
   ASSERT_TRUE(f);
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
@@ -76,7 +78,7 @@ void write_bytes(const std::string& path, const std::string& bytes) {
 TEST(VisionImageFile, PpmAndPngGiveTheSameStreamAndTheBall) {
   RgbImage scene = disc_scene(1);
   write_ppm(temp_path("disc.ppm"), scene);
-  write_png(temp_path("disc.png"), scene);
+  write_png_rows(temp_path("disc.png"), scene);
   RgbImage ppm = host::vision::read_image(temp_path("disc.ppm"));
   RgbImage png = host::vision::read_image(temp_path("disc.png"));
   ASSERT_EQ(ppm.width, 160);
@@ -134,9 +136,9 @@ TEST(VisionImageFile, BadFilesSayWhatIsWrong) {
   write_ppm(temp_path("deep.ppm"), scene, "P6 160 120 65535\n");
   EXPECT_NE(message(temp_path("deep.ppm")).find("maxval"), std::string::npos);
   write_bytes(temp_path("short.ppm"), "P6 160 120 255\nabc");
-  EXPECT_NE(message(temp_path("short.ppm")).find("ends before"), std::string::npos);
+  EXPECT_NE(message(temp_path("short.ppm")).find("truncated"), std::string::npos);
   write_bytes(temp_path("noheader.ppm"), "P6 x");
-  EXPECT_NE(message(temp_path("noheader.ppm")).find("no width"), std::string::npos);
+  EXPECT_NE(message(temp_path("noheader.ppm")).find("width"), std::string::npos);
   write_bytes(temp_path("broken.png"), std::string("\x89PNG\r\n\x1a\n", 8) + "not a png at all");
   EXPECT_NE(message(temp_path("broken.png")).find("PNG"), std::string::npos);
 }
@@ -191,7 +193,7 @@ TEST(VisionRunTool, BadArgumentsExitWith2AndBadFilesWith1) {
 
 TEST(VisionRunTool, ImageLutAndBothBackendsAgree) {
   RgbImage scene = disc_scene(4, 40.5, 90.5, 7);  // a 640x480 file
-  write_png(temp_path("tool.png"), scene);
+  write_png_rows(temp_path("tool.png"), scene);
   host::vision::write_lut(temp_path("tool.lut"), vision_fw::kDefaultLut);
   ToolRun host_run = vision_run("--image " + temp_path("tool.png") + " --lut " + temp_path("tool.lut"));
   ASSERT_EQ(host_run.status, 0) << "is build/host/vision_run built? (make tools)";
