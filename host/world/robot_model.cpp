@@ -118,6 +118,24 @@ void add_arm(RobotModel& m, const Arm& a) {
                 {0, y, a.z - a.upper_len}, kPitchAxis, id++, a.kind, -130, 10));
 }
 
+// A pair of mirrored limbs: the right one at -half_width (the robot's
+// right, -y), the left at +half_width, each with its first servo ID. The
+// right leg is the model's foot 1, the left foot 0.
+void add_legs(RobotModel& m, Leg leg, double half_width, uint8_t right_first_id, uint8_t left_first_id) {
+  Leg right = leg, left = leg;
+  right.y = -half_width, right.first_id = right_first_id, right.side = "right";
+  left.y = half_width, left.first_id = left_first_id, left.side = "left";
+  add_leg(m, right, m.feet[1]);
+  add_leg(m, left, m.feet[0]);
+}
+void add_arms(RobotModel& m, Arm arm, double half_width, uint8_t right_first_id, uint8_t left_first_id) {
+  Arm right = arm, left = arm;
+  right.y = -half_width, right.first_id = right_first_id, right.side = "right";
+  left.y = half_width, left.first_id = left_first_id, left.side = "left";
+  add_arm(m, right);
+  add_arm(m, left);
+}
+
 }  // namespace
 
 int RobotModel::body_index(const std::string& n) const {
@@ -172,15 +190,7 @@ RobotModel fumanoid2009() {
   leg.servo_kg = kRx64Kg;
   const double frames[7] = {0.02, 0.02, 0.06, 0.02, 0.06, 0.02, 0.10};
   for (int i = 0; i < 7; ++i) leg.frame_kg[i] = frames[i];
-  Leg right = leg, left = leg;
-  right.y = -0.065;
-  right.first_id = 1;
-  right.side = "right";
-  left.y = 0.065;
-  left.first_id = 8;
-  left.side = "left";
-  add_leg(m, right, m.feet[1]);
-  add_leg(m, left, m.feet[0]);
+  add_legs(m, leg, 0.065, 1, 8);
   Arm arm{};
   arm.z = 0.47;
   arm.upper_len = 0.10;
@@ -190,15 +200,7 @@ RobotModel fumanoid2009() {
   arm.frame_kg[0] = 0.01;
   arm.frame_kg[1] = 0.03;
   arm.frame_kg[2] = 0.06;
-  Arm ra = arm, la = arm;
-  ra.y = -0.09;
-  ra.first_id = 15;
-  ra.side = "right";
-  la.y = 0.09;
-  la.first_id = 18;
-  la.side = "left";
-  add_arm(m, ra);
-  add_arm(m, la);
+  add_arms(m, arm, 0.09, 15, 18);
   int neck = add(m, body("neck", 0, {0, 0, 0.515}, {0.03, 0.03, 0.03}, 0.01 + kRx28Kg, {0, 0, 0.50}, kYawAxis, 21,
                          ServoKind::kRx28, -120, 120));
   // The head: CPU board, camera board and camera (thesis 2.3.4, 3.2.3).
@@ -237,15 +239,7 @@ RobotModel bioloid2007() {
   leg.servo_kg = kAx12Kg;
   const double frames[7] = {0.01, 0.01, 0.03, 0.0, 0.03, 0.01, 0.04};
   for (int i = 0; i < 7; ++i) leg.frame_kg[i] = frames[i];
-  Leg right = leg, left = leg;
-  right.y = -0.045;
-  right.first_id = 1;
-  right.side = "right";
-  left.y = 0.045;
-  left.first_id = 7;
-  left.side = "left";
-  add_leg(m, right, m.feet[1]);
-  add_leg(m, left, m.feet[0]);
+  add_legs(m, leg, 0.045, 1, 7);
   Arm arm{};
   arm.z = 0.28;
   arm.upper_len = 0.13;
@@ -254,15 +248,7 @@ RobotModel bioloid2007() {
   arm.servo_kg = kAx12Kg;
   arm.frame_kg[0] = 0.01;
   arm.frame_kg[1] = 0.05;
-  Arm ra = arm, la = arm;
-  ra.y = -0.075;
-  ra.first_id = 13;
-  ra.side = "right";
-  la.y = 0.075;
-  la.first_id = 15;
-  la.side = "left";
-  add_arm(m, ra);
-  add_arm(m, la);
+  add_arms(m, arm, 0.075, 13, 15);
   int neck = add(m, body("neck", 0, {0, 0, 0.315}, {0.03, 0.03, 0.02}, 0.01 + kAx12Kg, {0, 0, 0.305}, kYawAxis, 17,
                          ServoKind::kAx12, -120, 120));
   m.head = add(m, body("head", neck, {0.01, 0, 0.35}, {0.05, 0.05, 0.04}, 0.08, {0, 0, 0.33}, kPitchAxis, 18,
