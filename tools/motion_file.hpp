@@ -154,13 +154,13 @@ inline bool is_identifier(const std::string& name) {
 inline std::string c_array(const File& file, const std::string& name, const std::string& source) {
   std::ostringstream out;
   out << "// " << source << ": " << file.frames.size() << " keyframes (tools/motion_edit export).\n"
-      << "// Slot i is the goal of id i + 1; csbp::kKeepJoint leaves the joint where it is.\n"
+      << "// Slot i is the goal of id i + 1; 0xFFFF (csbp::kKeepJoint) leaves the joint where it is.\n"
       << "const csbp::Keyframe " << name << "[] MCU_FLASH = {\n";
   for (const Frame& f : file.frames) {
     out << "    {" << f.keyframe.duration_ms << ", {";
     for (uint8_t j = 0; j < csbp::kMotionJoints; ++j) {
       if (j) out << ", ";
-      if (f.keyframe.goal[j] == csbp::kKeepJoint) out << "csbp::kKeepJoint";
+      if (f.keyframe.goal[j] == csbp::kKeepJoint) out << "0xFFFF";
       else out << f.keyframe.goal[j];
     }
     out << "}},\n";
