@@ -6,7 +6,10 @@
 #pragma once
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <string>
 
 #include "mcu/hal/gpio.hpp"
 #include "servo_fw/control_table.hpp"  // the AX-12 board (the build's -I) as ::board
@@ -65,6 +68,46 @@ const Row kRows[] = {
 
 static_assert(sizeof rx28::kRows == sizeof ax12::kRows && sizeof rx64::kRows == sizeof ax12::kRows, "one table");
 
+// How a register's value reads, as its row in the register map says
+// (tools/regmap's meanings: "int16, 0.01 deg", "bit 10 = CW"). Registers
+// without a format are plain unsigned counts.
+enum class Kind : uint8_t {
+  kUnsigned,
+  kInt16,         // two's complement (io_fw's pitch, roll and rates)
+  kDirectionBit,  // bits 0-9 the magnitude, bit 10 set = CW (the AX-12's speed and load): CW negative
+};
+struct Format {
+  const char* name;  // the register
+  Kind kind;
+  double scale;      // a count in `unit`
+  const char* unit;
+};
+
+const Format kServoFormats[] = {
+    {"return_delay_time", Kind::kUnsigned, 2, "us"},
+    {"cw_angle_limit", Kind::kUnsigned, 300.0 / 1023, "deg"},
+    {"ccw_angle_limit", Kind::kUnsigned, 300.0 / 1023, "deg"},
+    {"highest_limit_temperature", Kind::kUnsigned, 1, "degC"},
+    {"lowest_limit_voltage", Kind::kUnsigned, 0.1, "V"},
+    {"highest_limit_voltage", Kind::kUnsigned, 0.1, "V"},
+    {"max_torque", Kind::kUnsigned, 100.0 / 1023, "%"},
+    {"goal_position", Kind::kUnsigned, 300.0 / 1023, "deg"},
+    {"moving_speed", Kind::kUnsigned, 0.111, "rpm"},
+    {"torque_limit", Kind::kUnsigned, 100.0 / 1023, "%"},
+    {"present_position", Kind::kUnsigned, 300.0 / 1023, "deg"},
+    {"present_speed", Kind::kDirectionBit, 0.111, "rpm"},
+    {"present_load", Kind::kDirectionBit, 100.0 / 1023, "%"},
+    {"present_voltage", Kind::kUnsigned, 0.1, "V"},
+    {"present_temperature", Kind::kUnsigned, 1, "degC"},
+};
+const Format kIoFormats[] = {
+    {"return_delay_time", Kind::kUnsigned, 2, "us"},
+    {"pitch", Kind::kInt16, 0.01, "deg"},
+    {"roll", Kind::kInt16, 0.01, "deg"},
+    {"pitch_rate", Kind::kInt16, 0.1, "deg/s"},
+    {"roll_rate", Kind::kInt16, 0.1, "deg/s"},
+};
+
 // A device the tools know, by the model number at address 0.
 struct Device {
   const char* name;
@@ -72,20 +115,24 @@ struct Device {
   const Row* rows;
   size_t count;
   unsigned table_size;  // bytes, the whole control table
+  const Format* formats;
+  size_t format_count;
 };
 
-template <size_t N>
-constexpr size_t count_of(const Row (&)[N]) {
+template <class T, size_t N>
+constexpr size_t count_of(const T (&)[N]) {
   return N;
 }
 
 const Device kDevices[] = {
-    {"AX-12 (servo_fw)", ::board::kModelNumber, ax12::kRows, count_of(ax12::kRows), servo_fw::ControlTable::kSize},
+    {"AX-12 (servo_fw)", ::board::kModelNumber, ax12::kRows, count_of(ax12::kRows), servo_fw::ControlTable::kSize,
+     kServoFormats, count_of(kServoFormats)},
     {"RX-28 (servo_fw)", regmap_rx28::board::kModelNumber, rx28::kRows, count_of(rx28::kRows),
-     servo_fw::ControlTable::kSize},
+     servo_fw::ControlTable::kSize, kServoFormats, count_of(kServoFormats)},
     {"RX-64 (servo_fw)", regmap_rx64::board::kModelNumber, rx64::kRows, count_of(rx64::kRows),
-     servo_fw::ControlTable::kSize},
-    {"FUmanoid IO board (io_fw)", io_fw::kModelNumber, io::kRows, count_of(io::kRows), io_fw::ControlTable::kSize},
+     servo_fw::ControlTable::kSize, kServoFormats, count_of(kServoFormats)},
+    {"FUmanoid IO board (io_fw)", io_fw::kModelNumber, io::kRows, count_of(io::kRows), io_fw::ControlTable::kSize,
+     kIoFormats, count_of(kIoFormats)},
 };
 
 // The device of a model number, or null.
@@ -100,6 +147,41 @@ inline const Row* find_register(const Device& device, const char* name) {
   for (size_t i = 0; i < device.count; ++i)
     if (std::strcmp(device.rows[i].name, name) == 0) return &device.rows[i];
   return nullptr;
+}
+
+// The format of a device's register, or null (a plain count).
+inline const Format* find_format(const Device& device, const char* name) {
+  for (size_t i = 0; i < device.format_count; ++i)
+    if (std::strcmp(device.formats[i].name, name) == 0) return &device.formats[i];
+  return nullptr;
+}
+
+// A register's value from its bytes (low byte first), signed as its format says.
+inline long value_of(const Device& device, const Row& row, const uint8_t* bytes) {
+  const long raw = row.size == 2 ? bytes[0] | (bytes[1] << 8) : bytes[0];
+  const Format* f = find_format(device, row.name);
+  if (f && f->kind == Kind::kInt16) return raw >= 0x8000 ? raw - 0x10000 : raw;
+  if (f && f->kind == Kind::kDirectionBit) return (raw & 0x400) ? -(raw & 0x3FF) : (raw & 0x3FF);
+  if (row.min < 0 && raw >= (row.size == 2 ? 0x8000 : 0x80)) return raw - (row.size == 2 ? 0x10000 : 0x100);
+  return raw;
+}
+
+// The value in its unit, for people: "-1.52 deg", "29.3 % CW (raw 1324)";
+// empty for a plain count.
+inline std::string unit_text(const Device& device, const Row& row, const uint8_t* bytes) {
+  const Format* f = find_format(device, row.name);
+  if (!f) return "";
+  const long value = value_of(device, row, bytes);
+  char text[64];
+  if (f->kind == Kind::kDirectionBit) {
+    const long raw = bytes[0] | (bytes[1] << 8);
+    std::snprintf(text, sizeof text, "%.1f %s %s, raw %ld", std::labs(value) * f->scale, f->unit,
+                  value < 0 ? "CW" : "CCW", raw);
+  } else {
+    const double x = value * f->scale;
+    std::snprintf(text, sizeof text, f->scale >= 1 ? "%.0f %s" : f->scale >= 0.05 ? "%.1f %s" : "%.2f %s", x, f->unit);
+  }
+  return text;
 }
 
 }  // namespace devtab

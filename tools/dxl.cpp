@@ -4,14 +4,14 @@
 // the model number the device reports.
 //
 //   dxl --port /dev/ttyUSB0 [--baud 1000000] [--timeout MS] scan [FIRST LAST]
-//   dxl --port P ping ID | info ID | dump ID | reset ID
+//   dxl --port P ping ID | info ID | version ID | dump ID | reset ID
 //   dxl --port P read ID ADDR LEN | read ID NAME
 //   dxl --port P write ID ADDR BYTE... | write ID NAME VALUE
 //   dxl --port P set-id ID NEW | set-baud ID BPS
 //   dxl --port P monitor [SECONDS]
 //
 // Exit status: 0 done, 1 the device did not answer or answered an error,
-// 2 bad arguments or the port would not open. docs/dxl_tool.md has the rest.
+// 2 bad arguments or the port would not open. docs/bus.md has the rest.
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -24,13 +24,15 @@
 #include "host/bus/monitor.hpp"
 #include "host/bus/serial_port.hpp"
 #include "mcu/dxl/protocol.hpp"
+#include "tools/bus_tool.hpp"
 #include "tools/device_tables.hpp"
 
 namespace {
 
-constexpr int kExitOk = 0;
-constexpr int kExitDevice = 1;
-constexpr int kExitUsage = 2;
+using tool::kExitDevice;
+using tool::kExitOk;
+using tool::kExitUsage;
+using tool::number;
 
 // The addresses every device of the family (and every Dynamixel) shares.
 constexpr uint8_t kModelAddress = 0, kVersionAddress = 2, kIdAddress = 3, kBaudAddress = 4, kDelayAddress = 5;
@@ -42,6 +44,7 @@ int usage(const char* why) {
                "  scan [FIRST LAST]      ping IDs FIRST..LAST (default 0 253), print model numbers\n"
                "  ping ID                ping one device\n"
                "  info ID                model, firmware version, baud rate, return delay\n"
+               "  version ID             the firmware version alone\n"
                "  read ID ADDR LEN       read LEN bytes of the control table from ADDR\n"
                "  read ID NAME           read a register by name (e.g. present_position)\n"
                "  write ID ADDR BYTE...  write bytes to the control table from ADDR\n"
@@ -54,17 +57,6 @@ int usage(const char* why) {
                "DEVICE is a USB2Dynamixel (/dev/ttyUSB0) or robot_sim --pty's /dev/pts/N.\n"
                "Numbers may be decimal or 0x hex. Default baud 1000000, timeout 20 ms.\n");
   return kExitUsage;
-}
-
-// Parses a whole string as a number in [min, max].
-bool number(const char* text, long min, long max, long& out) {
-  if (!text || !*text) return false;
-  errno = 0;
-  char* end = nullptr;
-  long v = std::strtol(text, &end, 0);
-  if (errno != 0 || *end != '\0' || v < min || v > max) return false;
-  out = v;
-  return true;
 }
 
 bool is_number(const char* text) {
@@ -98,7 +90,7 @@ std::string parse_command(const std::vector<const char*>& words, Command& c) {
       return "scan: FIRST and LAST are IDs 0-253, FIRST <= LAST";
   } else if (v == "ping" || v == "reset") {
     if (n != 1 || !id_arg(dxl::kBroadcastId)) return v + " takes an ID, 0-254";
-  } else if (v == "info" || v == "dump") {
+  } else if (v == "info" || v == "version" || v == "dump") {
     if (n != 1 || !id_arg(dxl::kMaxId)) return v + " takes an ID, 0-253";
   } else if (v == "read") {
     if (n == 2 && id_arg(dxl::kMaxId) && !is_number(arg(1))) {
@@ -140,12 +132,7 @@ std::string parse_command(const std::vector<const char*>& words, Command& c) {
 // Prints the outcome of a transaction; returns the exit status.
 int report(const host::PortMaster& master, dxl::Result r, uint8_t id) {
   if (r != dxl::Result::kOk) {
-    const char* what = r == dxl::Result::kTimeout       ? "no answer (timeout)"
-                       : r == dxl::Result::kBadChecksum ? "answer with a bad checksum"
-                       : r == dxl::Result::kWrongId     ? "answer from another ID"
-                       : r == dxl::Result::kTooLong     ? "answer of unexpected length"
-                                                        : dxl::result_name(r);
-    std::fprintf(stderr, "dxl: id %u: %s\n", id, what);
+    std::fprintf(stderr, "dxl: id %u: %s\n", id, tool::result_text(r));
     return kExitDevice;
   }
   uint8_t error = master.last_error();
@@ -171,11 +158,11 @@ const devtab::Device* identify(host::PortMaster& master, uint8_t id, int& status
   return d;
 }
 
-// A register's value; signed where its range is (io_fw's pitch and roll).
-long value_of(const uint8_t* bytes, const devtab::Row& r) {
-  long v = r.size == 2 ? bytes[0] | (bytes[1] << 8) : bytes[0];
-  if (r.min < 0 && v >= (r.size == 2 ? 0x8000 : 0x80)) v -= r.size == 2 ? 0x10000 : 0x100;
-  return v;
+// "-152 (-1.52 deg)": the value, signed as the device's table says, and in its unit.
+std::string value_text(const devtab::Device& d, const devtab::Row& r, const uint8_t* bytes) {
+  std::string text = std::to_string(devtab::value_of(d, r, bytes));
+  const std::string unit = devtab::unit_text(d, r, bytes);
+  return unit.empty() ? text : text + " (" + unit + ")";
 }
 
 // Reads a device's whole table in reads of at most kMaxReadLength bytes.
@@ -222,6 +209,17 @@ int cmd_info(host::PortMaster& master, uint8_t id) {
   return kExitOk;
 }
 
+int cmd_version(host::PortMaster& master, uint8_t id) {
+  uint8_t b[3] = {};
+  int status = report(master, master.read(id, kModelAddress, sizeof b, b), id);
+  if (status != kExitOk) return status;
+  const uint16_t model = static_cast<uint16_t>(b[0] | (b[1] << 8));
+  const devtab::Device* d = devtab::find_device(model);
+  std::printf("id %u firmware_version %u (model %u, %s)\n", id, b[kVersionAddress], model,
+              d ? d->name : "not of this family");
+  return kExitOk;
+}
+
 int cmd_read(host::PortMaster& master, const Command& c) {
   const uint8_t id = static_cast<uint8_t>(c.id);
   if (!c.name.empty()) {
@@ -235,7 +233,7 @@ int cmd_read(host::PortMaster& master, const Command& c) {
     }
     uint8_t b[2] = {};
     status = report(master, master.read(id, static_cast<uint8_t>(r->address), static_cast<uint8_t>(r->size), b), id);
-    if (status == kExitOk) std::printf("id %u %s %ld\n", id, r->name, value_of(b, *r));
+    if (status == kExitOk) std::printf("id %u %s %s\n", id, r->name, value_text(*d, *r, b).c_str());
     return status;
   }
   uint8_t out[dxl::kMaxReadLength] = {};
@@ -293,8 +291,11 @@ int cmd_dump(host::PortMaster& master, uint8_t id) {
   std::printf("id %u: %s, %u bytes\n", id, d->name, d->table_size);
   for (std::size_t i = 0; i < d->count; ++i) {
     const devtab::Row& r = d->rows[i];
-    std::printf("%3u %-28s %6ld %s\n", r.address, r.name, value_of(&table[r.address], r),
-                (r.flags & dxl::kWritable) ? "RW" : "R");
+    const std::string unit = devtab::unit_text(*d, r, &table[r.address]);
+    const char* access = (r.flags & dxl::kWritable) ? "RW" : "R";
+    std::printf("%3u %-28s %6ld %s", r.address, r.name, devtab::value_of(*d, r, &table[r.address]), access);
+    if (!unit.empty()) std::printf("%*s%s", access[1] ? 2 : 3, "", unit.c_str());
+    std::printf("\n");
   }
   return kExitOk;
 }
@@ -371,6 +372,7 @@ int run(host::SerialPort& port, host::PortMaster& master, const Command& c) {
   if (c.verb == "scan") return cmd_scan(master, c);
   if (c.verb == "ping") return cmd_ping(master, id);
   if (c.verb == "info") return cmd_info(master, id);
+  if (c.verb == "version") return cmd_version(master, id);
   if (c.verb == "read") return cmd_read(master, c);
   if (c.verb == "write")
     return c.name.empty() ? write_bytes(master, id, c.addr, c.data) : write_register(master, id, c.name.c_str(), c.value);

@@ -98,6 +98,41 @@ TEST_F(DxlTool, InfoShowsModelFirmwareVersionAndBaud) {
   EXPECT_TRUE(has(r.out, "baud_rate 1 (1000000 bps)")) << r.out;
 }
 
+TEST_F(DxlTool, VersionShowsTheFirmwareVersionAlone) {
+  Outcome r = dxl({"version", "1"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(has(r.out, "id 1 firmware_version " + std::to_string(servo_fw::kFirmwareVersion) + " (model 12, AX-12"))
+      << r.out;
+  EXPECT_EQ(dxl({"version", "9"}).exit_code, 1);
+}
+
+// present_speed and present_load carry their direction in bit 10 (set = CW):
+// read by name they come signed, CW negative, with the unit and the raw value.
+TEST_F(DxlTool, SpeedAndLoadReadSignedByTheirDirectionBit) {
+  ASSERT_EQ(dxl({"write", "1", "torque_enable", "1"}).exit_code, 0);
+  for (long goal : {1000L, 100L}) {
+    SCOPED_TRACE("towards " + std::to_string(goal));
+    ASSERT_EQ(dxl({"write", "1", "goal_position", std::to_string(goal)}).exit_code, 0);
+    const long sign = goal > 512 ? 1 : -1;  // positions count up counter-clockwise
+    for (const char* name : {"present_speed", "present_load"}) {
+      long value = 0, raw = -1;
+      double amount = -1;
+      char direction[4] = {};
+      Outcome r;
+      for (int tries = 0; tries < 10 && value * sign <= 20; ++tries) {
+        r = dxl({"read", "1", name});
+        ASSERT_EQ(r.exit_code, 0) << r.err;
+        const std::string format = std::string("id 1 ") + name + " %ld (%lf %*s %3[CW], raw %ld)";
+        ASSERT_EQ(std::sscanf(r.out.c_str(), format.c_str(), &value, &amount, direction, &raw), 4) << r.out;
+      }
+      EXPECT_GT(value * sign, 20) << r.out;
+      EXPECT_STREQ(direction, sign > 0 ? "CCW" : "CW") << r.out;
+      EXPECT_EQ(raw, sign > 0 ? value : 1024 - value) << r.out;
+      EXPECT_GT(amount, 0) << r.out;
+    }
+  }
+}
+
 TEST_F(DxlTool, WriteAndReadByNameMoveTheServo) {
   ASSERT_EQ(dxl({"write", "1", "torque_enable", "1"}).exit_code, 0);
   Outcome r = dxl({"write", "1", "goal_position", "700"});
@@ -179,6 +214,34 @@ TEST_F(DxlTool, ResetRestoresTheFactoryDefaults) {
   Outcome r = dxl({"reset", "1"});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(has(dxl({"read", "1", "return_delay_time"}).out, "return_delay_time 250"));
+}
+
+// io_fw's pitch is an int16 in 0.01 deg: on the robot pushed onto its back
+// it reads about -90 deg, not 56,500 counts.
+TEST(DxlToolOnTheRobot, TheImuBoardsPitchReadsSignedInDegrees) {
+  child::ChildProcess sim;
+  std::string error;
+  ASSERT_TRUE(sim.start_robot_sim({"--robot", "fumanoid2009", "--pty", "--duration", "60", "--push", "0.3:-0.5,0,0"},
+                                  error))
+      << error;
+  const std::string port = sim.wait_for_pty(milliseconds(10000), error);
+  ASSERT_FALSE(port.empty()) << error;
+  long pitch = 0;
+  double degrees = 0;
+  Outcome r;
+  for (int tries = 0; tries < 50 && pitch > -6000; ++tries) {
+    std::this_thread::sleep_for(milliseconds(100));
+    r = run_dxl({"--port", port, "read", "100", "pitch"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    ASSERT_EQ(std::sscanf(r.out.c_str(), "id 100 pitch %ld (%lf deg)", &pitch, &degrees), 2) << r.out;
+  }
+  EXPECT_LT(pitch, -6000) << r.out;  // fallen backwards
+  EXPECT_GT(pitch, -12000) << r.out;
+  EXPECT_NEAR(degrees, pitch / 100.0, 0.006) << r.out;
+  r = run_dxl({"--port", port, "dump", "100"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(has(r.out, " R   -")) << r.out;  // the dump too
+  if (HasFailure()) std::fprintf(stderr, "--- robot_sim's stderr:\n%s---\n", sim.stderr_text().c_str());
 }
 
 TEST(DxlToolMonitor, DecodesThePacketsItHearsAndNamesTheRest) {

@@ -71,3 +71,74 @@ TEST(Regmap, IoFwListsEveryRegisterOfTheTableWithItsRange) {
 }
 
 }  // namespace
+
+namespace display {
+
+// The tools' display formats (devtab::Format) name registers of the device's
+// table and say what the register map's meaning says.
+TEST(DeviceTables, EveryDisplayFormatIsARegisterAndAgreesWithItsMeaning) {
+  for (const devtab::Device& d : devtab::kDevices) {
+    const bool io = d.model == io_fw::kModelNumber;
+    const auto& meanings = io ? regmap::io_meanings() : regmap::meanings();
+    for (size_t i = 0; i < d.format_count; ++i) {
+      const devtab::Format& f = d.formats[i];
+      SCOPED_TRACE(std::string(d.name) + " " + f.name);
+      const devtab::Row* r = devtab::find_register(d, f.name);
+      ASSERT_NE(r, nullptr);
+      const std::string& meaning = meanings.at(f.name);
+      if (f.kind == devtab::Kind::kInt16) {
+        EXPECT_EQ(r->size, 2u);
+        EXPECT_NE(meaning.find("int16"), std::string::npos) << meaning;
+      }
+      if (f.kind == devtab::Kind::kDirectionBit) {
+        EXPECT_EQ(r->size, 2u);
+        EXPECT_NE(meaning.find("bit 10 = CW"), std::string::npos) << meaning;
+      }
+      EXPECT_GT(f.scale, 0);
+    }
+  }
+  // Every int16 of the map has its format: none is shown unsigned.
+  for (const devtab::Device& d : devtab::kDevices) {
+    const auto& meanings = d.model == io_fw::kModelNumber ? regmap::io_meanings() : regmap::meanings();
+    for (const auto& m : meanings) {
+      if (m.second.find("int16") == std::string::npos && m.second.find("bit 10 = CW") == std::string::npos) continue;
+      if (m.first == "moving_speed") continue;  // joint mode: a plain speed limit; bit 10 only in wheel mode
+      const devtab::Format* f = devtab::find_format(d, m.first.c_str());
+      EXPECT_TRUE(f && f->kind != devtab::Kind::kUnsigned) << d.name << " " << m.first;
+    }
+  }
+}
+
+TEST(DeviceTables, ValuesReadSignedAndInTheirUnits) {
+  const devtab::Device& io = *devtab::find_device(io_fw::kModelNumber);
+  const devtab::Device& ax12 = *devtab::find_device(12);
+  struct Case {
+    const devtab::Device& device;
+    const char* name;
+    uint8_t low, high;
+    long value;
+    const char* text;
+  } cases[] = {
+      {io, "pitch", 0xB8, 0xDC, -9032, "-90.32 deg"},  // 0xDCB8, a robot on its back
+      {io, "roll", 0xF1, 0x09, 2545, "25.45 deg"},
+      {io, "pitch_rate", 0xF6, 0xFF, -10, "-1.0 deg/s"},
+      {io, "accel_x", 0x66, 0x02, 614, ""},
+      {ax12, "present_load", 0xFE, 0x07, -1022, "99.9 % CW, raw 2046"},
+      {ax12, "present_load", 0x2C, 0x01, 300, "29.3 % CCW, raw 300"},
+      {ax12, "present_speed", 0x98, 0x04, -152, "16.9 rpm CW, raw 1176"},
+      {ax12, "present_voltage", 120, 0, 120, "12.0 V"},
+      {ax12, "goal_position", 0x00, 0x02, 512, "150.1 deg"},
+      {ax12, "return_delay_time", 250, 0, 250, "500 us"},
+      {ax12, "model_number", 12, 0, 12, ""},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    const devtab::Row* r = devtab::find_register(c.device, c.name);
+    ASSERT_NE(r, nullptr);
+    const uint8_t bytes[2] = {c.low, c.high};
+    EXPECT_EQ(devtab::value_of(c.device, *r, bytes), c.value);
+    EXPECT_EQ(devtab::unit_text(c.device, *r, bytes), c.text);
+  }
+}
+
+}  // namespace display
