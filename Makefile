@@ -18,6 +18,7 @@ JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 
 include mk/deps.mk
 include mk/avr.mk
+include mk/flash.mk
 include mk/host.mk
 include mk/tests.mk
 include mk/tools.mk

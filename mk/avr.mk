@@ -126,15 +126,6 @@ size: $(AVR_IMAGES)
 	  echo "$$fw $$mcu flash=$$flash/$$flash_budget ram=$$ram/$$ram_budget$$note"; \
 	done; exit $$fail
 
-# make flash-<fw> PROGRAMMER=usbasp PORT=usb: avrdude over ISP, fuses first.
-PROGRAMMER ?= usbasp
-PORT ?= usb
-# avrdude verifies what it wrote; a failed write leaves the chip erased,
-# never locked (no lock bits are set), so ISP can always flash it again.
-flash-%:
-	@test -n "$($*.mcu)" || { echo "flash: no firmware '$*' (one of: $(FIRMWARES))" >&2; exit 2; }
-	@command -v avrdude >/dev/null || { echo "flash: avrdude is missing: make deps" >&2; exit 2; }
-	@$(MAKE) --no-print-directory $(AVR_DIR)/$*.hex
-	avrdude -p $($*.mcu) -c $(PROGRAMMER) -P $(PORT) $($*.fuses) -U flash:w:$(AVR_DIR)/$*.hex:i
+# make flash-<fw>: mk/flash.mk, with the fuses above.
 
 .PHONY: avr size
