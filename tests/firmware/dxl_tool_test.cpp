@@ -120,6 +120,7 @@ TEST_F(DxlTool, SpeedAndLoadReadSignedByTheirDirectionBit) {
       char direction[4] = {};
       Outcome r;
       for (int tries = 0; tries < 10 && value * sign <= 20; ++tries) {
+        if (tries) std::this_thread::sleep_for(milliseconds(20));
         r = dxl({"read", "1", name});
         ASSERT_EQ(r.exit_code, 0) << r.err;
         const std::string format = std::string("id 1 ") + name + " %ld (%lf %*s %3[CW], raw %ld)";

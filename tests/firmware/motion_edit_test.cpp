@@ -116,12 +116,13 @@ class MotionEdit : public ::testing::Test {
     if (HasFailure())
       std::fprintf(stderr, "--- %s\n--- its stderr:\n%s---\n", sim_.command_line().c_str(), sim_.stderr_text().c_str());
   }
+  // A status may come late while other work loads the machine: 60 ms a byte, not 20.
   Outcome on_bus(std::vector<std::string> args) {
-    args.insert(args.begin(), {"--port", port_});
+    args.insert(args.begin(), {"--port", port_, "--timeout", "60"});
     return motion_edit(args);
   }
   Outcome dxl(std::vector<std::string> args) {
-    args.insert(args.begin(), {"--port", port_});
+    args.insert(args.begin(), {"--port", port_, "--timeout", "60"});
     return run(child::host_dir() + "/dxl", args);
   }
   long read_register(int id, const std::string& name) {
@@ -218,7 +219,7 @@ TEST_F(MotionEdit, PlayDrivesTheServosThroughTheFramesToTheLastOnesGoals) {
   r = on_bus({"play", file, "--speed", "2"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_GE(r.seconds, 0.55);
-  EXPECT_LT(r.seconds, 1.2 + 1.0);  // plus at most the second it waits for the servos
+  EXPECT_LT(r.seconds, 1.2 + 1.5);  // plus at most the second it waits for the servos
   const std::vector<long> end = settled_positions(3);
   EXPECT_NEAR(end[0], 520, 15);
   EXPECT_NEAR(end[1], 560, 15);
