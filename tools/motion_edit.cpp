@@ -114,6 +114,7 @@ struct Command {
 
 std::string parse_command_line(int argc, char** argv, Command& c) {
   std::vector<std::string> words;
+  std::vector<std::string> verb_options;  // checked against the verb below
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const char* v = i + 1 < argc ? argv[i + 1] : nullptr;
@@ -121,6 +122,8 @@ std::string parse_command_line(int argc, char** argv, Command& c) {
       ++i;
       return tool::number(v, min, max, out);
     };
+    if (a == "--ids" || a == "--time" || a == "--period" || a == "--speed" || a == "--c-array" || a == "--out")
+      verb_options.push_back(a);
     if (a == "--port" || a == "-p") {
       if (!v) return "--port needs a device";
       c.port.port = argv[++i];
@@ -171,6 +174,12 @@ std::string parse_command_line(int argc, char** argv, Command& c) {
     return "unknown command " + v;
   }
   if (n >= 1) c.file = words[1];
+  for (const std::string& o : verb_options) {
+    const bool fits = (v == "capture" && (o == "--ids" || o == "--time")) ||
+                      (v == "play" && (o == "--speed" || o == "--period")) ||
+                      (v == "export" && (o == "--c-array" || o == "--out"));
+    if (!fits) return o + " is not an option of " + v;
+  }
   if (v == "export" && c.c_array.empty()) return "export needs --c-array NAME";
   if ((v == "limp" || v == "capture" || v == "play") && c.port.port.empty()) return v + " needs --port";
   if (!c.ids_given) c.ids = all_ids();

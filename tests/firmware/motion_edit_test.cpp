@@ -353,6 +353,8 @@ TEST(MotionEditCommandLine, BadArgumentsExitWith2AndSayWhy) {
       {"export", "x.txt"},
       {"export", "x.txt", "--c-array", "2bad"},
       {"show", "/no/such/file.txt"},
+      {"show", "x.txt", "--ids", "1-3"},  // an option of another verb
+      {"--port", "/dev/null", "play", "x.txt", "--time", "100"},
       {"--port", "/dev/no_such_port", "limp"},
   };
   for (const auto& args : bad) {
