@@ -12,7 +12,6 @@
 //
 // Exit status: 0 done, 1 the device did not answer or answered an error,
 // 2 bad arguments or the port would not open. docs/bus.md has the rest.
-#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -387,11 +386,7 @@ int run(host::SerialPort& port, host::PortMaster& master, const Command& c) {
   return status;
 }
 
-struct Options {
-  std::string port;
-  long baud = 1000000;
-  long timeout_ms = 20;
-  long retries = 1;
+struct Options : tool::PortOptions {
   std::vector<const char*> command;
 };
 
@@ -429,13 +424,11 @@ int main(int argc, char** argv) {
   if (!why.empty()) return usage(why.c_str());
 
   host::SerialPort port;
+  host::PortMaster master(port);
   std::string error;
-  if (!port.open(o.port, static_cast<uint32_t>(o.baud), &error)) {
+  if (!tool::open_port(o, port, master, error)) {
     std::fprintf(stderr, "dxl: %s\n", error.c_str());
     return kExitUsage;
   }
-  host::PortMaster master(port);
-  master.timeout_us = static_cast<uint32_t>(o.timeout_ms * 1000);
-  master.retries = static_cast<uint8_t>(o.retries);
   return run(port, master, c);
 }
