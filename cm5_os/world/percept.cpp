@@ -162,11 +162,42 @@ void find_goal(const RegionResult* regions, uint8_t count, const View& view,
   goal.keeper_bearing = view.bearing(keeper_u, keeper_v);
 }
 
+// A ball's region is round: its box no more than twice as long as it is
+// wide (plus a pixel), a third of the box filled. Where a pair of pixels
+// straddles yellow and green, the mixed chroma reads orange (docs/camera.md):
+// a post's or a pole's edge leaves a one- or two-pixel-wide orange streak,
+// which is no ball. A box cut by the image's edge may be flatter.
+bool round_region(const RegionResult& r) {
+  const uint16_t w = static_cast<uint16_t>(r.x_max - r.x_min + 1), h = static_cast<uint16_t>(r.y_max - r.y_min + 1);
+  const bool cut = r.x_min == 0 || r.y_min == 0 || r.x_max >= 159 || r.y_max >= 119;
+  const uint16_t long_side = w > h ? w : h, short_side = w > h ? h : w;
+  if (!cut && long_side > 2 * short_side + 1) return false;
+  return 3u * r.pixels >= static_cast<uint32_t>(w) * h;
+}
+
+// The same mixing leaves small orange specks of a few pixels on the corners
+// of yellow blobs (a pole's segments, a goal's posts): a small orange region
+// touching a yellow region's box is taken for one. The price: a ball of
+// fewer than kFringeMaxPixels (beyond about 1.6 m) right in front of a
+// yellow goal is not seen until the robot is nearer.
+constexpr uint16_t kFringeMaxPixels = 20;
+bool yellow_fringe(const RegionResult* regions, uint8_t count, const RegionResult& r) {
+  if (r.pixels >= kFringeMaxPixels) return false;
+  for (uint8_t k = 0; k < count; ++k) {
+    const RegionResult& y = regions[k];
+    if (y.object != vision_fw::kYellow) continue;
+    if (r.x_max + 1 >= y.x_min && r.x_min <= y.x_max + 1 && r.y_max + 1 >= y.y_min && r.y_min <= y.y_max + 1)
+      return true;
+  }
+  return false;
+}
+
 void find_ball(const RegionResult* regions, uint8_t count, const View& view, uint16_t min_pixels,
                BallSighting& ball) {
   int8_t largest = -1;
   for (uint8_t k = 0; k < count; ++k)
-    if (regions[k].object == vision_fw::kOrange && regions[k].pixels >= min_pixels &&
+    if (regions[k].object == vision_fw::kOrange && regions[k].pixels >= min_pixels && round_region(regions[k]) &&
+        !yellow_fringe(regions, count, regions[k]) &&
         (largest < 0 || regions[k].pixels > regions[largest].pixels))
       largest = static_cast<int8_t>(k);
   if (largest < 0) return;

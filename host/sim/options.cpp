@@ -14,14 +14,18 @@ const char* usage() {
          "  --script NAME             the field's master: scripted (default; squat, lean, one leg),\n"
          "                            stand, or limp (torque never on)\n"
          "  --push T:FX,FY,FZ         an impulse (N s) on the trunk at T s; repeatable\n"
-         "  --controller script|walk  the field's master: --script's sequence (default), or the\n"
-         "                            walking engine (docs/walking.md)\n"
+         "  --controller script|walk|attacker\n"
+         "                            the field's master: --script's sequence (default), the\n"
+         "                            walking engine (docs/walking.md), or cm5_os's planner playing\n"
+         "                            the Attacker on the camera's view (docs/playing.md)\n"
          "  --vx V, --vy V            the walk's speed forward and to the left, m/s\n"
          "  --vyaw W                  the walk's turn rate, rad/s (+ counter-clockwise)\n"
          "  --walk-off LIST           controllers off: sync,ankle,step,stance,frontal or all\n"
          "  --walk-set NAME=V,...     the walking engine's parameters (docs/walking.md)\n"
          "  --start X,Y,YAW           the robot's start on the field, m, m, deg (default the centre\n"
-         "                            spot facing the yellow goal; with --controller walk 0,0,45)\n"
+         "                            spot facing the yellow goal; with --controller walk 0,0,45;\n"
+         "                            with attacker drawn from --seed)\n"
+         "  --ball X,Y                the ball's start, m (default 0.5,0; with attacker from --seed)\n"
          "  --device servo:ID[:KIND]  a servo on the bench's bus; KIND ax12 (default), rx28, rx64; repeatable\n"
          "  --backend host|simavr     firmware compiled for the PC, or the real AVR images in simavr\n"
          "  --avr-dir DIR             where the simavr backend finds <fw>.elf (default build/avr)\n"
@@ -148,8 +152,8 @@ bool parse_options(int argc, const char* const* argv, Options& o, bool& help, st
       o.pushes.push_back(p);
     } else if (arg == "--controller") {
       if (!value(v)) return false;
-      if (v != "script" && v != "walk") {
-        error = "--controller '" + v + "': script or walk";
+      if (v != "script" && v != "walk" && v != "attacker") {
+        error = "--controller '" + v + "': script, walk or attacker";
         return false;
       }
       o.controller = v;
@@ -174,6 +178,15 @@ bool parse_options(int argc, const char* const* argv, Options& o, bool& help, st
         rest = comma == std::string::npos ? std::string() : rest.substr(comma + 1);
       }
       o.start_given = true;
+    } else if (arg == "--ball") {
+      if (!value(v)) return false;
+      std::size_t comma = v.find(',');
+      if (comma == std::string::npos || !parse_number(v.substr(0, comma), -3.7, 3.7, o.ball[0]) ||
+          !parse_number(v.substr(comma + 1), -2.7, 2.7, o.ball[1])) {
+        error = "--ball '" + v + "': expected X,Y in m, on the carpet (|X| <= 3.7, |Y| <= 2.7)";
+        return false;
+      }
+      o.ball_given = true;
     } else if (arg == "--walk-off") {
       if (!value(o.walk_off)) return false;
     } else if (arg == "--walk-set") {
@@ -249,8 +262,12 @@ bool parse_options(int argc, const char* const* argv, Options& o, bool& help, st
     o.world = "field";
   }
   bool walk_given = o.vx != 0 || o.vy != 0 || o.vyaw != 0 || !o.walk_off.empty() || !o.walk_set.empty();
-  if (walk_given && o.controller != "walk") {
-    error = "--vx, --vy, --vyaw, --walk-off and --walk-set need --controller walk";
+  if ((o.vx != 0 || o.vy != 0 || o.vyaw != 0) && o.controller != "walk") {
+    error = "--vx, --vy and --vyaw need --controller walk";
+    return false;
+  }
+  if (walk_given && o.controller != "walk" && o.controller != "attacker") {
+    error = "--walk-off and --walk-set need --controller walk or attacker";
     return false;
   }
   if (o.world == "field") {
@@ -262,8 +279,8 @@ bool parse_options(int argc, const char* const* argv, Options& o, bool& help, st
     }
     return true;
   }
-  if (o.controller != "script" || o.start_given) {
-    error = "--controller and --start need a robot (--world field)";
+  if (o.controller != "script" || o.start_given || o.ball_given) {
+    error = "--controller, --start and --ball need a robot (--world field)";
     return false;
   }
   if (!o.pushes.empty()) {

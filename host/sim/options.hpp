@@ -27,7 +27,7 @@ struct Options {
   std::string robot;               // --robot fumanoid2009|bioloid2007 (field; default fumanoid2009)
   std::string script = "scripted"; // --script stand|limp|scripted (field)
   std::vector<PushSpec> pushes;    // --push T:FX,FY,FZ
-  std::string controller = "script";  // --controller script|walk (field)
+  std::string controller = "script";  // --controller script|walk|attacker (field)
   double vx = 0, vy = 0, vyaw = 0;    // --vx, --vy (m/s), --vyaw (rad/s): the walk's command
   std::string walk_off;               // --walk-off sync,ankle,step,stance,frontal|all
   std::string walk_set;               // --walk-set NAME=V,...: the engine's parameters
@@ -36,6 +36,10 @@ struct Options {
   // crosses no ball, goal or pole however far the robot walks.
   double start[3] = {0, 0, 0};
   bool start_given = false;
+  // --ball X,Y: m. Default (0.5, 0); with --controller attacker both the
+  // start and the ball come from --seed (host/sim/play_start.hpp).
+  double ball[2] = {0.5, 0.0};
+  bool ball_given = false;
   Backend backend = Backend::kHost;
   std::vector<DeviceSpec> devices;
   double duration_s = 10.0;

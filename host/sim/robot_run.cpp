@@ -9,7 +9,11 @@
 
 #include "host/bus/bus.hpp"
 #include "host/bus/bus_master.hpp"
+#include "host/sim/field_picture.hpp"
+#include "host/sim/goal_detector.hpp"
 #include "host/sim/monitor_file.hpp"
+#include "host/sim/play_start.hpp"
+#include "host/sim/player_motion.hpp"
 #include "host/sim/robot_rig.hpp"
 #include "host/sim/report.hpp"
 #include "host/sim/robot_script.hpp"
@@ -51,6 +55,10 @@ const char* const kWalkColumns[] = {"walk_phase", "walk_stance_left", "walk_thet
                                     "left_foot_x_m", "left_foot_y_m", "right_foot_x_m", "right_foot_y_m",
                                     "com_along_m", "left_foot_along_m", "right_foot_along_m"};
 
+const char* const kPlayColumns[] = {"ekf_x_m",  "ekf_y_m",       "ekf_theta_deg", "ball_x_m",     "ball_y_m",
+                                    "ball_known", "model_ball_x_m", "model_ball_y_m", "role",        "behaviour",
+                                    "motion",     "walk_vx_mps",    "walk_vyaw_rps"};
+
 std::vector<std::string> log_columns(const world::Robot& robot) {
   std::vector<std::string> c = {"time_s",          "trunk_x_m",       "trunk_y_m",         "trunk_z_m",
                                 "trunk_pitch_deg", "trunk_roll_deg",  "trunk_yaw_deg",     "com_x_m",
@@ -63,7 +71,16 @@ std::vector<std::string> log_columns(const world::Robot& robot) {
 
 }  // namespace
 
-int run_robot(const Options& o, RobotRunResult* result) {
+int run_robot(const Options& options, RobotRunResult* result) {
+  const bool attacker = options.controller == "attacker";
+  Options o = options;
+  if (attacker) {  // the scenario's start from the seed, unless given
+    const PlayStart drawn = play_start(o.seed);
+    if (!o.start_given)
+      for (int i = 0; i < 3; ++i) o.start[i] = drawn.robot[i];
+    if (!o.ball_given)
+      for (int i = 0; i < 2; ++i) o.ball[i] = drawn.ball[i];
+  }
   Sequence sequence = Sequence::kScripted;
   if (!parse_sequence(o.script, sequence)) {
     std::fprintf(stderr, "robot_sim: no script '%s'\n", o.script.c_str());
@@ -81,6 +98,7 @@ int run_robot(const Options& o, RobotRunResult* result) {
   world::RobotWorld& world = rig->world();
   world::Robot& robot = rig->robot();
   BusMaster& port = rig->port();
+  world.field().place_ball(o.ball[0], o.ball[1]);
   world.start();
 
   MonitorFile monitor;
@@ -102,6 +120,7 @@ int run_robot(const Options& o, RobotRunResult* result) {
   CsvLog log;
   std::vector<std::string> columns = log_columns(robot);
   if (o.controller == "walk") columns.insert(columns.end(), std::begin(kWalkColumns), std::end(kWalkColumns));
+  if (attacker) columns.insert(columns.end(), std::begin(kPlayColumns), std::end(kPlayColumns));
   if (!csv.empty() && !log.open(csv, columns, error)) {
     std::fprintf(stderr, "robot_sim: %s\n", error.c_str());
     return 1;
@@ -118,6 +137,25 @@ int run_robot(const Options& o, RobotRunResult* result) {
   auto wall_start = std::chrono::steady_clock::now();
   const world::RobotModel& model = rig->model();
   std::unique_ptr<WalkMotion> walker;
+  std::unique_ptr<PlayerMotion> player;
+  if (attacker) {
+    walk::WalkParameters<double> parameters;
+    if (!walk_parameters(o.walk_off, o.walk_set, parameters, error)) {
+      std::fprintf(stderr, "robot_sim: %s\n", error.c_str());
+      return 1;
+    }
+    PlayerSettings settings;
+    settings.seed = o.seed;
+    settings.start_x = o.start[0];
+    settings.start_y = o.start[1];
+    settings.start_yaw = o.start[2] / kDeg;
+    try {
+      player = std::make_unique<PlayerMotion>(robot, world.field(), parameters, settings);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "robot_sim: %s\n", e.what());
+      return 1;
+    }
+  }
   if (o.controller == "walk") {
     walk::WalkParameters<double> parameters;
     if (!walk_parameters(o.walk_off, o.walk_set, parameters, error)) {
@@ -139,9 +177,40 @@ int run_robot(const Options& o, RobotRunResult* result) {
     r.pushes.push_back(pr);
   }
   HeadingOdometry odometry;
-  RobotScript script = walker ? RobotScript(scheduler, master, model, *walker) : RobotScript(scheduler, master, model, sequence);
+  Motion* motion = player ? static_cast<Motion*>(player.get()) : walker.get();
+  RobotScript script = motion ? RobotScript(scheduler, master, model, *motion) : RobotScript(scheduler, master, model, sequence);
+  std::vector<PathPoint> path;
+  bool down = false;
+  double pose_error_sum = 0;
+  for (int i = 0; i < 3; ++i) r.start[i] = o.start[i];
+  for (int i = 0; i < 2; ++i) r.ball_start[i] = o.ball[i];
   script.run(o.duration_s, [&](double t, const RobotReading& reading) {
     world::Pose trunk = robot.trunk_pose();
+    if (player) {
+      double ball[3];
+      world.field().ball_position(ball);
+      const ::world::Pose2& estimate = player->world_model().pose.mean;
+      if (std::lround(t / RobotScript::kPeriodS) % 10 == 0) {  // 10 Hz
+        if (!path.empty())
+          r.distance_walked_m += std::hypot(trunk.position[0] - path.back().robot_x, trunk.position[1] - path.back().robot_y);
+        path.push_back({t, trunk.position[0], trunk.position[1], estimate.x, estimate.y, ball[0], ball[1]});
+        pose_error_sum += std::hypot(estimate.x - trunk.position[0], estimate.y - trunk.position[1]);
+      }
+      const double tilt_now = robot.trunk_tilt_from_vertical() * kDeg;
+      if (!down && tilt_now > 45.0) {
+        down = true;
+        ++r.falls;
+      } else if (down && tilt_now < 20.0) {
+        down = false;
+      }
+      const GoalSide goal = ball_in_goal(world.field().geometry(), ball);
+      if (goal != GoalSide::kNone) {
+        r.scored = goal == GoalSide::kYellow;
+        r.own_goal = goal == GoalSide::kBlue;
+        if (r.scored) r.time_to_score_s = t;
+        script.stop();
+      }
+    }
     double pitch = 0, roll = 0, com[3];
     robot.trunk_tilt(pitch, roll);
     robot.centre_of_mass(com);
@@ -194,6 +263,18 @@ int run_robot(const Options& o, RobotRunResult* result) {
         }
         for (double a : along) row.push_back(a);
       }
+      if (player) {
+        const ::world::WorldModel& w = player->world_model();
+        double ball[3];
+        world.field().ball_position(ball);
+        for (double v : {double(w.pose.mean.x), double(w.pose.mean.y), double(w.pose.mean.theta) * kDeg, ball[0],
+                         ball[1], w.ball.known ? 1.0 : 0.0, double(w.ball.field.x), double(w.ball.field.y),
+                         double(csbp::role_status(player->planner().role).scenario),
+                         double(csbp::behaviour_status(player->planner().behaviour).scenario),
+                         double(csbp::motion_status(player->planner().motion).scenario),
+                         player->walk_state().vx, player->walk_state().vyaw})
+          row.push_back(v);
+      }
       log.row(row);
     }
   });
@@ -214,6 +295,21 @@ int run_robot(const Options& o, RobotRunResult* result) {
   }
   for (RobotRunResult::PushResult& p : r.pushes) p.survived = !r.fell;
   if (walker) r.steps = walker->state().steps;
+  if (player) {
+    r.steps = player->walk_state().steps;
+    r.frames = player->frames();
+    r.frames_with_ball = player->frames_with_ball();
+    r.kick_cycles = player->keyframe_cycles();
+    double ball[3];
+    world.field().ball_position(ball);
+    r.ball_end[0] = ball[0];
+    r.ball_end[1] = ball[1];
+    r.ball_travel_m = std::hypot(ball[0] - o.ball[0], ball[1] - o.ball[1]);
+    if (!path.empty()) r.pose_error_m = pose_error_sum / path.size();
+  }
+  // 10 bits a byte (8N1) at the bus's rate.
+  if (r.sim_time_s > 0)
+    r.bus_load_pct = 100.0 * r.bus_bytes * 10.0 / (2000000.0 / (o.baud_register + 1)) / r.sim_time_s;
   double rtf = r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0;
 
   std::printf("robot_sim: %s, %.2f s simulated in %.2f s (%.1fx) on the %s backend; %s; max tilt %.1f deg, "
@@ -225,6 +321,13 @@ int run_robot(const Options& o, RobotRunResult* result) {
   if (walker)
     std::printf("robot_sim: walk %.3f m/s forward, %.3f m/s left, %.3f rad/s (from %.0f s), %u steps\n",
                 r.mean_speed_mps, r.mean_lateral_speed_mps, r.mean_yaw_rate_rps, kMeasureFromS, r.steps);
+  if (player)
+    std::printf("robot_sim: attacker from (%.2f, %.2f, %.0f deg), ball from (%.2f, %.2f): %s%s%.1f s, walked %.2f m, "
+                "%u falls, ball moved %.2f m; %u frames, the ball in %u; bus load %.1f %%\n",
+                r.start[0], r.start[1], r.start[2], r.ball_start[0], r.ball_start[1],
+                r.scored ? "scored at " : r.own_goal ? "own goal at " : "no goal in ", "",
+                r.scored || r.own_goal ? r.sim_time_s : o.duration_s, r.distance_walked_m, r.falls, r.ball_travel_m,
+                r.frames, r.frames_with_ball, r.bus_load_pct);
   if (!csv.empty()) log.close();
   if (!o.plot_dir.empty()) {
     Plot trunk{"trunk", "trunk tilt: true and io_fw's estimate", "deg", {{5, "true pitch"}, {12, "io_fw pitch"},
@@ -239,6 +342,21 @@ int run_robot(const Options& o, RobotRunResult* result) {
           joints.series.push_back({static_cast<int>(14 + j), n});
     }
     std::vector<Plot> plots = {trunk, com, feet, joints};
+    if (player) {
+      const int c = static_cast<int>(15 + robot.joints());  // the first play column
+      plots.push_back({"play_pose", "trunk: true and the world model's (EKF)", "m, deg/100",
+                       {{2, "true x"}, {3, "true y"}, {c, "EKF x"}, {c + 1, "EKF y"}}});
+      plots.push_back({"play_ball", "ball: true and the world model's (field frame)", "m",
+                       {{c + 3, "true x"}, {c + 4, "true y"}, {c + 6, "model x"}, {c + 7, "model y"}}});
+      plots.push_back({"play_layers", "CSBP: role, behaviour, motion (ids.hpp)", "id",
+                       {{c + 8, "role"}, {c + 9, "behaviour"}, {c + 10, "motion"}}});
+      std::string picture_error;
+      char title[160];
+      std::snprintf(title, sizeof title, "attacker, seed %llu: %s", static_cast<unsigned long long>(o.seed),
+                    r.scored ? ("scored at " + std::to_string(r.time_to_score_s).substr(0, 5) + " s").c_str() : "no goal");
+      if (!write_field_picture(world.field().geometry(), path, o.plot_dir, title, picture_error))
+        std::fprintf(stderr, "robot_sim: --plot: %s\n", picture_error.c_str());
+    }
     if (walker) {
       // The walk's figures (docs/walking.md): thesis figs. 7.8-7.10, 7.14.
       const int w = static_cast<int>(15 + robot.joints());  // the first walk column
@@ -278,6 +396,25 @@ int run_robot(const Options& o, RobotRunResult* result) {
     s.number("mean_lateral_speed_mps", r.mean_lateral_speed_mps);
     s.number("mean_yaw_rate_rps", r.mean_yaw_rate_rps);
     s.number("walk_steps", r.steps);
+    if (player) {
+      s.boolean("scored", r.scored);
+      s.number("time_to_score_s", r.scored ? r.time_to_score_s : NAN);
+      s.boolean("own_goal", r.own_goal);
+      s.number("distance_walked_m", r.distance_walked_m);
+      s.number("falls", r.falls);
+      s.number("start_x_m", r.start[0]);
+      s.number("start_y_m", r.start[1]);
+      s.number("start_yaw_deg", r.start[2]);
+      s.number("ball_start_x_m", r.ball_start[0]);
+      s.number("ball_start_y_m", r.ball_start[1]);
+      s.number("ball_end_x_m", r.ball_end[0]);
+      s.number("ball_end_y_m", r.ball_end[1]);
+      s.number("vision_frames", r.frames);
+      s.number("vision_frames_with_ball", r.frames_with_ball);
+      s.number("keyframe_cycles", r.kick_cycles);
+      s.number("mean_pose_error_m", r.pose_error_m);
+    }
+    s.number("bus_load_pct", r.bus_load_pct);
     int survived = 0;
     for (std::size_t i = 0; i < r.pushes.size(); ++i) {
       const RobotRunResult::PushResult& p = r.pushes[i];

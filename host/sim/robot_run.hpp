@@ -30,6 +30,18 @@ struct RobotRunResult {
   };
   std::vector<PushResult> pushes;
   uint32_t steps = 0;            // the walking engine's steps
+  // --controller attacker (docs/playing.md).
+  bool scored = false;           // the ball wholly in the yellow goal (goal_detector.hpp)
+  bool own_goal = false;         // ... or in the blue one
+  double time_to_score_s = -1;
+  double distance_walked_m = 0;  // the trunk's path over the carpet, sampled every 0.1 s
+  uint32_t falls = 0;            // times the trunk went past 45 degrees (and got up again for the next)
+  double bus_load_pct = 0;       // bytes on the bus times 10 bits over the baud rate, over the sim time
+  double start[3] = {0, 0, 0}, ball_start[2] = {0, 0};  // m, m, deg; m
+  double ball_end[2] = {0, 0};
+  double ball_travel_m = 0;      // start to end
+  uint32_t frames = 0, frames_with_ball = 0, kick_cycles = 0;
+  double pose_error_m = 0;       // world model's pose against the truth, mean over the run
 };
 // Where the mean speeds start: the walking engine's crouch and start ramps.
 constexpr double kMeasureFromS = 2.0;

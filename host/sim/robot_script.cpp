@@ -162,6 +162,7 @@ void RobotScript::run(double end_s, const std::function<void(double, const Robot
     }
     sample(t, r);
     last = r;
+    if (stop_) break;
   }
 }
 

@@ -70,6 +70,8 @@ class RobotScript {
   // until `end_s` of simulated time from then; calls `sample` once a
   // period, after that period's packets.
   void run(double end_s, const std::function<void(double t, const RobotReading&)>& sample);
+  // Ends run() after the period in which it is called (from `sample`).
+  void stop() { stop_ = true; }
   uint64_t failed_transactions() const { return failed_; }
   const std::vector<uint16_t>& last_goals() const { return goals_; }
 
@@ -84,6 +86,7 @@ class RobotScript {
   std::vector<uint8_t> ids_;
   std::vector<uint16_t> goals_;
   uint64_t failed_ = 0;
+  bool stop_ = false;
 };
 
 }  // namespace host

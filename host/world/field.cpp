@@ -62,6 +62,12 @@ void Field::add_static_box(double x, double y, double z, double sx, double sy, d
 }
 
 // Two posts, the crossbar and the back wall, behind the goal line at x_sign x 3 m.
+void Field::place_ball(double x, double y) {
+  dBodySetPosition(ball_, x, y, geometry_.ball_diameter / 2);
+  dBodySetLinearVel(ball_, 0, 0, 0);
+  dBodySetAngularVel(ball_, 0, 0, 0);
+}
+
 void Field::ball_position(double out[3]) const {
   const dReal* p = dBodyGetPosition(ball_);
   for (int i = 0; i < 3; ++i) out[i] = p[i];

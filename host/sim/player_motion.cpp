@@ -1,0 +1,248 @@
+#include "player_motion.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+
+#include "host/models/servo_model.hpp"
+#include "host/vision/frame_regions.hpp"
+#include "host/world/robot_camera.hpp"
+#include "vision_fw/colour_lut.hpp"
+
+namespace host {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDegToRad = kPi / 180.0;
+const char* const kLegBodies[walk::kLegServos] = {"hip_yaw", "hip_roll", "thigh", "knee_link",
+                                                  "shank",   "ankle",    "foot"};
+// The camera above the carpet while the engine holds its crouch (measured
+// on the 2009 robot in ODE: 0.535-0.545 m walking; 0.57 m standing
+// straight). The CM5 takes it as a constant, as it did the head's height.
+constexpr double kCameraHeightM = 0.54;
+// The head servo turns the head's +x down for a positive angle.
+constexpr double kTiltLimit[2] = {0.0, 1.15};
+constexpr double kPanLimit = 1.2;
+constexpr double kHeadRate = 4.0;  // rad/s the head's goal may move
+
+double clamp(double v, double low, double high) { return v < low ? low : v > high ? high : v; }
+double toward(double from, double to, double step) {
+  return from + clamp(to - from, -step, step);
+}
+
+}  // namespace
+
+PlayerMotion::PlayerMotion(world::Robot& robot, world::Field& field, const walk::WalkParameters<double>& parameters,
+                           const PlayerSettings& settings)
+    : robot_(robot), field_(field), settings_(settings), engine_(parameters), intrinsics_(world::pinhole_camera()) {
+  const world::RobotModel& model = robot.model();
+  ids_ = model.servo_ids();
+  servos_ = ids_.size();
+  const char* sides[2] = {"left_", "right_"};  // walk::Side order
+  for (int s = 0; s < 2; ++s) {
+    for (const char* part : kLegBodies) {
+      int body = model.body_index(std::string(sides[s]) + part);
+      if (body < 1)
+        throw std::runtime_error("--controller attacker needs legs of 7 servos (fumanoid2009): " + model.name +
+                                 " has no " + sides[s] + part);
+      watched_.push_back(model.bodies[static_cast<std::size_t>(body)].servo_id);
+      goal_index_[s].push_back(body - 1);  // servo_ids() is the bodies after the trunk
+    }
+    int shoulder = model.body_index(std::string(sides[s]) + "shoulder");
+    if (shoulder >= 1) shoulder_index_[s] = shoulder - 1;
+  }
+  const int neck = model.body_index("neck"), head = model.body_index("head");
+  if (neck < 1 || head < 1) throw std::runtime_error("--controller attacker needs a neck and a head: " + model.name);
+  pan_index_ = neck - 1;
+  tilt_index_ = head - 1;
+  watched_.push_back(model.bodies[static_cast<std::size_t>(neck)].servo_id);
+  watched_.push_back(model.bodies[static_cast<std::size_t>(head)].servo_id);
+  walk_angles_.assign(servos_, 0.0);
+
+  ::world::world_init(world_, 3, ::world::Pose2{float(settings.start_x), float(settings.start_y),
+                                                 float(settings.start_yaw)});
+  world_.game.phase = ::world::GamePhase::kPlaying;
+  world_.game.team = 0;  // towards the yellow goal
+  world_.game.strategy = csbp::kStrategyOffensive;  // player 3 attacks (the only field player: no mate to defend)
+  world_.camera.focal_px = float(intrinsics_.focal_px());
+  world_.camera.height_m = float(kCameraHeightM);
+
+  const csbp::WalkInterface walk{this, &PlayerMotion::set_velocity, &PlayerMotion::control_cycle,
+                                 &PlayerMotion::is_standing, &PlayerMotion::take_step};
+  const csbp::JointSink sink{this, &PlayerMotion::write_goals};
+  uint16_t initial[csbp::kMotionJoints];
+  for (uint16_t& g : initial) g = 512;
+  csbp::planner_init(planner_, world_, walk, sink, initial, 3);
+}
+
+void PlayerMotion::set_velocity(void* self, const csbp::WalkVelocity& v) {
+  static_cast<PlayerMotion*>(self)->engine_.set_command({v.vx, v.vy, v.vyaw});
+}
+
+// The engine's 10 ms step on this period's reading; its goals, and the
+// odometry: the engine's own (ramped) velocity times the stepping gate,
+// integrated in the frame of the step's start and reported when the legs
+// exchange (the CM5 knows only what it commanded).
+void PlayerMotion::control_cycle(void* self, uint16_t dt_ms) {
+  PlayerMotion& p = *static_cast<PlayerMotion*>(self);
+  const RobotReading& last = *p.last_;
+  walk::WalkInput<double> in;
+  in.dt = dt_ms / 1000.0;
+  in.joints_valid = last.positions_answered && last.positions_rad.size() == p.watched_.size();
+  if (in.joints_valid)
+    for (int s = 0; s < 2; ++s)
+      for (uint8_t j = 0; j < walk::kLegServos; ++j) in.joints[s][j] = last.positions_rad[s * walk::kLegServos + j];
+  in.joints_age = 2 * RobotScript::kPeriodS;
+  in.contacts = last.feet_answered ? last.feet_contact : 0;
+  in.imu_valid = last.imu_answered;
+  in.trunk_pitch = last.imu_pitch_deg * kDegToRad;
+  in.trunk_roll = last.imu_roll_deg * kDegToRad;
+  in.pitch_rate = last.imu_pitch_rate_dps * kDegToRad;
+  in.roll_rate = last.imu_roll_rate_dps * kDegToRad;
+  walk::WalkOutput<double> out;
+  p.engine_.step(in, out);
+  for (int s = 0; s < 2; ++s)
+    for (uint8_t j = 0; j < walk::kLegServos; ++j)
+      p.walk_angles_[static_cast<std::size_t>(p.goal_index_[s][j])] = out.joints[s][j];
+  for (int s = 0; s < 2; ++s)
+    if (p.shoulder_index_[s] >= 0) p.walk_angles_[static_cast<std::size_t>(p.shoulder_index_[s])] = out.shoulder_pitch[s];
+  // The Motion layer's goals "as last written" are where a static motion
+  // starts from: the walk's, in Dynamixel units (slot i is id i + 1).
+  for (std::size_t i = 0; i < p.servos_; ++i) {
+    const uint8_t slot = static_cast<uint8_t>(p.ids_[i] - 1);
+    if (slot < csbp::kMotionJoints && static_cast<int>(i) != p.pan_index_ && static_cast<int>(i) != p.tilt_index_)
+      p.planner_.motion.goals[slot] = static_cast<uint16_t>(clamp(std::round(models::angle_to_counts(p.walk_angles_[i])), 0, 1023));
+  }
+
+  const walk::WalkState<double>& w = p.engine_.state();
+  const double dt = in.dt * w.gate;
+  const double c = std::cos(p.odometry_[2]), s = std::sin(p.odometry_[2]);
+  p.odometry_[0] += (w.vx * c - w.vy * s) * dt;
+  p.odometry_[1] += (w.vx * s + w.vy * c) * dt;
+  p.odometry_[2] += w.vyaw * dt;
+  if (w.steps != p.reported_steps_) {
+    p.reported_steps_ = w.steps;
+    p.step_ = ::world::Odometry{float(p.odometry_[0]), float(p.odometry_[1]), float(p.odometry_[2])};
+    p.step_ready_ = true;
+    p.odometry_[0] = p.odometry_[1] = p.odometry_[2] = 0;
+  }
+}
+
+bool PlayerMotion::is_standing(void* self) {
+  const walk::WalkState<double>& w = static_cast<PlayerMotion*>(self)->engine_.state();
+  return w.gate == 0 && w.vx == 0 && w.vy == 0 && w.vyaw == 0;
+}
+
+bool PlayerMotion::take_step(void* self, ::world::Odometry& step) {
+  PlayerMotion& p = *static_cast<PlayerMotion*>(self);
+  if (!p.step_ready_) return false;
+  step = p.step_;
+  p.step_ready_ = false;
+  return true;
+}
+
+void PlayerMotion::write_goals(void* self, const uint16_t* goals) {
+  PlayerMotion& p = *static_cast<PlayerMotion*>(self);
+  for (uint8_t j = 0; j < csbp::kMotionJoints; ++j) p.keyframe_goals_[j] = goals[j];
+  p.keyframe_written_ = true;
+}
+
+// One frame of the vision module: the camera where the ODE head is, the
+// ball where the ODE ball is; the regions as vision_fw finds them; the
+// world model told where the camera looked (the neck servos' read angles
+// and the IMU's pitch: what the CM5 knows).
+void PlayerMotion::see(uint32_t now_ms) {
+  world::CameraScene scene;
+  scene.geometry = field_.geometry();
+  field_.ball_position(scene.ball);
+  world::CameraNoise noise;
+  noise.seed = static_cast<uint32_t>(settings_.seed * 100003u + frames_);
+  const world::CameraFrame frame = world::render(intrinsics_, world::camera_pose_of(robot_), scene, noise);
+  const std::vector<vision_fw::RegionResult> regions = vision::frame_regions(frame, vision_fw::kDefaultLut, 4);
+  world_.camera.pan = float(read_pan_);
+  const double trunk_pitch = last_ && last_->imu_answered ? last_->imu_pitch_deg * kDegToRad : 0.0;
+  world_.camera.pitch_down = float(read_tilt_ + trunk_pitch);
+  ::world::world_on_regions(world_, regions.data(), static_cast<uint8_t>(regions.size()), now_ms);
+  ++frames_;
+  if (world_.last_percept.ball.seen) ++frames_with_ball_;
+  if (std::getenv("PLAY_DEBUG")) {
+    const world::CameraPose cp = world::camera_pose_of(robot_);
+    const double fx = cp.rotation[0], fy = cp.rotation[3], fz = cp.rotation[6];
+    const double true_pitch = -std::atan2(fz, std::hypot(fx, fy));
+    const world::Pose tr = robot_.trunk_pose();
+    const double yaw = std::atan2(tr.rotation[3], tr.rotation[0]);
+    const double bx = scene.ball[0] - tr.position[0], by = scene.ball[1] - tr.position[1];
+    std::fprintf(stderr, "t=%u cam z %.3f pitch true %.3f model %.3f (tilt %.3f cmd %.3f) pan %.3f | ball true d %.2f b %.2f seen %d d %.2f b %.2f\n",
+                 now_ms, cp.position[2], true_pitch, world_.camera.pitch_down, read_tilt_, head_tilt_, read_pan_,
+                 std::hypot(bx, by), std::remainder(std::atan2(by, bx) - yaw, 2 * kPi), world_.last_percept.ball.seen,
+                 world_.last_percept.ball.distance, world_.last_percept.ball.bearing);
+    auto truth = [&](uint8_t l) {
+      const ::world::Point2 q = ::world::landmark_position(l);
+      return std::remainder(std::atan2(q.y - tr.position[1], q.x - tr.position[0]) - yaw, 2 * kPi);
+    };
+    const ::world::Percept& pc = world_.last_percept;
+    for (const vision_fw::RegionResult& rr : regions)
+      std::fprintf(stderr, "   region %u px %u c %u,%u box %u-%u %u-%u\n", rr.object, rr.pixels, rr.centroid_x, rr.centroid_y, rr.x_min, rr.x_max, rr.y_min, rr.y_max);
+    for (int g = 0; g < 2; ++g) {
+      const ::world::GoalSighting& gs = pc.goal[g];
+      const uint8_t base = g == 0 ? ::world::kYellowGoal : ::world::kBlueGoal;
+      if (gs.left_post_seen) std::fprintf(stderr, "   goal %d left post %.3f true %.3f\n", g, gs.left_post_bearing, truth(base + 1));
+      if (gs.right_post_seen) std::fprintf(stderr, "   goal %d right post %.3f true %.3f\n", g, gs.right_post_bearing, truth(base + 2));
+    }
+    if (pc.pole[0].seen) std::fprintf(stderr, "   pole yby %.3f true %.3f\n", pc.pole[0].bearing, truth(::world::kPoleYby));
+    if (pc.pole[1].seen) std::fprintf(stderr, "   pole byb %.3f true %.3f\n", pc.pole[1].bearing, truth(::world::kPoleByb));
+    std::fprintf(stderr, "   ekf %.2f %.2f %.2f true %.2f %.2f %.2f\n", world_.pose.mean.x, world_.pose.mean.y, world_.pose.mean.theta, tr.position[0], tr.position[1], yaw);
+  }
+}
+
+// The head follows the ball the world model knows: pan to its bearing,
+// tilt to put its centre in the image's middle row. Without one it nods
+// between a far view (0.35 rad down: 0.6 m to the horizon) and a near one
+// (0.85 rad: 0.25 m to 1.7 m) every half second.
+void PlayerMotion::move_head(double t) {
+  double pan = 0, tilt = 0;
+  if (world_.ball.known) {
+    const ::world::Point2 b = world_.ball.relative;
+    pan = std::atan2(b.y, b.x);
+    tilt = std::atan2(kCameraHeightM - 0.0325, std::hypot(b.x, b.y));
+  } else {
+    tilt = std::fmod(t, 1.0) < 0.5 ? 0.35 : 0.85;
+  }
+  pan = clamp(pan, -kPanLimit, kPanLimit);
+  tilt = clamp(tilt, kTiltLimit[0], kTiltLimit[1]);
+  head_pan_ = toward(head_pan_, pan, kHeadRate * RobotScript::kPeriodS);
+  head_tilt_ = toward(head_tilt_, tilt, kHeadRate * RobotScript::kPeriodS);
+}
+
+void PlayerMotion::goals(double t, const RobotReading& last, std::vector<double>& angles) {
+  const uint32_t now_ms = static_cast<uint32_t>(std::lround(t * 1000.0));
+  last_ = &last;
+  if (last.positions_answered && last.positions_rad.size() == watched_.size()) {
+    read_pan_ = last.positions_rad[2 * walk::kLegServos];
+    read_tilt_ = last.positions_rad[2 * walk::kLegServos + 1];
+  }
+  if (last.imu_answered)
+    ::world::world_on_attitude(world_, float(last.imu_pitch_deg * kDegToRad), float(last.imu_roll_deg * kDegToRad));
+  if (now_ms % settings_.frame_period_ms == 0) see(now_ms);
+  ::world::world_tick(world_, now_ms);
+  keyframe_written_ = false;
+  csbp::planner_step(planner_, now_ms);
+  move_head(t);
+
+  angles = walk_angles_;
+  if (keyframe_written_) {
+    ++keyframe_cycles_;
+    for (std::size_t i = 0; i < servos_; ++i) {
+      const uint8_t slot = static_cast<uint8_t>(ids_[i] - 1);
+      if (slot < csbp::kMotionJoints && keyframe_goals_[slot] != csbp::kKeepJoint)
+        angles[i] = models::counts_to_angle(keyframe_goals_[slot]);
+    }
+  }
+  angles[static_cast<std::size_t>(pan_index_)] = head_pan_;
+  angles[static_cast<std::size_t>(tilt_index_)] = head_tilt_;
+}
+
+}  // namespace host
