@@ -20,6 +20,8 @@ BehaviourTuning default_behaviour_tuning() {
   t.position_timeout_ms = 30000;
   t.dive_distance = 1.2f;
   t.dive_speed = 0.4f;
+  t.kick_walk_ms = 0;
+  t.kick_speed = 0.3f;
   return t;
 }
 
@@ -144,6 +146,21 @@ Outcome kick(BehaviourLayer& b) {
   SCENARIO_BEGIN(b.engine);
   if (!ball(b).known || distance_of(ball(b).relative) > 1.5f * b.tuning.at_ball_distance)
     SCENARIO_FAIL(b.engine, Reason::kBallLost);
+  // The walking kick: through the ball at speed, aimed at the goal's centre.
+  while (b.tuning.kick_walk_ms > 0 && engine_elapsed_ms(b.engine) < b.tuning.kick_walk_ms) {
+    BEHAVIOUR_FAIL_ON_FALL(b);
+    b.engine.status.progress = static_cast<uint8_t>(engine_elapsed_ms(b.engine) * 100 / b.tuning.kick_walk_ms);
+    {
+      const float goal_bearing = bearing_of(world::to_robot_frame(b.world->pose.mean, world::opponent_goal(*b.world)));
+      const float ball_y = ball(b).known ? ball(b).relative.y : 0.0f;
+      walk_at(b, b.tuning.kick_speed, clamp(0.8f * ball_y, 0.08f), clamp(goal_bearing, 0.3f));
+    }
+    SCENARIO_YIELD(b.engine);
+  }
+  if (b.tuning.kick_walk_ms > 0) {
+    stop(b);
+    SCENARIO_SUCCEED(b.engine);
+  }
   b.motion_ticket = switch_motion(*b.motion, ball(b).relative.y > 0 ? kMotionKickLeft : kMotionKickRight);
   while (!motion_done(b)) {
     b.engine.status.progress = motion(b).ticket == b.motion_ticket ? motion(b).progress : 0;

@@ -31,6 +31,11 @@ struct BehaviourTuning {
   uint32_t position_timeout_ms;
   float dive_distance;     // m: a ball this close and coming ...
   float dive_speed;        // m/s: ... this fast makes the keeper dive
+  // 0: Kick plays the keyframe kick (motions.cpp). Otherwise a walking kick
+  // (robot_sim's attacker, docs/playing.md): this long at kick_speed
+  // through the ball towards the goal's centre.
+  uint16_t kick_walk_ms;
+  float kick_speed;        // m/s
 };
 BehaviourTuning default_behaviour_tuning();
 

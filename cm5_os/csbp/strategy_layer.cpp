@@ -40,14 +40,19 @@ uint8_t choose_role(const world::WorldModel& world, uint8_t player, uint8_t curr
   // unless another is nearer by the margin.
   const float own = world.ball.known ? distance(world.ball.relative.x, world.ball.relative.y) : kNoBall;
   const float own_rank = own - (current_role == kRoleAttacker ? kRoleSwitchMargin : 0.0f);
-  uint8_t nearer = 0;
+  uint8_t nearer = 0, field_mates = 0;
   for (const world::TeamMate& m : world.mates) {
     if (!m.valid || m.fallen || m.role == kRoleGoalKeeper) continue;
+    ++field_mates;
     const float theirs = m.ball_seen ? distance(m.ball.x - m.pose.x, m.ball.y - m.pose.y) : kNoBall;
     const float their_rank = theirs - (m.role == kRoleAttacker ? kRoleSwitchMargin : 0.0f);
     if (their_rank < own_rank || (their_rank == own_rank && m.id < world.own_id)) ++nearer;
   }
-  if (own >= kNoBall) return nearer < attackers && current_role == kRoleAttacker ? kRoleAttacker : kRoleDefender;
+  // Without the ball a robot keeps attacking, or defends while a mate may
+  // attack; the only field player up attacks (it must find the ball: found
+  // by the attacker in robot_sim, docs/playing.md).
+  if (own >= kNoBall)
+    return nearer < attackers && (current_role == kRoleAttacker || field_mates == 0) ? kRoleAttacker : kRoleDefender;
   return nearer < attackers ? kRoleAttacker : kRoleDefender;
 }
 

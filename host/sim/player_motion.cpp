@@ -27,6 +27,21 @@ constexpr double kCameraHeightM = 0.54;
 constexpr double kTiltLimit[2] = {0.0, 1.15};
 constexpr double kPanLimit = 1.2;
 constexpr double kHeadRate = 4.0;  // rad/s the head's goal may move
+// While the ball is known the head glances up at a landmark for kGlanceS
+// every kGlancePeriodS: looking down at the ball it sees none, and the
+// pose would run on odometry alone.
+constexpr double kGlancePeriodS = 3.0, kGlanceS = 0.6;
+
+// The odometry's calibration, measured as a real robot's would be: walked
+// on the simulated robot (robot_sim --controller walk, 12 s each), the
+// trunk's speed against the command: vx 0.12 -> 0.151 m/s, 0.2 -> 0.229,
+// 0.3 -> 0.315, 0.45 -> 0.44; vyaw 0.3 -> 0.276 rad/s, 0.5 -> 0.461,
+// -0.6 (at 0.1 m/s) -> -0.536.
+constexpr double kOdometryTurn = 0.9;
+double odometry_forward(double vx) {
+  if (vx <= 0) return vx;
+  return 0.93 * vx + 0.04 * (vx < 0.1 ? vx / 0.1 : 1.0);
+}
 
 double clamp(double v, double low, double high) { return v < low ? low : v > high ? high : v; }
 double toward(double from, double to, double step) {
@@ -76,6 +91,10 @@ PlayerMotion::PlayerMotion(world::Robot& robot, world::Field& field, const walk:
   uint16_t initial[csbp::kMotionJoints];
   for (uint16_t& g : initial) g = 512;
   csbp::planner_init(planner_, world_, walk, sink, initial, 3);
+  // The thesis-style keyframe kick topples the ODE robot (docs/playing.md):
+  // the walking kick, through the ball for 2.5 s at 0.3 m/s.
+  planner_.behaviour.tuning.kick_walk_ms = settings.keyframe_kick ? 0 : 2500;
+  planner_.behaviour.tuning.kick_speed = 0.3f;
 }
 
 void PlayerMotion::set_velocity(void* self, const csbp::WalkVelocity& v) {
@@ -120,9 +139,10 @@ void PlayerMotion::control_cycle(void* self, uint16_t dt_ms) {
   const walk::WalkState<double>& w = p.engine_.state();
   const double dt = in.dt * w.gate;
   const double c = std::cos(p.odometry_[2]), s = std::sin(p.odometry_[2]);
-  p.odometry_[0] += (w.vx * c - w.vy * s) * dt;
-  p.odometry_[1] += (w.vx * s + w.vy * c) * dt;
-  p.odometry_[2] += w.vyaw * dt;
+  const double vx = odometry_forward(w.vx), vyaw = kOdometryTurn * w.vyaw;
+  p.odometry_[0] += (vx * c - w.vy * s) * dt;
+  p.odometry_[1] += (vx * s + w.vy * c) * dt;
+  p.odometry_[2] += vyaw * dt;
   if (w.steps != p.reported_steps_) {
     p.reported_steps_ = w.steps;
     p.step_ = ::world::Odometry{float(p.odometry_[0]), float(p.odometry_[1]), float(p.odometry_[2])};
@@ -204,7 +224,24 @@ void PlayerMotion::see(uint32_t now_ms) {
 // (0.85 rad: 0.25 m to 1.7 m) every half second.
 void PlayerMotion::move_head(double t) {
   double pan = 0, tilt = 0;
-  if (world_.ball.known) {
+  const double glance_phase = std::fmod(t, kGlancePeriodS);
+  if (world_.ball.known && glance_phase > kGlancePeriodS - kGlanceS) {
+    // A glance at the landmarks for the pose: the yellow goal if the neck
+    // can turn to it, else the nearer pole.
+    const ::world::Pose2& pose = world_.pose.mean;
+    double best = 10;
+    for (uint8_t l : {uint8_t(::world::kYellowGoal), uint8_t(::world::kPoleYby), uint8_t(::world::kPoleByb),
+                      uint8_t(::world::kBlueGoal)}) {
+      const ::world::Point2 at = ::world::to_robot_frame(pose, ::world::landmark_position(l));
+      const double bearing = std::atan2(at.y, at.x);
+      if (std::fabs(bearing) < kPanLimit + 0.3 && std::fabs(bearing) < best) {
+        best = std::fabs(bearing);
+        pan = bearing;
+      }
+      if (best < 10 && l == ::world::kYellowGoal) break;
+    }
+    tilt = 0.12;
+  } else if (world_.ball.known) {
     const ::world::Point2 b = world_.ball.relative;
     pan = std::atan2(b.y, b.x);
     tilt = std::atan2(kCameraHeightM - 0.0325, std::hypot(b.x, b.y));
