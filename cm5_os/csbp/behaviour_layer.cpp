@@ -102,10 +102,14 @@ Outcome go_to_ball(BehaviourLayer& b) {
       const float d = distance_of(ball(b).relative);
       const float progress = 100.0f * (1.0f - d / (b.locals.approach.start_distance + 0.01f));
       b.engine.status.progress = static_cast<uint8_t>(progress < 0 ? 0 : progress > 99 ? 99 : progress);
-      // Aim a little behind the ball on the line from the goal through it.
+      // Aim a little behind the ball on the line from the goal through it,
+      // also when near but coming from the side (more than 25 degrees off
+      // that line): walking straight in would push the ball sideways
+      // (found on the ODE robot, whose feet roll the ball away).
       world::Point2 aim = ball(b).relative;
       const float gx = goal.x - aim.x, gy = goal.y - aim.y, g = sqrtf(gx * gx + gy * gy) + 1e-3f;
-      if (d > 0.4f) {
+      const float aligned = (aim.x * gx + aim.y * gy) / (g * (d + 1e-3f));
+      if (d > 0.4f || aligned < 0.9f) {
         aim.x -= 0.2f * gx / g;
         aim.y -= 0.2f * gy / g;
       }

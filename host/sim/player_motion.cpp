@@ -25,12 +25,13 @@ const char* const kLegBodies[walk::kLegServos] = {"hip_yaw", "hip_roll", "thigh"
 constexpr double kCameraHeightM = 0.54;
 // The head servo turns the head's +x down for a positive angle.
 constexpr double kTiltLimit[2] = {0.0, 1.15};
-constexpr double kPanLimit = 1.2;
-constexpr double kHeadRate = 4.0;  // rad/s the head's goal may move
+constexpr double kPanLimit = 1.2;        // following the ball
+constexpr double kGlancePanLimit = 2.0;  // looking for a landmark (the neck's stops: +-120 deg)
+constexpr double kHeadRate = 6.0;        // rad/s the head's goal may move (an RX-28's speed)
 // While the ball is known the head glances up at a landmark for kGlanceS
 // every kGlancePeriodS: looking down at the ball it sees none, and the
 // pose would run on odometry alone.
-constexpr double kGlancePeriodS = 3.0, kGlanceS = 0.6;
+constexpr double kGlancePeriodS = 3.0, kGlanceS = 0.8;
 
 // The odometry's calibration, measured as a real robot's would be: walked
 // on the simulated robot (robot_sim --controller walk, 12 s each), the
@@ -38,6 +39,7 @@ constexpr double kGlancePeriodS = 3.0, kGlanceS = 0.6;
 // 0.3 -> 0.315, 0.45 -> 0.44; vyaw 0.3 -> 0.276 rad/s, 0.5 -> 0.461,
 // -0.6 (at 0.1 m/s) -> -0.536.
 constexpr double kOdometryTurn = 0.9;
+constexpr double kHipYawSign = -1.0;
 double odometry_forward(double vx) {
   if (vx <= 0) return vx;
   return 0.93 * vx + 0.04 * (vx < 0.1 ? vx / 0.1 : 1.0);
@@ -121,6 +123,16 @@ void PlayerMotion::control_cycle(void* self, uint16_t dt_ms) {
   in.trunk_roll = last.imu_roll_deg * kDegToRad;
   in.pitch_rate = last.imu_pitch_rate_dps * kDegToRad;
   in.roll_rate = last.imu_roll_rate_dps * kDegToRad;
+  // The turn the legs made: the stance foot holds the ground, so the trunk
+  // turns against its hip yaw servo's read angle.
+  const uint8_t stance = p.engine_.state().stance == walk::Side::kLeft ? 0 : 1;
+  if (in.joints_valid) {
+    const double hip = in.joints[stance][0];
+    if (p.hip_valid_ && stance == p.hip_stance_) p.leg_turn_ += kHipYawSign * (hip - p.hip_yaw_);
+    p.hip_yaw_ = hip;
+    p.hip_stance_ = stance;
+    p.hip_valid_ = true;
+  }
   walk::WalkOutput<double> out;
   p.engine_.step(in, out);
   for (int s = 0; s < 2; ++s)
@@ -145,6 +157,12 @@ void PlayerMotion::control_cycle(void* self, uint16_t dt_ms) {
   p.odometry_[2] += vyaw * dt;
   if (w.steps != p.reported_steps_) {
     p.reported_steps_ = w.steps;
+    if (std::getenv("PLAY_DEBUG")) {
+      const world::Pose tr = p.robot_.trunk_pose();
+      std::fprintf(stderr, "step %u: commanded yaw %.3f legs %.3f true %.3f\n", w.steps, p.cmd_turn_ + p.odometry_[2],
+                   p.leg_turn_, std::atan2(tr.rotation[3], tr.rotation[0]));
+    }
+    p.cmd_turn_ += p.odometry_[2];
     p.step_ = ::world::Odometry{float(p.odometry_[0]), float(p.odometry_[1]), float(p.odometry_[2])};
     p.step_ready_ = true;
     p.odometry_[0] = p.odometry_[1] = p.odometry_[2] = 0;
@@ -234,21 +252,21 @@ void PlayerMotion::move_head(double t) {
                       uint8_t(::world::kBlueGoal)}) {
       const ::world::Point2 at = ::world::to_robot_frame(pose, ::world::landmark_position(l));
       const double bearing = std::atan2(at.y, at.x);
-      if (std::fabs(bearing) < kPanLimit + 0.3 && std::fabs(bearing) < best) {
+      if (std::fabs(bearing) < kGlancePanLimit && std::fabs(bearing) < best) {
         best = std::fabs(bearing);
         pan = bearing;
       }
-      if (best < 10 && l == ::world::kYellowGoal) break;
+      if (best < kPanLimit && l == ::world::kYellowGoal) break;
     }
+    pan = clamp(pan, -kGlancePanLimit, kGlancePanLimit);
     tilt = 0.12;
   } else if (world_.ball.known) {
     const ::world::Point2 b = world_.ball.relative;
-    pan = std::atan2(b.y, b.x);
+    pan = clamp(std::atan2(b.y, b.x), -kPanLimit, kPanLimit);
     tilt = std::atan2(kCameraHeightM - 0.0325, std::hypot(b.x, b.y));
   } else {
     tilt = std::fmod(t, 1.0) < 0.5 ? 0.35 : 0.85;
   }
-  pan = clamp(pan, -kPanLimit, kPanLimit);
   tilt = clamp(tilt, kTiltLimit[0], kTiltLimit[1]);
   head_pan_ = toward(head_pan_, pan, kHeadRate * RobotScript::kPeriodS);
   head_tilt_ = toward(head_tilt_, tilt, kHeadRate * RobotScript::kPeriodS);

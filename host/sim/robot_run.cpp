@@ -209,6 +209,12 @@ int run_robot(const Options& options, RobotRunResult* result) {
         r.own_goal = goal == GoalSide::kBlue;
         if (r.scored) r.time_to_score_s = t;
         script.stop();
+      } else {
+        double at[2] = {ball[0], ball[1]};
+        if (ball_back_in(world.field().geometry(), at)) {
+          world.field().place_ball(at[0], at[1]);
+          ++r.ball_outs;
+        }
       }
     }
     double pitch = 0, roll = 0, com[3];
@@ -323,10 +329,10 @@ int run_robot(const Options& options, RobotRunResult* result) {
                 r.mean_speed_mps, r.mean_lateral_speed_mps, r.mean_yaw_rate_rps, kMeasureFromS, r.steps);
   if (player)
     std::printf("robot_sim: attacker from (%.2f, %.2f, %.0f deg), ball from (%.2f, %.2f): %s%s%.1f s, walked %.2f m, "
-                "%u falls, ball moved %.2f m; %u frames, the ball in %u; bus load %.1f %%\n",
+                "%u falls, %u outs, ball moved %.2f m; %u frames, the ball in %u; bus load %.1f %%\n",
                 r.start[0], r.start[1], r.start[2], r.ball_start[0], r.ball_start[1],
                 r.scored ? "scored at " : r.own_goal ? "own goal at " : "no goal in ", "",
-                r.scored || r.own_goal ? r.sim_time_s : o.duration_s, r.distance_walked_m, r.falls, r.ball_travel_m,
+                r.scored || r.own_goal ? r.sim_time_s : o.duration_s, r.distance_walked_m, r.falls, r.ball_outs, r.ball_travel_m,
                 r.frames, r.frames_with_ball, r.bus_load_pct);
   if (!csv.empty()) log.close();
   if (!o.plot_dir.empty()) {
@@ -402,6 +408,7 @@ int run_robot(const Options& options, RobotRunResult* result) {
       s.boolean("own_goal", r.own_goal);
       s.number("distance_walked_m", r.distance_walked_m);
       s.number("falls", r.falls);
+      s.number("ball_outs", r.ball_outs);
       s.number("start_x_m", r.start[0]);
       s.number("start_y_m", r.start[1]);
       s.number("start_yaw_deg", r.start[2]);

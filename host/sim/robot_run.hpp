@@ -36,6 +36,7 @@ struct RobotRunResult {
   double time_to_score_s = -1;
   double distance_walked_m = 0;  // the trunk's path over the carpet, sampled every 0.1 s
   uint32_t falls = 0;            // times the trunk went past 45 degrees (and got up again for the next)
+  uint32_t ball_outs = 0;        // times the referee put the ball back (goal_detector.hpp)
   double bus_load_pct = 0;       // bytes on the bus times 10 bits over the baud rate, over the sim time
   double start[3] = {0, 0, 0}, ball_start[2] = {0, 0};  // m, m, deg; m
   double ball_end[2] = {0, 0};
