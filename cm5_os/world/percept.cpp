@@ -132,6 +132,11 @@ void find_goal(const RegionResult* regions, uint8_t count, const View& view,
   goal.centre_bearing = view.bearing((box.x_min + box.x_max + 1) * 0.5f, top);
   goal.left_post_seen = box.x_min > 0;
   goal.right_post_seen = box.x_max < vision_fw::kImageWidth - 1;
+  // A box under a third as wide as it is tall is one post seen alone
+  // (close to the goal, or from its side): its edges are not the two
+  // posts, and which post it is cannot be told (found in robot_sim's
+  // attacker runs, where taking it for both threw the EKF off).
+  if (3 * (box.x_max - box.x_min + 1) < box.y_max - box.y_min + 1) goal.left_post_seen = goal.right_post_seen = false;
   goal.left_post_bearing = view.bearing(box.x_min, top);
   goal.right_post_bearing = view.bearing(box.x_max + 1.0f, top);
   // The widest gap: for each part, the columns from its right edge to the
