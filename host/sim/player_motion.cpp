@@ -1,8 +1,6 @@
 #include "player_motion.hpp"
 
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <stdexcept>
 #include <string>
 
@@ -39,7 +37,6 @@ constexpr double kGlancePeriodS = 3.0, kGlanceS = 0.8;
 // 0.3 -> 0.315, 0.45 -> 0.44; vyaw 0.3 -> 0.276 rad/s, 0.5 -> 0.461,
 // -0.6 (at 0.1 m/s) -> -0.536.
 constexpr double kOdometryTurn = 0.9;
-constexpr double kHipYawSign = -1.0;
 double odometry_forward(double vx) {
   if (vx <= 0) return vx;
   return 0.93 * vx + 0.04 * (vx < 0.1 ? vx / 0.1 : 1.0);
@@ -123,16 +120,6 @@ void PlayerMotion::control_cycle(void* self, uint16_t dt_ms) {
   in.trunk_roll = last.imu_roll_deg * kDegToRad;
   in.pitch_rate = last.imu_pitch_rate_dps * kDegToRad;
   in.roll_rate = last.imu_roll_rate_dps * kDegToRad;
-  // The turn the legs made: the stance foot holds the ground, so the trunk
-  // turns against its hip yaw servo's read angle.
-  const uint8_t stance = p.engine_.state().stance == walk::Side::kLeft ? 0 : 1;
-  if (in.joints_valid) {
-    const double hip = in.joints[stance][0];
-    if (p.hip_valid_ && stance == p.hip_stance_) p.leg_turn_ += kHipYawSign * (hip - p.hip_yaw_);
-    p.hip_yaw_ = hip;
-    p.hip_stance_ = stance;
-    p.hip_valid_ = true;
-  }
   walk::WalkOutput<double> out;
   p.engine_.step(in, out);
   for (int s = 0; s < 2; ++s)
@@ -157,12 +144,6 @@ void PlayerMotion::control_cycle(void* self, uint16_t dt_ms) {
   p.odometry_[2] += vyaw * dt;
   if (w.steps != p.reported_steps_) {
     p.reported_steps_ = w.steps;
-    if (std::getenv("PLAY_DEBUG")) {
-      const world::Pose tr = p.robot_.trunk_pose();
-      std::fprintf(stderr, "step %u: commanded yaw %.3f legs %.3f true %.3f\n", w.steps, p.cmd_turn_ + p.odometry_[2],
-                   p.leg_turn_, std::atan2(tr.rotation[3], tr.rotation[0]));
-    }
-    p.cmd_turn_ += p.odometry_[2];
     p.step_ = ::world::Odometry{float(p.odometry_[0]), float(p.odometry_[1]), float(p.odometry_[2])};
     p.step_ready_ = true;
     p.odometry_[0] = p.odometry_[1] = p.odometry_[2] = 0;
@@ -206,34 +187,6 @@ void PlayerMotion::see(uint32_t now_ms) {
   ::world::world_on_regions(world_, regions.data(), static_cast<uint8_t>(regions.size()), now_ms);
   ++frames_;
   if (world_.last_percept.ball.seen) ++frames_with_ball_;
-  if (std::getenv("PLAY_DEBUG")) {
-    const world::CameraPose cp = world::camera_pose_of(robot_);
-    const double fx = cp.rotation[0], fy = cp.rotation[3], fz = cp.rotation[6];
-    const double true_pitch = -std::atan2(fz, std::hypot(fx, fy));
-    const world::Pose tr = robot_.trunk_pose();
-    const double yaw = std::atan2(tr.rotation[3], tr.rotation[0]);
-    const double bx = scene.ball[0] - tr.position[0], by = scene.ball[1] - tr.position[1];
-    std::fprintf(stderr, "t=%u cam z %.3f pitch true %.3f model %.3f (tilt %.3f cmd %.3f) pan %.3f | ball true d %.2f b %.2f seen %d d %.2f b %.2f\n",
-                 now_ms, cp.position[2], true_pitch, world_.camera.pitch_down, read_tilt_, head_tilt_, read_pan_,
-                 std::hypot(bx, by), std::remainder(std::atan2(by, bx) - yaw, 2 * kPi), world_.last_percept.ball.seen,
-                 world_.last_percept.ball.distance, world_.last_percept.ball.bearing);
-    auto truth = [&](uint8_t l) {
-      const ::world::Point2 q = ::world::landmark_position(l);
-      return std::remainder(std::atan2(q.y - tr.position[1], q.x - tr.position[0]) - yaw, 2 * kPi);
-    };
-    const ::world::Percept& pc = world_.last_percept;
-    for (const vision_fw::RegionResult& rr : regions)
-      std::fprintf(stderr, "   region %u px %u c %u,%u box %u-%u %u-%u\n", rr.object, rr.pixels, rr.centroid_x, rr.centroid_y, rr.x_min, rr.x_max, rr.y_min, rr.y_max);
-    for (int g = 0; g < 2; ++g) {
-      const ::world::GoalSighting& gs = pc.goal[g];
-      const uint8_t base = g == 0 ? ::world::kYellowGoal : ::world::kBlueGoal;
-      if (gs.left_post_seen) std::fprintf(stderr, "   goal %d left post %.3f true %.3f\n", g, gs.left_post_bearing, truth(base + 1));
-      if (gs.right_post_seen) std::fprintf(stderr, "   goal %d right post %.3f true %.3f\n", g, gs.right_post_bearing, truth(base + 2));
-    }
-    if (pc.pole[0].seen) std::fprintf(stderr, "   pole yby %.3f true %.3f\n", pc.pole[0].bearing, truth(::world::kPoleYby));
-    if (pc.pole[1].seen) std::fprintf(stderr, "   pole byb %.3f true %.3f\n", pc.pole[1].bearing, truth(::world::kPoleByb));
-    std::fprintf(stderr, "   ekf %.2f %.2f %.2f true %.2f %.2f %.2f\n", world_.pose.mean.x, world_.pose.mean.y, world_.pose.mean.theta, tr.position[0], tr.position[1], yaw);
-  }
 }
 
 // The head follows the ball the world model knows: pan to its bearing,

@@ -80,9 +80,6 @@ class PlayerMotion : public Motion {
   bool keyframe_written_ = false;       // this period
   double odometry_[3] = {0, 0, 0};      // since the last step report, robot frame at its start
   uint32_t reported_steps_ = 0;
-  double hip_yaw_ = 0, leg_turn_ = 0, cmd_turn_ = 0;
-  uint8_t hip_stance_ = 0;
-  bool hip_valid_ = false;
   bool step_ready_ = false;
   ::world::Odometry step_{};
   double head_pan_ = 0, head_tilt_ = 0.5;     // commanded, rad (tilt + is down)
