@@ -1,4 +1,5 @@
-# make sim: the main simulation job. The 2009 FUmanoid on the field in ODE
+# make sim: the main simulation job. The attacker (docs/playing.md) first:
+# cm5_os's planner finds the ball and kicks it into the yellow goal. Then the 2009 FUmanoid on the field in ODE
 # with its 22 servos and two IO boards on one bus, commanded only by
 # Dynamixel packets (host/sim/robot_script.hpp): standing, then the scripted
 # sequence (squat, lean, stand on one leg) with a push at the end, on the
@@ -7,7 +8,7 @@
 # bench. Report in build/sim/.
 SIM_DIR := $(BUILD)/sim
 SIM_DEVICES := --device servo:1 --device servo:2:rx28 --device servo:3:rx64
-SIM_ROBOT := $(BUILD)/host/robot_sim --world field --robot fumanoid2009 --seed 1
+SIM_ROBOT := $(BUILD)/host/robot_sim --world field --robot fumanoid2009
 SIM_QUIET := grep -av '^Loaded\|^skipping'
 
 # make sim SCENARIO=frontal|walker|ode_walker|models: a model of the thesis's
@@ -21,6 +22,11 @@ MODEL_SCENARIOS := frontal walker ode_walker models
 #   walk_open  the same with the step timing open loop (fig. 7.8)
 #   walk_push  --vx 0.3 and a 2 N s burst from behind at 5 s (fig. 7.12)
 WALK_SCENARIOS := walk walk_open walk_push
+# The default scenario (docs/playing.md): cm5_os's planner plays the
+# Attacker on the camera's view; the run ends at the goal or after 120 s.
+# make sim SEED=N draws another start (host/sim/play_start.hpp).
+SEED ?= 1
+play.args := --controller attacker --seed $(SEED) --duration 120
 walk.args := --vx 0.45 --duration 20
 walk_open.args := --vx 0.45 --duration 20 --walk-off sync
 walk_push.args := --vx 0.3 --duration 10 --push 5:2,0,0
@@ -32,18 +38,21 @@ else ifneq ($(filter $(SCENARIO),$(WALK_SCENARIOS)),)
 sim: deps
 	@$(MAKE) --no-print-directory -j$(JOBS) $(BUILD)/host/robot_sim
 	@rm -rf $(SIM_DIR)/$(SCENARIO) && mkdir -p $(SIM_DIR)/$(SCENARIO)
-	$(SIM_ROBOT) --controller walk $($(SCENARIO).args) --summary $(SIM_DIR)/$(SCENARIO)/summary.json \
+	$(SIM_ROBOT) --seed 1 --controller walk $($(SCENARIO).args) --summary $(SIM_DIR)/$(SCENARIO)/summary.json \
 	  --plot $(SIM_DIR)/$(SCENARIO)
 else
 sim: deps
 	@$(MAKE) --no-print-directory -j$(JOBS) avr host $(BUILD)/host/robot_view
-	@rm -rf $(SIM_DIR) && mkdir -p $(SIM_DIR)/stand $(SIM_DIR)/walk $(SIM_DIR)/simavr $(SIM_DIR)/bench
+	@rm -rf $(SIM_DIR) && mkdir -p $(SIM_DIR)/stand $(SIM_DIR)/scripted $(SIM_DIR)/walk $(SIM_DIR)/simavr $(SIM_DIR)/bench
+	$(SIM_ROBOT) $(play.args) --summary $(SIM_DIR)/summary.json --plot $(SIM_DIR) --monitor $(SIM_DIR)/bus.log \
+	  --scene $(SIM_DIR)/run.scene
+	$(BUILD)/host/robot_view --scene $(SIM_DIR)/run.scene --at 10 --png $(SIM_DIR)/view.png
 	$(SIM_ROBOT) --script stand --duration 5 \
 	  --summary $(SIM_DIR)/stand/summary.json --log $(SIM_DIR)/stand/log.csv --plot $(SIM_DIR)/stand
 	$(SIM_ROBOT) --script scripted --duration 20 --push 19:0.3,0,0 \
-	  --summary $(SIM_DIR)/summary.json --log $(SIM_DIR)/log.csv --plot $(SIM_DIR) --monitor $(SIM_DIR)/bus.log \
-	  --scene $(SIM_DIR)/run.scene
-	$(BUILD)/host/robot_view --scene $(SIM_DIR)/run.scene --at 12 --png $(SIM_DIR)/view.png
+	  --summary $(SIM_DIR)/scripted/summary.json --log $(SIM_DIR)/scripted/log.csv --plot $(SIM_DIR)/scripted \
+	  --monitor $(SIM_DIR)/scripted/bus.log --scene $(SIM_DIR)/scripted/run.scene
+	$(BUILD)/host/robot_view --scene $(SIM_DIR)/scripted/run.scene --at 12 --png $(SIM_DIR)/scripted/view.png
 	$(SIM_ROBOT) --controller walk $(walk.args) --summary $(SIM_DIR)/walk/summary.json --plot $(SIM_DIR)/walk \
 	  --scene $(SIM_DIR)/walk/run.scene
 	$(BUILD)/host/robot_view --scene $(SIM_DIR)/walk/run.scene --at 5 --png $(SIM_DIR)/walk/view.png
@@ -51,10 +60,11 @@ sim: deps
 	  --summary $(SIM_DIR)/simavr/summary.json --log $(SIM_DIR)/simavr/log.csv --plot $(SIM_DIR)/simavr | $(SIM_QUIET)
 	$(BUILD)/host/robot_sim --world bench $(SIM_DEVICES) --duration 10 --seed 1 \
 	  --summary $(SIM_DIR)/bench/summary.json --log $(SIM_DIR)/bench/log.csv --plot $(SIM_DIR)/bench
-	@echo "sim: report in $(SIM_DIR)/: summary.json, log.csv, bus.log, trunk.png, com.png, contacts.png,"
-	@echo "     view.png (the robot on one leg, 12 s; build/host/robot_view --scene $(SIM_DIR)/run.scene for more),"
-	@echo "     joints.png (the scripted sequence); walk/ (the walking engine at 0.45 m/s for 20 s, its view.png),"
+	@echo "sim: report in $(SIM_DIR)/: the attacker (seed 1): summary.json (scored, time_to_score_s, ...),"
+	@echo "     field.png (the paths from above), paths.csv, log.csv, play_*.png, trunk.png, ..., bus.log, view.png;"
+	@echo "     scripted/ (squat, lean, one leg, a push), walk/ (the walking engine at 0.45 m/s for 20 s),"
 	@echo "     stand/, simavr/ (every device in simavr), bench/ likewise"
+	@grep -h '"scored"\|"time_to_score_s"\|"real_time_factor"' $(SIM_DIR)/summary.json
 endif
 
 .PHONY: sim

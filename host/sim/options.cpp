@@ -272,6 +272,10 @@ bool parse_options(int argc, const char* const* argv, Options& o, bool& help, st
   }
   if (o.world == "field") {
     if (o.robot.empty()) o.robot = "fumanoid2009";
+    if (o.controller == "attacker" && o.robot != "fumanoid2009") {
+      error = "--controller attacker needs --robot fumanoid2009 (the walking engine's legs of 7 servos)";
+      return false;
+    }
     if (o.controller == "walk" && !o.start_given) o.start[2] = 45.0;
     if (!o.devices.empty()) {
       error = "--device is for the bench: on the field the robot brings its own servos";

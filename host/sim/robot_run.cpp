@@ -180,6 +180,7 @@ int run_robot(const Options& options, RobotRunResult* result) {
   Motion* motion = player ? static_cast<Motion*>(player.get()) : walker.get();
   RobotScript script = motion ? RobotScript(scheduler, master, model, *motion) : RobotScript(scheduler, master, model, sequence);
   std::vector<PathPoint> path;
+  double walked_from[2] = {start_pose.position[0], start_pose.position[1]};
   bool down = false;
   double pose_error_sum = 0;
   for (int i = 0; i < 3; ++i) r.start[i] = o.start[i];
@@ -190,9 +191,12 @@ int run_robot(const Options& options, RobotRunResult* result) {
       double ball[3];
       world.field().ball_position(ball);
       const ::world::Pose2& estimate = player->world_model().pose.mean;
-      if (std::lround(t / RobotScript::kPeriodS) % 10 == 0) {  // 10 Hz
-        if (!path.empty())
-          r.distance_walked_m += std::hypot(trunk.position[0] - path.back().robot_x, trunk.position[1] - path.back().robot_y);
+      const long period = std::lround(t / RobotScript::kPeriodS);
+      if (period % 50 == 0) {  // every 0.5 s, about a gait cycle: the path without the sway
+        r.distance_walked_m += std::hypot(trunk.position[0] - walked_from[0], trunk.position[1] - walked_from[1]);
+        walked_from[0] = trunk.position[0], walked_from[1] = trunk.position[1];
+      }
+      if (period % 10 == 0) {  // 10 Hz
         path.push_back({t, trunk.position[0], trunk.position[1], estimate.x, estimate.y, ball[0], ball[1]});
         pose_error_sum += std::hypot(estimate.x - trunk.position[0], estimate.y - trunk.position[1]);
       }

@@ -34,7 +34,7 @@ struct RobotRunResult {
   bool scored = false;           // the ball wholly in the yellow goal (goal_detector.hpp)
   bool own_goal = false;         // ... or in the blue one
   double time_to_score_s = -1;
-  double distance_walked_m = 0;  // the trunk's path over the carpet, sampled every 0.1 s
+  double distance_walked_m = 0;  // the trunk's path over the carpet, sampled every 0.5 s (about a gait cycle)
   uint32_t falls = 0;            // times the trunk went past 45 degrees (and got up again for the next)
   uint32_t ball_outs = 0;        // times the referee put the ball back (goal_detector.hpp)
   double bus_load_pct = 0;       // bytes on the bus times 10 bits over the baud rate, over the sim time
