@@ -254,6 +254,7 @@ bool parse_options(int argc, const char* const* argv, Options& o, bool& help, st
       return false;
     }
   }
+  if (o.controller == "attacker" && o.world == "bench" && !world_given) o.world = "field";  // it plays on the field
   if (!o.robot.empty() && o.world == "bench") {
     if (world_given) {
       error = "--robot needs --world field (the bench has no robot)";

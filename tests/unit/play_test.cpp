@@ -125,12 +125,15 @@ TEST(PlayVision, TheBallAtItsBearingAndDistanceThroughRegionGrowing) {
   struct Case {
     double bx, by, pitch, pan;
   };
-  // From (-1, 0) facing +x: ahead, to the left with the head turned, near the feet.
-  for (const Case& c : {Case{0.2, 0.0, 0.45, 0.0}, Case{-0.2, 0.5, 0.5, 0.6}, Case{-0.7, -0.08, 1.0, -0.2},
-                        Case{1.0, -0.6, 0.3, -0.3}}) {
+  // From (-2, 1) facing +x: ahead, to the left with the head turned, at the
+  // feet looking down, to the right. (Not over the centre circle: there its
+  // white and green fragments fill vision_fw's 20 growing regions and the
+  // ball is not among them, as on the module.)
+  for (const Case& c : {Case{-0.8, 1.0, 0.45, 0.0}, Case{-1.6, 1.4, 0.5, 0.6}, Case{-1.7, 0.95, 1.0, -0.2},
+                        Case{-0.9, 0.55, 0.3, -0.3}}) {
     const double ball[3] = {c.bx, c.by, kR};
-    const world::Percept p = see(-1.0, 0.0, 0.0, c.pitch, c.pan, ball);
-    const double d = std::hypot(c.bx + 1.0, c.by), bearing = std::atan2(c.by, c.bx + 1.0);
+    const world::Percept p = see(-2.0, 1.0, 0.0, c.pitch, c.pan, ball);
+    const double d = std::hypot(c.bx + 2.0, c.by - 1.0), bearing = std::atan2(c.by - 1.0, c.bx + 2.0);
     ASSERT_TRUE(p.ball.seen) << c.bx << "," << c.by;
     EXPECT_NEAR(p.ball.bearing, bearing, 1.5 * M_PI / 180) << c.bx << "," << c.by;
     EXPECT_NEAR(p.ball.distance, d, 0.08 * d) << c.bx << "," << c.by;
