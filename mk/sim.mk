@@ -46,7 +46,7 @@ sim: deps
 	@rm -rf $(SIM_DIR) && mkdir -p $(SIM_DIR)/stand $(SIM_DIR)/scripted $(SIM_DIR)/walk $(SIM_DIR)/simavr $(SIM_DIR)/bench
 	$(SIM_ROBOT) $(play.args) --summary $(SIM_DIR)/summary.json --plot $(SIM_DIR) --monitor $(SIM_DIR)/bus.log \
 	  --scene $(SIM_DIR)/run.scene
-	$(BUILD)/host/robot_view --scene $(SIM_DIR)/run.scene --at 10 --png $(SIM_DIR)/view.png
+	$(BUILD)/host/robot_view --scene $(SIM_DIR)/run.scene --at 20 --png $(SIM_DIR)/view.png
 	$(SIM_ROBOT) --script stand --duration 5 \
 	  --summary $(SIM_DIR)/stand/summary.json --log $(SIM_DIR)/stand/log.csv --plot $(SIM_DIR)/stand
 	$(SIM_ROBOT) --script scripted --duration 20 --push 19:0.3,0,0 \

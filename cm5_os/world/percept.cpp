@@ -167,7 +167,8 @@ void find_goal(const RegionResult* regions, uint8_t count, const View& view,
   goal.keeper_bearing = view.bearing(keeper_u, keeper_v);
 }
 
-// A ball's region is round: its box no more than twice as long as it is
+// Thesis 4.2.1's post-processing, "using existing logical relations": a
+// ball's region is round: its box no more than twice as long as it is
 // wide (plus a pixel), a third of the box filled. Where a pair of pixels
 // straddles yellow and green, the mixed chroma reads orange (docs/camera.md):
 // a post's or a pole's edge leaves a one- or two-pixel-wide orange streak,

@@ -18,8 +18,8 @@ constexpr double kDegToRad = kPi / 180.0;
 const char* const kLegBodies[walk::kLegServos] = {"hip_yaw", "hip_roll", "thigh", "knee_link",
                                                   "shank",   "ankle",    "foot"};
 // The camera above the carpet while the engine holds its crouch (measured
-// on the 2009 robot in ODE: 0.535-0.545 m walking; 0.57 m standing
-// straight). The CM5 takes it as a constant, as it did the head's height.
+// on the 2009 robot in ODE: 0.51-0.55 m walking; 0.57 m standing
+// straight). The CM5 takes it as a constant.
 constexpr double kCameraHeightM = 0.54;
 // The head servo turns the head's +x down for a positive angle.
 constexpr double kTiltLimit[2] = {0.0, 1.15};
@@ -169,7 +169,8 @@ void PlayerMotion::write_goals(void* self, const uint16_t* goals) {
   p.keyframe_written_ = true;
 }
 
-// One frame of the vision module: the camera where the ODE head is, the
+// One frame of the vision module (thesis 10.2.1's region growing, 4.2.1's
+// post-processing on the main controller): the camera where the ODE head is, the
 // ball where the ODE ball is; the regions as vision_fw finds them; the
 // world model told where the camera looked (the neck servos' read angles
 // and the IMU's pitch: what the CM5 knows).
