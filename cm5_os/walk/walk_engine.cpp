@@ -1,8 +1,12 @@
 #include "walk_engine.hpp"
 
 #include "kin_math.hpp"
+#include "walk_probe.hpp"
 
 namespace walk {
+
+// No profiler: a test image links its own (walk_probe.hpp).
+__attribute__((weak)) void walk_part_done(WalkPart) {}
 
 namespace {
 
@@ -172,7 +176,9 @@ void WalkEngine<Real>::leg_pattern(Side side, LegPik<Real>& pik) {
 template <typename Real>
 void WalkEngine<Real>::step(const WalkInput<Real>& in, WalkOutput<Real>& out) {
   ramp_command(in.dt);
+  walk_part_done(WalkPart::kCommand);
   measure(in);
+  walk_part_done(WalkPart::kStanceAngle);
   const Side swing = other(state_.stance);
   // A strike is the swing sole down on three corners, or on two in two
   // readings running: a scuff of one edge does not end the step.
@@ -187,15 +193,17 @@ void WalkEngine<Real>::step(const WalkInput<Real>& in, WalkOutput<Real>& out) {
     waited_ += in.dt;
   }
   if (step_ends(p_.contact_sync && gate_ > 0, p_.sync, state_.phase, waited_, swing_contact)) exchange_legs();
+  walk_part_done(WalkPart::kControllers);
+  LegPik<Real> pik[2];
+  for (uint8_t s = 0; s < 2; ++s) leg_pattern(s == 0 ? Side::kLeft : Side::kRight, pik[s]);
+  walk_part_done(WalkPart::kPattern);
   for (uint8_t s = 0; s < 2; ++s) {
-    const Side side = s == 0 ? Side::kLeft : Side::kRight;
-    LegPik<Real> pik;
-    leg_pattern(side, pik);
     Real q[kLegJoints];
-    pik_to_joints(pik, q);
+    pik_to_joints(pik[s], q);
     leg_servo_angles(q, out.joints[s]);
     out.shoulder_pitch[s] = -p_.arm_swing * last_[s].leg_pitch;
   }
+  walk_part_done(WalkPart::kJoints);
   state_.vx = v_[0];
   state_.vy = v_[1];
   state_.vyaw = v_[2];

@@ -4,6 +4,9 @@
 //   walk.control_cycle_cycles       the longest cycle's engine step (limit
 //                                   16000: 1 ms of the 10 ms cycle, issue 6)
 //   walk.control_cycle_mean_cycles  the mean
+//   walk.part_<part>_cycles         each part's longest (walk_probe.hpp);
+//                                   the parts' sum includes the probes' own
+//                                   calls, so it is a little over the cycle
 //   RESULT <name> <value> <unit> <limit|null>
 #include <cstdio>
 #include "tests/avr/walk_engine_bench/host_run.hpp"
@@ -17,5 +20,12 @@ int main() {
   std::printf("RESULT walk.control_cycle_cycles %u cycles 16000\n", static_cast<unsigned>(run.report.max_cycles));
   std::printf("RESULT walk.control_cycle_mean_cycles %.0f cycles null\n",
               run.report.total_cycles / double(walk_engine_bench::kSteps));
+  static const char* const kParts[walk::kWalkParts] = {"command", "stance_angle", "controllers", "pattern", "joints"};
+  for (uint8_t p = 0; p < walk::kWalkParts; ++p)
+    std::printf("RESULT walk.part_%s_cycles %u cycles null\n", kParts[p],
+                static_cast<unsigned>(run.report.part_max_cycles[p]));
+  for (uint8_t p = 0; p < walk::kWalkParts; ++p)
+    std::printf("RESULT walk.part_%s_mean_cycles %.0f cycles null\n", kParts[p],
+                run.report.part_total_cycles[p] / double(walk_engine_bench::kSteps));
   return 0;
 }

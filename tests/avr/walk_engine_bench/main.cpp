@@ -3,7 +3,9 @@
 // control cycles walking forward at 0.4 m/s in closed_loop.hpp's loop, each
 // step timed by Timer1 at the CPU clock. The figure is one
 // control cycle's engine work (issue 6: at most 1 ms = 16,000 cycles of the
-// 10 ms cycle), in walk_engine_bench_report, then `done`.
+// 10 ms cycle), in walk_engine_bench_report, then `done`; and per part of
+// the cycle (walk_probe.hpp), this image's walk_part_done marking each
+// part's end.
 #include <avr/interrupt.h>
 #include <avr/io.h>
 #include <avr/sleep.h>
@@ -22,8 +24,18 @@ namespace {
 using cycle_timer::now;
 
 walk_engine_bench::ClosedLoop<float> g_loop;
+uint32_t g_overhead;   // cycles of one now()
+uint32_t g_part_start;  // when the part now ending began
+uint32_t g_part_cycles[walk::kWalkParts];  // this step's
 
 }  // namespace
+
+// The engine's profiler hook (walk_probe.hpp): the cycles since the last mark.
+void walk::walk_part_done(walk::WalkPart part) {
+  const uint32_t t = now();
+  g_part_cycles[static_cast<uint8_t>(part)] = t - g_part_start - g_overhead;
+  g_part_start = now();
+}
 
 int main() {
   cycle_timer::start();
@@ -32,17 +44,24 @@ int main() {
     uint32_t a = now();
     return now() - a;
   }();
+  g_overhead = overhead;
 
   uint32_t max = 0, total = 0;
   for (uint16_t n = 0; n < walk_engine_bench::kSteps; ++n) {
     g_loop.sense();
     const uint32_t start = now();
+    g_part_start = start;
     asm volatile("" ::: "memory");
     g_loop.step();
     asm volatile("" ::: "memory");
     uint32_t took = now() - start - overhead;
     if (took > max) max = took;
     total += took;
+    for (uint8_t p = 0; p < walk::kWalkParts; ++p) {
+      if (g_part_cycles[p] > walk_engine_bench_report.part_max_cycles[p])
+        walk_engine_bench_report.part_max_cycles[p] = g_part_cycles[p];
+      walk_engine_bench_report.part_total_cycles[p] += g_part_cycles[p];
+    }
     g_loop.act();
   }
   walk_engine_bench_report.max_cycles = max;

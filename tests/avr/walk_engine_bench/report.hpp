@@ -5,6 +5,8 @@
 #pragma once
 #include <stdint.h>
 
+#include "cm5_os/walk/walk_probe.hpp"
+
 namespace walk_engine_bench {
 
 constexpr uint16_t kSteps = 300;  // 3 s of control cycles at 10 ms
@@ -13,10 +15,12 @@ struct Report {
   uint32_t max_cycles;    // the longest step
   uint32_t total_cycles;  // all kSteps steps
   uint32_t steps_taken;   // the engine's step count (legs exchanged) at the end
+  uint32_t part_max_cycles[walk::kWalkParts];    // per part of the step (walk_probe.hpp), its longest
+  uint32_t part_total_cycles[walk::kWalkParts];  // and all kSteps
   int16_t last_goal_mrad[2][7];  // the last goals, 1/1000 rad, [side][servo]
   uint8_t done;
-  uint8_t pad[3];  // 44 bytes on both: no padding anywhere
+  uint8_t pad[3];  // 84 bytes on both: no padding anywhere
 };
-static_assert(sizeof(Report) == 44, "the same layout on the AVR and the host");
+static_assert(sizeof(Report) == 84, "the same layout on the AVR and the host");
 
 }  // namespace walk_engine_bench
