@@ -1,6 +1,7 @@
 #include "stance_angle.hpp"
 
 #include "kin_math.hpp"
+#include "pik.hpp"
 
 namespace walk {
 
@@ -36,9 +37,103 @@ StanceAngles<Real> stance_angles_upright(Side side, const Real servos[kLegServos
   return a;
 }
 
+namespace {
+
+// The hip-to-ankle line's angle off the thigh's at a bend of the two knee
+// servos, in the leg's sagittal plane: the three links' sum.
+template <typename Real>
+Real line_angle(Real upper_knee, Real lower_knee, const LegGeometry& g) {
+  const Real a = Real(g.thigh), b = Real(g.knee_link), c = Real(g.shank);
+  const Real x = b * km::sin(upper_knee) + c * km::sin(upper_knee + lower_knee);
+  const Real z = a + b * km::cos(upper_knee) + c * km::cos(upper_knee + lower_knee);
+  return km::atan2(x, z);
+}
+
+}  // namespace
+
+template <typename Real>
+StanceKinematics<Real> stance_kinematics(Real crouch, const LegGeometry& g) {
+  // PIK's leg pitch is the thigh's angle + the shortening s (pik.hpp).
+  const Real h = Real(0.01);
+  const Real at = line_angle(crouch, crouch, g) - crouch;
+  const Real deeper = line_angle(crouch + h, crouch + h, g) - (crouch + h);
+  const Real shallower = line_angle(crouch - h, crouch - h, g) - (crouch - h);
+  const Real split = line_angle(crouch + h, crouch - h, g) - line_angle(crouch - h, crouch + h, g);
+  const Real length = pik_leg_length(crouch, g), r = Real(g.ankle_height) / length;
+  StanceKinematics<Real> k;
+  k.shortening = crouch;
+  k.line_offset = at;
+  k.line_slope = (deeper - shallower) / (2 * h);
+  k.knee_split = split / (2 * h);
+  k.sole_share = r / (1 + r);
+  // atan2(r sin u, 1 + r cos u) = sum (-1)^(n+1) r^n sin(nu) / n: its u^3
+  // coefficient is -r (1 - r) / (6 (1 + r)^3).
+  k.sole_cubic = r * (1 - r) / (6 * (1 + r) * (1 + r) * (1 + r));
+  return k;
+}
+
+namespace {
+
+// The hip-from-sole line in the frame of the leg's hip yaw and roll, as
+// angles: theta (sagittal) and the PIK values it came from.
+template <typename Real>
+struct LegLine {
+  Real theta_sole;  // the sagittal angle relative to the sole (the sole frame's)
+  Real sole_pitch;  // the sole's pitch relative to the pelvis (PIK foot pitch)
+  Real ankle_roll;  // the sole's roll relative to the leg (the ankle roll)
+};
+
+template <typename Real>
+LegLine<Real> leg_line(const Real q[kLegServos], const StanceKinematics<Real>& k) {
+  const Real knee_half = (q[3] + q[4]) * Real(0.5);
+  const Real leg_pitch = q[2] + knee_half;
+  LegLine<Real> l;
+  l.sole_pitch = leg_pitch + knee_half + q[5];
+  l.ankle_roll = q[6];
+  // The hip-to-ankle line's angle, less the sole's: u; then the 35 mm to
+  // the sole takes (1 - w) u of it (and the cubic term).
+  const Real u = leg_pitch + k.line_offset + k.line_slope * (knee_half - k.shortening) +
+                 k.knee_split * (q[3] - q[4]) * Real(0.5) - l.sole_pitch;
+  l.theta_sole = u * (1 - k.sole_share + k.sole_cubic * u * u);
+  return l;
+}
+
+}  // namespace
+
+template <typename Real>
+StanceAngles<Real> stance_angles_pik(const Real servos[kLegServos], const StanceKinematics<Real>& k) {
+  const LegLine<Real> l = leg_line(servos, k);
+  const Real w = k.sole_share, ar = l.ankle_roll;
+  StanceAngles<Real> a;
+  // The ankle roll tilts the sole's z off the leg's plane: cos(ar) of the
+  // leg's height.
+  a.sagittal = l.theta_sole * (1 + (1 - w) * Real(0.5) * ar * ar);
+  a.frontal = (1 - w) * ar;
+  return a;
+}
+
+template <typename Real>
+StanceAngles<Real> stance_angles_pik_upright(const Real servos[kLegServos], Real trunk_pitch, Real trunk_roll,
+                                             const StanceKinematics<Real>& k) {
+  const LegLine<Real> l = leg_line(servos, k);
+  const Real yaw = servos[0];
+  // In the pelvis frame: the hip roll turns the line, the ankle roll adds
+  // its share w; the hip yaw then turns sagittal and frontal into each other.
+  const Real theta = l.theta_sole + l.sole_pitch;
+  const Real beta = -(servos[1] + k.sole_share * l.ankle_roll);
+  const Real x = theta * (1 - Real(0.5) * yaw * yaw) - yaw * beta;
+  StanceAngles<Real> a;
+  a.sagittal = x + trunk_pitch;  // World = R_y(pitch) R_x(roll) pelvis.
+  a.frontal = (beta + yaw * theta - trunk_roll) * (1 + trunk_pitch * x);
+  return a;
+}
+
 #define WALK_STANCE_INSTANTIATE(Real)                                                               \
   template StanceAngles<Real> stance_angles<Real>(Side, const Real*, const LegGeometry&);           \
-  template StanceAngles<Real> stance_angles_upright<Real>(Side, const Real*, Real, Real, const LegGeometry&);
+  template StanceAngles<Real> stance_angles_upright<Real>(Side, const Real*, Real, Real, const LegGeometry&);   \
+  template StanceKinematics<Real> stance_kinematics<Real>(Real, const LegGeometry&);                         \
+  template StanceAngles<Real> stance_angles_pik<Real>(const Real*, const StanceKinematics<Real>&);           \
+  template StanceAngles<Real> stance_angles_pik_upright<Real>(const Real*, Real, Real, const StanceKinematics<Real>&);
 WALK_STANCE_INSTANTIATE(float)
 WALK_STANCE_INSTANTIATE(double)
 

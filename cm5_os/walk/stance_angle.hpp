@@ -31,6 +31,40 @@ template <typename Real>
 StanceAngles<Real> stance_angles_upright(Side side, const Real servos[kLegServos], Real trunk_pitch, Real trunk_roll,
                                          const LegGeometry& g = kFumanoid2009Leg);
 
+// ---- The same angles without the D-H chain: what the engine runs. ----
+// The FK above costs 154,500 cycles a leg on the ATmega128 (float, most of
+// it sines of the rows' constant offsets), 24x the whole 1 ms budget. The
+// stance angle needs only the direction of one line, and PIK (thesis 6.1,
+// pik.hpp) gives it from sums of the joint angles: the hip-to-ankle line
+// lies at PIK's leg pitch and leg roll (exactly so in the frontal plane; in
+// the sagittal plane off by a small angle because the thigh, 111 mm, is
+// longer than the shank, 96), and the 35 mm from the ankle to the sole adds
+// a share w = h / (L + h) of the sole's own angle. To first order in the
+// angles, with the second-order terms that reach a few mrad at the walk's
+// angles (the sole's roll on the sagittal angle, the trunk's pitch on the
+// frontal one, the hip yaw turning the two into each other), within 6 mrad
+// of the FK over the walk's range (tests/unit/walk_engine_test.cpp) in some
+// 30 multiplies and no sine: the constants below are taken once per crouch.
+template <typename Real>
+struct StanceKinematics {
+  Real shortening;   // rad: the crouch they are expanded about
+  Real line_offset;  // rad: the hip-ankle line's angle off PIK's leg pitch at that crouch
+  Real line_slope;   // rad of that per rad of shortening
+  Real knee_split;   // rad of the line per rad of (upper knee - lower knee) / 2
+  Real sole_share;   // w = h / (L + h)
+  Real sole_cubic;   // the u^3 term of atan2(L sin u, L cos u + h) - (1 - w) u
+};
+template <typename Real>
+StanceKinematics<Real> stance_kinematics(Real crouch, const LegGeometry& g = kFumanoid2009Leg);
+// stance_angles (in the sole's frame) and stance_angles_upright (by the
+// trunk's tilt) through PIK; either side (the hip point is the chain's
+// origin, so the hip offset drops out).
+template <typename Real>
+StanceAngles<Real> stance_angles_pik(const Real servos[kLegServos], const StanceKinematics<Real>& k);
+template <typename Real>
+StanceAngles<Real> stance_angles_pik_upright(const Real servos[kLegServos], Real trunk_pitch, Real trunk_roll,
+                                             const StanceKinematics<Real>& k);
+
 // Extrapolates a sampled signal along the line through its last two
 // samples: the value `ahead` seconds after the last one (the age of a
 // reading that crossed the bus). Before two samples it holds the last.
@@ -50,6 +84,9 @@ struct LinearPredictor {
     if (samples < 2 || interval <= 0) return last;
     return last + (last - previous) * (ahead / interval);
   }
+  // The same with ahead / interval given (one division for several signals
+  // sampled together).
+  Real extrapolate(Real intervals) const { return samples < 2 ? last : last + (last - previous) * intervals; }
 };
 
 }  // namespace walk

@@ -121,7 +121,17 @@ class WalkEngine {
   void ramp_command(Real dt);
   void measure(const WalkInput<Real>& in);
   void exchange_legs();
-  void leg_pattern(Side side, LegPik<Real>& pik);
+  // What both legs' patterns share at this phase: computed once a cycle.
+  struct PhaseTerms {
+    Real s, bump, swing_s, lift, ramp_in;  // the phase's courses (leg_pattern)
+    Real roll_step, yaw_step, crouch, lean, shift;
+    // The controllers' (control()).
+    Real stance_foot_pitch, stance_foot_roll, stance_shortening;  // rad on the stance leg
+    Real landing, side_step, clearance;                           // rad for the swing leg
+  };
+  void phase_terms(PhaseTerms& t);
+  void control(PhaseTerms& t);
+  void leg_pattern(Side side, const PhaseTerms& t, LegPik<Real>& pik);
 
   WalkParameters<Real> p_;
   WalkCommand<Real> command_;
@@ -132,9 +142,15 @@ class WalkEngine {
   Real waited_;        // s at phase 1 waiting for the strike
   uint8_t last_corners_;  // swing sole corners down in the last reading
   Real leg_length_;    // m, hip to ankle at the crouch
+  Real inverse_length_;  // 1 / m
   Real tilt_[2];       // the last trunk pitch and roll from the IMU (rad)
   Real rate_[2];       // and its rates (rad/s)
   Real length_slope_;  // m of leg length per rad of shortening (negative)
+  Real shortening_per_m_;  // its inverse
+  StanceKinematics<Real> stance_kin_;  // the stance angle's constants at the crouch
+  // The step's half angle A and sideways angle b (atan2) for the ramped
+  // speeds they were last taken for: taken again only when these change.
+  Real angle_for_[3], a_, b_;
   LegPik<Real> from_[2], last_[2];
   LinearPredictor<Real> sagittal_[2], frontal_[2];
   FrontalEnergyLimiter<Real> frontal_limiter_;

@@ -26,14 +26,15 @@ using cycle_timer::now;
 walk_engine_bench::ClosedLoop<float> g_loop;
 uint32_t g_overhead;   // cycles of one now()
 uint32_t g_part_start;  // when the part now ending began
-uint32_t g_part_cycles[walk::kWalkParts];  // this step's
+uint32_t g_part_cycles[walk::kWalkParts];  // this step's, per part
 
 }  // namespace
 
-// The engine's profiler hook (walk_probe.hpp): the cycles since the last mark.
+// The engine's profiler hook (walk_probe.hpp): the cycles since the last
+// mark, added to the part's (a part may end more than once a step).
 void walk::walk_part_done(walk::WalkPart part) {
   const uint32_t t = now();
-  g_part_cycles[static_cast<uint8_t>(part)] = t - g_part_start - g_overhead;
+  g_part_cycles[static_cast<uint8_t>(part)] += t - g_part_start - g_overhead;
   g_part_start = now();
 }
 
@@ -51,6 +52,7 @@ int main() {
     g_loop.sense();
     const uint32_t start = now();
     g_part_start = start;
+    for (uint8_t p = 0; p < walk::kWalkParts; ++p) g_part_cycles[p] = 0;
     asm volatile("" ::: "memory");
     g_loop.step();
     asm volatile("" ::: "memory");
