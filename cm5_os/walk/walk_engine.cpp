@@ -56,7 +56,8 @@ inline uint8_t index(Side s) { return s == Side::kLeft ? 0 : 1; }
 
 template <typename Real>
 WalkEngine<Real>::WalkEngine(const WalkParameters<Real>& p)
-    : p_(p), v_{0, 0, 0}, gate_(0), crouched_(0), waited_(0), last_corners_(0), tilt_{0, 0}, rate_{0, 0}, from_{}, last_{} {
+    : p_(p), v_{0, 0, 0}, gate_(0), crouched_(0), waited_(0), last_corners_(0), tilt_{0, 0}, rate_{0, 0}, theta_rate_(0),
+      ref_rate_(0), from_{}, last_{} {
   state_ = WalkState<Real>{};
   state_.stance = Side::kLeft;
   leg_length_ = pik_leg_length(p_.crouch, p_.geometry);
@@ -106,7 +107,10 @@ void WalkEngine<Real>::measure(const WalkInput<Real>& in) {
     frontal_[s].add(a.frontal, in.dt);
   }
   const uint8_t st = index(state_.stance);
-  const Real ahead = in.dt > 0 ? in.joints_age / in.dt : Real(0);  // in sample intervals
+  const Real per_interval = in.dt > 0 ? Real(1) / in.dt : Real(0);
+  const Real ahead = in.joints_age * per_interval;  // in sample intervals
+  theta_rate_ = sagittal_[st].extrapolate(1) - sagittal_[st].last;
+  theta_rate_ *= per_interval;
   state_.theta_s = sagittal_[st].extrapolate(ahead);
   state_.beta = frontal_[st].extrapolate(ahead);
   frontal_limiter_.sample(state_.beta);
@@ -134,7 +138,10 @@ void WalkEngine<Real>::phase_terms(PhaseTerms& t) {
   t.ramp_in = smooth(phi * Real(1 / 0.15));
   // A = atan(vx T / 2 / l), b = atan(vy T / l): only when the speeds move.
   if (v_[0] != angle_for_[0] || v_[1] != angle_for_[1] || T != angle_for_[2]) {
-    if (v_[0] != angle_for_[0] || T != angle_for_[2]) a_ = atan_small(v_[0] * T * Real(0.5) * inverse_length_);
+    if (v_[0] != angle_for_[0] || T != angle_for_[2]) {
+      a_ = atan_small(v_[0] * T * Real(0.5) * inverse_length_);
+      ref_rate_ = 2 * a_ / T;
+    }
     if (v_[1] != angle_for_[1] || T != angle_for_[2]) b_ = atan_small(v_[1] * T * inverse_length_);
     angle_for_[0] = v_[0];
     angle_for_[1] = v_[1];
@@ -178,10 +185,28 @@ void WalkEngine<Real>::control(PhaseTerms& t) {
     t.stance_foot_pitch += p_.gyro_pitch * rate_[0] * in;
     t.stance_foot_roll = p_.gyro_roll * rate_[1] * in;
     // Rolling right (rate +) the swing foot lands further right (roll -).
-    t.side_step = km::clamp(-p_.gyro_step * rate_[1], -p_.gyro_step_max, p_.gyro_step_max) * gate_;
+    t.side_step = -p_.gyro_step * rate_[1];
   }
+  Real outward = p_.gyro_step_max;  // the side away from the stance foot
+  if (p_.capture_step && p_.capture_roll > 0) {
+    const Real r = rate_[1], band = p_.capture_roll_band;
+    if (r > band) t.side_step -= p_.capture_roll * (r - band);
+    if (r < -band) t.side_step -= p_.capture_roll * (r + band);
+    outward = p_.capture_roll_max;
+  }
+  // The left swing leg (right stance) goes out with roll +, the right one
+  // with roll -.
+  if (state_.stance == Side::kRight)
+    t.side_step = km::clamp(t.side_step, -p_.gyro_step_max, outward) * gate_;
+  else
+    t.side_step = km::clamp(t.side_step, -outward, p_.gyro_step_max) * gate_;
   t.landing = -a;
   if (p_.step_length_control) t.landing = symmetric_swing_angle(p_.step_gain * gate_, -a, theta_s, theta_ref);
+  if (p_.capture_step) {
+    // The capture point's offset, (theta_s rate) / omega_0, as an angle:
+    // running faster than the reference, the foot lands further forward.
+    t.landing -= km::clamp(p_.capture_pitch * (theta_rate_ - ref_rate_), -p_.capture_max, p_.capture_max) * gate_;
+  }
   state_.swing_landing = t.landing;
   Real clearance = p_.clearance;
   if (p_.frontal_limit) clearance = frontal_limiter_.clearance(p_.frontal_gain, p_.clearance_min, p_.clearance_max);

@@ -71,6 +71,21 @@ struct WalkParameters {
   Real gyro_pitch = Real(0.092), gyro_roll = Real(0.17);  // rad of stance foot pitch/roll per rad/s
   Real gyro_step = Real(0.051);       // rad of swing leg roll per rad/s of roll rate: the foot where the body goes
   Real gyro_step_max = Real(0.15);  // rad
+  // Beyond the thesis: a capture-point-like step, the swing leg landing
+  // further along where the stance angle runs faster than the pattern's
+  // (a push from behind) or slower (from the front).
+  bool capture_step = true;
+  // Off by default (gains 0): on, the pushes survive more often, but the
+  // 0.45 m/s walk and the sideways steps do not (docs/walking.md).
+  Real capture_pitch = Real(0);  // rad of landing per rad/s of stance angle rate error (s)
+  Real capture_max = Real(0.25);   // rad
+  // ... and sideways: past a dead band of the roll rate (the sway's own
+  // rocking), the swing foot lands out to the side the body rolls to, far
+  // out (capture_roll_max) when that is away from the stance foot, little
+  // (gyro_step_max) when it would cross in front of it.
+  Real capture_roll = Real(0);              // rad of leg roll per rad/s past the band
+  Real capture_roll_band = Real(0.4);       // rad/s
+  Real capture_roll_max = Real(0.35);       // rad
   bool frontal_limit = true;
   Real frontal_gain = Real(1.551);    // rad of clearance per rad of peak-to-peak
   Real frontal_smoothing = Real(0.3);
@@ -145,6 +160,8 @@ class WalkEngine {
   Real inverse_length_;  // 1 / m
   Real tilt_[2];       // the last trunk pitch and roll from the IMU (rad)
   Real rate_[2];       // and its rates (rad/s)
+  Real theta_rate_;    // rad/s, the stance angle's (the predictor's slope)
+  Real ref_rate_;      // rad/s, the reference's: 2 A / T
   Real length_slope_;  // m of leg length per rad of shortening (negative)
   Real shortening_per_m_;  // its inverse
   StanceKinematics<Real> stance_kin_;  // the stance angle's constants at the crouch

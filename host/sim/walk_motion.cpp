@@ -36,6 +36,11 @@ const NamedParameter kNamed[] = {
     {"gyro_roll", &walk::WalkParameters<double>::gyro_roll},
     {"gyro_step", &walk::WalkParameters<double>::gyro_step},
     {"gyro_step_max", &walk::WalkParameters<double>::gyro_step_max},
+    {"capture_pitch", &walk::WalkParameters<double>::capture_pitch},
+    {"capture_max", &walk::WalkParameters<double>::capture_max},
+    {"capture_roll", &walk::WalkParameters<double>::capture_roll},
+    {"capture_roll_band", &walk::WalkParameters<double>::capture_roll_band},
+    {"capture_roll_max", &walk::WalkParameters<double>::capture_roll_max},
     {"step_gain", &walk::WalkParameters<double>::step_gain},
     {"stance_ke", &walk::WalkParameters<double>::stance_ke},
     {"stance_ktheta", &walk::WalkParameters<double>::stance_ktheta},
@@ -112,9 +117,10 @@ bool walk_parameters(const std::string& off, const std::string& set, walk::WalkP
     if (all || name == "stance") p.stance_length_control = false, known = true;
     if (all || name == "frontal") p.frontal_limit = false, known = true;
     if (all || name == "gyro") p.gyro_damping = false, known = true;
+    if (all || name == "capture") p.capture_step = false, known = true;
     if (name == "imu") p.stance_from_imu = false, known = true;
     if (!known) {
-      error = "--walk-off '" + name + "': sync, ankle, step, stance, frontal, gyro, all, or imu (the stance angle from the joints alone)";
+      error = "--walk-off '" + name + "': sync, ankle, step, stance, frontal, gyro, capture, all, or imu (the stance angle from the joints alone)";
       return false;
     }
   }

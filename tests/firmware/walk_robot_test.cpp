@@ -67,6 +67,22 @@ TEST(WalkRobot, SurvivesAPushFromTheSideWhileWalking) {
   EXPECT_GT(r.pushes[0].max_tilt_deg, 2.0);  // it was a push
 }
 
+TEST(WalkRobot, WithoutTheGyroTermsTheSameSidePushFellsIt) {
+  // The walk's push rule is what saves it: with the gyro terms off the
+  // walk itself holds at 0.2 m/s, but not through the same push.
+  host::Options o = walk(0.2, 0, 0, 8.0);
+  o.walk_off = "gyro";
+  host::RobotRunResult calm;
+  ASSERT_EQ(host::run_robot(o, &calm), 0);
+  EXPECT_FALSE(calm.fell) << "without a push, at " << calm.fell_at_s << " s";
+  o.pushes.push_back({5.0, {0.0, -2.0, 0.0}});
+  host::RobotRunResult r;
+  ASSERT_EQ(host::run_robot(o, &r), 0);
+  ASSERT_EQ(r.pushes.size(), 1u);
+  EXPECT_FALSE(r.pushes[0].survived);
+  EXPECT_GE(r.fell_at_s, 5.0);
+}
+
 TEST(WalkRobot, WithoutTorqueTheSamePushFellsIt) {
   // The push is one that matters: the robot that stands stiffly without
   // walking (the script's stand) goes over under twice it.

@@ -5,7 +5,9 @@
 // partial FK and its linear predictor.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include "cm5_os/walk/walk_engine.hpp"
@@ -285,6 +287,36 @@ TEST(StanceAngle, UprightByTheTrunksTiltAgreesWithALevelSole) {
       EXPECT_NEAR(up.frontal, sole.frontal, 1e-9) << tilt << " " << plane;
     }
   }
+}
+
+TEST(StanceAngle, ThroughPikAgreesWithTheDhChainOverTheWalksRange) {
+  // The engine's cheap stance angle (no sine) against the full D-H chain,
+  // over random walking poses about the crouch: within 7 mrad.
+  const walk::StanceKinematics<double> k = walk::stance_kinematics(0.439);
+  const walk::StanceKinematics<float> kf = walk::stance_kinematics(0.439f);
+  std::mt19937 rng(3);
+  auto u = [&](double range) { return std::uniform_real_distribution<double>(-range, range)(rng); };
+  double worst = 0;
+  for (int n = 0; n < 2000; ++n) {
+    const double s = 0.439 + u(0.05), lp = u(0.3), fp = u(0.15), roll = u(0.1), fr = u(0.1), dk = u(0.01);
+    const double hp = lp - s;
+    const double servos[walk::kLegServos] = {u(0.1), roll, hp, s + dk, s - dk, fp - hp - 2 * s, fr - roll};
+    float servos_f[walk::kLegServos];
+    for (int j = 0; j < walk::kLegServos; ++j) servos_f[j] = static_cast<float>(servos[j]);
+    const double pitch = u(0.15), troll = u(0.1);
+    const Side side = n % 2 ? Side::kLeft : Side::kRight;
+    const walk::StanceAngles<double> fk = walk::stance_angles(side, servos);
+    const walk::StanceAngles<double> pik = walk::stance_angles_pik(servos, k);
+    const walk::StanceAngles<double> fk_up = walk::stance_angles_upright(side, servos, pitch, troll);
+    const walk::StanceAngles<double> pik_up = walk::stance_angles_pik_upright(servos, pitch, troll, k);
+    const walk::StanceAngles<float> pik_up_f =
+        walk::stance_angles_pik_upright(servos_f, static_cast<float>(pitch), static_cast<float>(troll), kf);
+    for (double e : {pik.sagittal - fk.sagittal, pik.frontal - fk.frontal, pik_up.sagittal - fk_up.sagittal,
+                     pik_up.frontal - fk_up.frontal, pik_up_f.sagittal - fk_up.sagittal, pik_up_f.frontal - fk_up.frontal})
+      worst = std::max(worst, std::abs(e));
+  }
+  EXPECT_LT(worst, 0.007);
+  EXPECT_GT(worst, 1e-5) << "an approximation: not the chain itself";
 }
 
 TEST(StanceAngle, LinearPredictorExtrapolatesTheBusDelay) {
