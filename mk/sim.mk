@@ -20,11 +20,18 @@ MODEL_SCENARIOS := frontal walker ode_walker models
 #   walk       --vx 0.45 for 20 s, every controller on (fig. 7.9)
 #   walk_open  the same with the step timing open loop (fig. 7.8)
 #   walk_push  --vx 0.3 and a 2 N s burst from behind at 5 s (fig. 7.12)
+#   walk_push_matrix  tools/walk_push_matrix.sh: 2 and 4 N s from four sides
+#              at five phases, survived/total per impulse (WALK_SET=... adds
+#              --walk-set, e.g. capture_pitch=0.1,capture_roll=0.3)
 WALK_SCENARIOS := walk walk_open walk_push
 walk.args := --vx 0.45 --duration 20
 walk_open.args := --vx 0.45 --duration 20 --walk-off sync
 walk_push.args := --vx 0.3 --duration 10 --push 5:2,0,0
-ifneq ($(filter $(SCENARIO),$(MODEL_SCENARIOS)),)
+ifeq ($(SCENARIO),walk_push_matrix)
+sim: deps
+	@$(MAKE) --no-print-directory -j$(JOBS) $(BUILD)/host/robot_sim
+	tools/walk_push_matrix.sh $(BUILD)/host/robot_sim "2 4" $(if $(WALK_SET),--walk-set $(WALK_SET))
+else ifneq ($(filter $(SCENARIO),$(MODEL_SCENARIOS)),)
 sim: deps
 	@$(MAKE) --no-print-directory -j$(JOBS) $(BUILD)/host/walking_models
 	$(BUILD)/host/walking_models $(if $(filter models,$(SCENARIO)),all,$(SCENARIO)) $(SIM_DIR)
