@@ -69,6 +69,13 @@ StanceKinematics<Real> stance_kinematics(Real crouch, const LegGeometry& g) {
   // atan2(r sin u, 1 + r cos u) = sum (-1)^(n+1) r^n sin(nu) / n: its u^3
   // coefficient is -r (1 - r) / (6 (1 + r)^3).
   k.sole_cubic = r * (1 - r) / (6 * (1 + r) * (1 + r) * (1 + r));
+  // u = leg pitch + offset + slope (s - s0) + split (k1 - k2) / 2 - sole
+  // pitch, with s = (k1 + k2) / 2, leg pitch = hip + s, sole pitch = hip +
+  // k1 + k2 + ankle.
+  k.line_share = 1 - k.sole_share;
+  k.u0 = k.line_offset - k.line_slope * crouch;
+  k.upper_knee = (k.line_slope - 1) / 2 + k.knee_split / 2;
+  k.lower_knee = (k.line_slope - 1) / 2 - k.knee_split / 2;
   return k;
 }
 
@@ -85,16 +92,14 @@ struct LegLine {
 
 template <typename Real>
 LegLine<Real> leg_line(const Real q[kLegServos], const StanceKinematics<Real>& k) {
-  const Real knee_half = (q[3] + q[4]) * Real(0.5);
-  const Real leg_pitch = q[2] + knee_half;
   LegLine<Real> l;
-  l.sole_pitch = leg_pitch + knee_half + q[5];
+  l.sole_pitch = q[2] + q[3] + q[4] + q[5];
   l.ankle_roll = q[6];
   // The hip-to-ankle line's angle, less the sole's: u; then the 35 mm to
-  // the sole takes (1 - w) u of it (and the cubic term).
-  const Real u = leg_pitch + k.line_offset + k.line_slope * (knee_half - k.shortening) +
-                 k.knee_split * (q[3] - q[4]) * Real(0.5) - l.sole_pitch;
-  l.theta_sole = u * (1 - k.sole_share + k.sole_cubic * u * u);
+  // the sole takes (1 - w) u of it, and the cubic term (under 2 mrad below
+  // |u| = 0.5, but without it the 0.45 m/s walk of seed 1 falls at 53 s).
+  const Real u = k.u0 + k.upper_knee * q[3] + k.lower_knee * q[4] - q[5];
+  l.theta_sole = u * (k.line_share + k.sole_cubic * u * u);
   return l;
 }
 
@@ -118,12 +123,16 @@ StanceAngles<Real> stance_angles_pik_upright(const Real servos[kLegServos], Real
   const LegLine<Real> l = leg_line(servos, k);
   const Real yaw = servos[0];
   // In the pelvis frame: the hip roll turns the line, the ankle roll adds
-  // its share w; the hip yaw then turns sagittal and frontal into each other.
+  // its share w; the hip yaw then turns sagittal and frontal into each
+  // other (to first order: its cos is within 1.5 mrad of 1 for the walk's
+  // turns).
   const Real theta = l.theta_sole + l.sole_pitch;
   const Real beta = -(servos[1] + k.sole_share * l.ankle_roll);
-  const Real x = theta * (1 - Real(0.5) * yaw * yaw) - yaw * beta;
+  const Real x = theta - yaw * beta;
   StanceAngles<Real> a;
   a.sagittal = x + trunk_pitch;  // World = R_y(pitch) R_x(roll) pelvis.
+  // The pitch tilts the frontal plane's vertical: tan(beta) cos(x) /
+  // cos(x + pitch), to first order.
   a.frontal = (beta + yaw * theta - trunk_roll) * (1 + trunk_pitch * x);
   return a;
 }

@@ -42,9 +42,9 @@ StanceAngles<Real> stance_angles_upright(Side side, const Real servos[kLegServos
 // a share w = h / (L + h) of the sole's own angle. To first order in the
 // angles, with the second-order terms that reach a few mrad at the walk's
 // angles (the sole's roll on the sagittal angle, the trunk's pitch on the
-// frontal one, the hip yaw turning the two into each other), within 6 mrad
+// frontal one, the hip yaw turning the two into each other), within 7 mrad
 // of the FK over the walk's range (tests/unit/walk_engine_test.cpp) in some
-// 30 multiplies and no sine: the constants below are taken once per crouch.
+// 20 operations and no sine: the constants below are taken once per crouch.
 template <typename Real>
 struct StanceKinematics {
   Real shortening;   // rad: the crouch they are expanded about
@@ -53,6 +53,11 @@ struct StanceKinematics {
   Real knee_split;   // rad of the line per rad of (upper knee - lower knee) / 2
   Real sole_share;   // w = h / (L + h)
   Real sole_cubic;   // the u^3 term of atan2(L sin u, L cos u + h) - (1 - w) u
+  Real line_share;   // 1 - w
+  // The above folded for the servo angles: the hip-to-ankle line's angle
+  // less the sole's, u = u0 + upper_knee x upper + lower_knee x lower -
+  // ankle pitch (the hip pitch cancels).
+  Real u0, upper_knee, lower_knee;
 };
 template <typename Real>
 StanceKinematics<Real> stance_kinematics(Real crouch, const LegGeometry& g = kFumanoid2009Leg);

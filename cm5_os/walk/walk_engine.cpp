@@ -11,9 +11,13 @@ __attribute__((weak)) void walk_part_done(WalkPart) {}
 namespace {
 
 template <typename Real>
-Real smooth(Real u) {  // 0 -> 1 with zero slope at both ends
-  u = km::clamp(u, Real(0), Real(1));
+Real smooth_unit(Real u) {  // 0 -> 1 with zero slope at both ends, u in [0, 1]
   return u * u * (Real(3) - Real(2) * u);
+}
+
+template <typename Real>
+Real smooth(Real u) {
+  return smooth_unit(km::clamp(u, Real(0), Real(1)));
 }
 
 template <typename Real>
@@ -28,25 +32,14 @@ Real mix(Real from, Real to, Real u) {
   return from + (to - from) * u;
 }
 
-// sin(pi u) for u in [0, 1], the pattern's bumps: cos(pi w) about the
-// middle, w = u - 1/2, by its Taylor series to w^8 (within 2.5e-5; avr-libc's
-// sinf reduces the range first and takes some 1,700 cycles, this 5
-// multiplies).
-template <typename Real>
-Real sin_pi_unit(Real u) {
-  const Real w = u - Real(0.5), w2 = w * w;
-  const double p2 = km::kPi * km::kPi;
-  return Real(1) + w2 * (Real(-p2 / 2) + w2 * (Real(p2 * p2 / 24) + w2 * (Real(-p2 * p2 * p2 / 720) + w2 * Real(p2 * p2 * p2 * p2 / 40320))));
-}
-
-// atan(x) for the step angles, |x| < 0.5 (A = atan(vx T / 2 l) at 0.6 m/s
-// is 0.35): the odd series to x^11 (within 2e-5 at 0.5, against avr-libc's
-// 2,840 cycles for atan2); past 0.5 the library's.
+// atan(x) for the step angles, |x| < 0.4 (A = atan(vx T / 2 l) at 0.6 m/s
+// is 0.35): the odd series to x^9 (within 3e-6 at 0.4, against avr-libc's
+// 2,840 cycles for atan2); past 0.4 the library's.
 template <typename Real>
 Real atan_small(Real x) {
-  if (x > Real(0.5) || x < Real(-0.5)) return km::atan2(x, Real(1));
+  if (x > Real(0.4) || x < Real(-0.4)) return km::atan2(x, Real(1));
   const Real x2 = x * x;
-  return x * (Real(1) + x2 * (Real(-1.0 / 3) + x2 * (Real(1.0 / 5) + x2 * (Real(-1.0 / 7) + x2 * (Real(1.0 / 9) + x2 * Real(-1.0 / 11))))));
+  return x * (Real(1) + x2 * (Real(-1.0 / 3) + x2 * (Real(1.0 / 5) + x2 * (Real(-1.0 / 7) + x2 * Real(1.0 / 9)))));
 }
 
 inline Side other(Side s) { return s == Side::kLeft ? Side::kRight : Side::kLeft; }
@@ -57,7 +50,10 @@ inline uint8_t index(Side s) { return s == Side::kLeft ? 0 : 1; }
 template <typename Real>
 WalkEngine<Real>::WalkEngine(const WalkParameters<Real>& p)
     : p_(p), v_{0, 0, 0}, gate_(0), crouched_(0), waited_(0), last_corners_(0), tilt_{0, 0}, rate_{0, 0}, theta_rate_(0),
-      ref_rate_(0), from_{}, last_{} {
+      ref_rate_(0), phase_for_{-1, -1, -1}, per_dt_(0), per_period_(0), per_swing_end_(1), phase_step_(0), from_{}, last_{} {
+  bump_.start();
+  lift_.start();
+  take_rates(WalkInput<Real>().dt);
   state_ = WalkState<Real>{};
   state_.stance = Side::kLeft;
   leg_length_ = pik_leg_length(p_.crouch, p_.geometry);
@@ -71,19 +67,25 @@ WalkEngine<Real>::WalkEngine(const WalkParameters<Real>& p)
 }
 
 template <typename Real>
+void WalkEngine<Real>::set_command(const WalkCommand<Real>& c) {
+  command_.vx = km::clamp(c.vx, -p_.max_vx, p_.max_vx);
+  command_.vy = km::clamp(c.vy, -p_.max_vy, p_.max_vy);
+  command_.vyaw = km::clamp(c.vyaw, -p_.max_vyaw, p_.max_vyaw);
+}
+
+template <typename Real>
 void WalkEngine<Real>::ramp_command(Real dt) {
-  const Real vx = km::clamp(command_.vx, -p_.max_vx, p_.max_vx);
-  const Real vy = km::clamp(command_.vy, -p_.max_vy, p_.max_vy);
-  const Real vyaw = km::clamp(command_.vyaw, -p_.max_vyaw, p_.max_vyaw);
-  const bool asked = vx != 0 || vy != 0 || vyaw != 0;
+  const bool asked = command_.vx != 0 || command_.vy != 0 || command_.vyaw != 0;
   const bool moving = v_[0] != 0 || v_[1] != 0 || v_[2] != 0;
   // Step in place first, move off once the stepping is established; come
-  // to rest first, then let the stepping die out.
+  // to rest first, then let the stepping die out. (Each ramp's step, a
+  // multiply or a division, only while the value moves.)
   const bool ready = crouched_ >= 1 && gate_ >= 1;
-  v_[0] = toward(v_[0], ready ? vx : Real(0), p_.accel_x * dt);
-  v_[1] = toward(v_[1], ready ? vy : Real(0), p_.accel_y * dt);
-  v_[2] = toward(v_[2], ready ? vyaw : Real(0), p_.accel_yaw * dt);
-  // (A division each only while the value moves.)
+  const Real vx = ready ? command_.vx : Real(0), vy = ready ? command_.vy : Real(0);
+  const Real vyaw = ready ? command_.vyaw : Real(0);
+  if (v_[0] != vx) v_[0] = toward(v_[0], vx, p_.accel_x * dt);
+  if (v_[1] != vy) v_[1] = toward(v_[1], vy, p_.accel_y * dt);
+  if (v_[2] != vyaw) v_[2] = toward(v_[2], vyaw, p_.accel_yaw * dt);
   if (crouched_ != 1) crouched_ = toward(crouched_, Real(1), dt / p_.crouch_time);
   const bool step = crouched_ >= 1 && (asked || moving);
   const Real gate_target = step ? Real(1) : Real(0);
@@ -107,10 +109,8 @@ void WalkEngine<Real>::measure(const WalkInput<Real>& in) {
     frontal_[s].add(a.frontal, in.dt);
   }
   const uint8_t st = index(state_.stance);
-  const Real per_interval = in.dt > 0 ? Real(1) / in.dt : Real(0);
-  const Real ahead = in.joints_age * per_interval;  // in sample intervals
-  theta_rate_ = sagittal_[st].extrapolate(1) - sagittal_[st].last;
-  theta_rate_ *= per_interval;
+  const Real ahead = in.joints_age * per_dt_;  // in sample intervals
+  theta_rate_ = sagittal_[st].samples < 2 ? Real(0) : (sagittal_[st].last - sagittal_[st].previous) * per_dt_;
   state_.theta_s = sagittal_[st].extrapolate(ahead);
   state_.beta = frontal_[st].extrapolate(ahead);
   frontal_limiter_.sample(state_.beta);
@@ -121,6 +121,8 @@ void WalkEngine<Real>::exchange_legs() {
   for (uint8_t s = 0; s < 2; ++s) from_[s] = last_[s];
   state_.stance = other(state_.stance);
   state_.phase = 0;
+  bump_.start();
+  lift_.start();
   waited_ = 0;
   last_corners_ = 0;
   ++state_.steps;
@@ -130,17 +132,20 @@ void WalkEngine<Real>::exchange_legs() {
 template <typename Real>
 void WalkEngine<Real>::phase_terms(PhaseTerms& t) {
   const Real phi = state_.phase, T = p_.step_period;
-  t.s = smooth(phi);
-  t.bump = sin_pi_unit(phi);
-  const Real swing_u = km::clamp(phi / p_.swing_end, Real(0), Real(1));
-  t.swing_s = smooth(swing_u);
-  t.lift = sin_pi_unit(swing_u);
-  t.ramp_in = smooth(phi * Real(1 / 0.15));
+  t.s = smooth_unit(phi);  // the phase is in [0, 1]
+  t.rest_s = 1 - t.s;
+  t.bump = bump_.sin;
+  Real swing_u = phi * per_swing_end_;
+  if (swing_u > 1) swing_u = 1;  // (the phase is never negative)
+  t.swing_s = smooth_unit(swing_u);
+  t.rest_swing_s = 1 - t.swing_s;
+  t.lift = lift_.sin;
+  t.ramp_in = phi < Real(0.15) ? smooth_unit(phi * Real(1 / 0.15)) : Real(1);
   // A = atan(vx T / 2 / l), b = atan(vy T / l): only when the speeds move.
   if (v_[0] != angle_for_[0] || v_[1] != angle_for_[1] || T != angle_for_[2]) {
     if (v_[0] != angle_for_[0] || T != angle_for_[2]) {
       a_ = atan_small(v_[0] * T * Real(0.5) * inverse_length_);
-      ref_rate_ = 2 * a_ / T;
+      ref_rate_ = 2 * a_ * per_period_;  // 2 A / T
     }
     if (v_[1] != angle_for_[1] || T != angle_for_[2]) b_ = atan_small(v_[1] * T * inverse_length_);
     angle_for_[0] = v_[0];
@@ -155,8 +160,10 @@ void WalkEngine<Real>::phase_terms(PhaseTerms& t) {
   t.yaw_step = (swing_left == (c > 0)) ? c : Real(0);
   const Real crouched = crouched_ >= 1 ? Real(1) : smooth(crouched_);
   t.crouch = p_.crouch * crouched;
-  t.lean = p_.torso_lean * crouched + p_.lean_per_vx * v_[0];
-  t.shift = p_.sway * gate_ * (state_.stance == Side::kLeft ? Real(-1) : Real(1));
+  t.lean = 0;
+  if (p_.torso_lean != 0 || p_.lean_per_vx != 0) t.lean = p_.torso_lean * crouched + p_.lean_per_vx * v_[0];
+  t.shift = p_.sway * gate_ * t.bump;
+  if (state_.stance == Side::kLeft) t.shift = -t.shift;
 }
 
 // The controllers' terms (fig. 7.7's Controller block) on the stance angle,
@@ -221,37 +228,56 @@ void WalkEngine<Real>::leg_pattern(Side side, const PhaseTerms& t, LegPik<Real>&
   const Real phi = state_.phase;
   const bool stance = side == state_.stance;
   const LegPik<Real>& f = from_[index(side)];
-  const Real a = a_, s = t.s, bump = t.bump, swing_s = t.swing_s, lift = t.lift;
-  const Real roll_step = t.roll_step, yaw_step = t.yaw_step, crouch = t.crouch, lean = t.lean, shift = t.shift;
+  const Real s = t.s, swing_s = t.swing_s;
 
-  // Pattern space: leg angles from the vertical; the lean is taken off at
-  // the end (pelvis frame = world frame turned by the lean).
+  // Pattern space: leg angles from the vertical; the lean is taken off in
+  // step() (pelvis frame = world frame turned by the lean). A value
+  // going to 0 is f (1 - u).
   LegPik<Real> q;
   if (stance) {
-    q.leg_pitch = mix(f.leg_pitch, a, phi);
-    q.shortening = mix(f.shortening, crouch, s) + t.stance_shortening;
-    q.foot_pitch = mix(f.foot_pitch, Real(0), s) + t.stance_foot_pitch;
-    q.leg_roll = mix(f.leg_roll, -roll_step, s) + shift * bump;
-    q.hip_yaw = mix(f.hip_yaw, -yaw_step, s);
-    q.foot_roll = mix(f.foot_roll, Real(0), s) + t.stance_foot_roll;
+    q.leg_pitch = mix(f.leg_pitch, a_, phi);
+    q.shortening = mix(f.shortening, t.crouch, s) + t.stance_shortening;
+    q.foot_pitch = f.foot_pitch * t.rest_s + t.stance_foot_pitch;
+    q.leg_roll = (t.roll_step != 0 ? mix(f.leg_roll, -t.roll_step, s) : f.leg_roll * t.rest_s) + t.shift;
+    q.hip_yaw = t.yaw_step != 0 ? mix(f.hip_yaw, -t.yaw_step, s) : f.hip_yaw * t.rest_s;
+    q.foot_roll = f.foot_roll * t.rest_s + t.stance_foot_roll;
   } else {
     q.leg_pitch = mix(f.leg_pitch, t.landing, swing_s);
-    q.shortening = mix(f.shortening, crouch, swing_s) + t.clearance * lift;
-    // Levelled: the pelvis is tilted by the trunk's pitch (about +y) and
-    // roll (lean right = about +x); the sole turns back by as much.
-    q.foot_pitch = mix(f.foot_pitch, -p_.swing_level * (tilt_[0] - lean), swing_s);
-    q.foot_roll = mix(f.foot_roll, -p_.swing_level * tilt_[1], swing_s);
-    q.leg_roll = mix(f.leg_roll, roll_step + t.side_step, swing_s) + shift * bump;
-    q.hip_yaw = mix(f.hip_yaw, yaw_step, swing_s);
+    q.shortening = mix(f.shortening, t.crouch, swing_s) + t.clearance * t.lift;
+    if (p_.swing_level != 0) {
+      // Levelled: the pelvis is tilted by the trunk's pitch (about +y) and
+      // roll (lean right = about +x); the sole turns back by as much.
+      q.foot_pitch = mix(f.foot_pitch, -p_.swing_level * (tilt_[0] - t.lean), swing_s);
+      q.foot_roll = mix(f.foot_roll, -p_.swing_level * tilt_[1], swing_s);
+    } else {
+      q.foot_pitch = f.foot_pitch * t.rest_swing_s;
+      q.foot_roll = f.foot_roll * t.rest_swing_s;
+    }
+    q.leg_roll = mix(f.leg_roll, t.roll_step + t.side_step, swing_s) + t.shift;
+    q.hip_yaw = t.yaw_step != 0 ? mix(f.hip_yaw, t.yaw_step, swing_s) : f.hip_yaw * t.rest_swing_s;
   }
   last_[index(side)] = q;
   pik = q;
-  pik.leg_pitch -= lean;
-  pik.foot_pitch -= lean;
+}
+
+// Divisions and sines only when dt, T or swing_end change (the constructor
+// takes them for WalkInput's 10 ms).
+template <typename Real>
+void WalkEngine<Real>::take_rates(Real dt) {
+  phase_for_[0] = dt;
+  phase_for_[1] = p_.step_period;
+  phase_for_[2] = p_.swing_end;
+  per_dt_ = dt > 0 ? Real(1) / dt : Real(0);
+  per_period_ = Real(1) / p_.step_period;
+  per_swing_end_ = Real(1) / p_.swing_end;
+  phase_step_ = dt * per_period_;
+  bump_.set_step(Real(km::kPi) * phase_step_);
+  lift_.set_step(Real(km::kPi) * phase_step_ * per_swing_end_);
 }
 
 template <typename Real>
 void WalkEngine<Real>::step(const WalkInput<Real>& in, WalkOutput<Real>& out) {
+  if (in.dt != phase_for_[0] || p_.step_period != phase_for_[1] || p_.swing_end != phase_for_[2]) take_rates(in.dt);
   ramp_command(in.dt);
   walk_part_done(WalkPart::kCommand);
   measure(in);
@@ -264,9 +290,14 @@ void WalkEngine<Real>::step(const WalkInput<Real>& in, WalkOutput<Real>& out) {
   for (uint8_t b = bits; b; b = static_cast<uint8_t>(b & (b - 1))) ++corners;
   const bool swing_contact = corners >= 3 || (corners >= 2 && last_corners_ >= 2);
   last_corners_ = corners;
-  state_.phase += in.dt / p_.step_period;
+  state_.phase += phase_step_;
+  bump_.advance();
+  const bool swung = state_.phase * per_swing_end_ >= 1;
+  if (swung) lift_.stop();
+  else lift_.advance();
   if (state_.phase >= 1) {
     state_.phase = 1;
+    bump_.stop();
     waited_ += in.dt;
   }
   if (step_ends(p_.contact_sync && gate_ > 0, p_.sync, state_.phase, waited_, swing_contact)) exchange_legs();
@@ -280,10 +311,19 @@ void WalkEngine<Real>::step(const WalkInput<Real>& in, WalkOutput<Real>& out) {
   for (uint8_t s = 0; s < 2; ++s) leg_pattern(s == 0 ? Side::kLeft : Side::kRight, terms, pik[s]);
   walk_part_done(WalkPart::kPattern);
   for (uint8_t s = 0; s < 2; ++s) {
-    Real q[kLegJoints];
-    pik_to_joints(pik[s], q);
-    leg_servo_angles(q, out.joints[s]);
-    out.shoulder_pitch[s] = -p_.arm_swing * last_[s].leg_pitch;
+    // PIK to the seven servos (pik_to_joints, leg_servo_angles): the two
+    // knee servos take the shortening each; the lean turns the hip pitch
+    // and cancels in the ankle's (foot pitch - leg pitch).
+    const LegPik<Real>& p = pik[s];
+    Real* servo = out.joints[s];
+    servo[0] = p.hip_yaw;
+    servo[1] = p.leg_roll;
+    servo[2] = p.leg_pitch - p.shortening;
+    if (terms.lean != 0) servo[2] -= terms.lean;
+    servo[3] = servo[4] = p.shortening;
+    servo[5] = p.foot_pitch - p.leg_pitch - p.shortening;
+    servo[6] = p.foot_roll - p.leg_roll;
+    out.shoulder_pitch[s] = -p_.arm_swing * p.leg_pitch;
   }
   walk_part_done(WalkPart::kJoints);
   state_.vx = v_[0];

@@ -27,6 +27,7 @@
 #pragma once
 #include "pik.hpp"
 #include "stance_angle.hpp"
+#include "kin_math.hpp"
 #include "walk_controllers.hpp"
 
 namespace walk {
@@ -127,19 +128,21 @@ class WalkEngine {
  public:
   explicit WalkEngine(const WalkParameters<Real>& p = WalkParameters<Real>());
 
-  void set_command(const WalkCommand<Real>& c) { command_ = c; }
+  // Clamped to the parameters' max_v* as it is set.
+  void set_command(const WalkCommand<Real>& c);
   WalkParameters<Real>& parameters() { return p_; }
   const WalkState<Real>& state() const { return state_; }
   void step(const WalkInput<Real>& in, WalkOutput<Real>& out);
 
  private:
+  void take_rates(Real dt);
   void ramp_command(Real dt);
   void measure(const WalkInput<Real>& in);
   void exchange_legs();
   // What both legs' patterns share at this phase: computed once a cycle.
   struct PhaseTerms {
-    Real s, bump, swing_s, lift, ramp_in;  // the phase's courses (leg_pattern)
-    Real roll_step, yaw_step, crouch, lean, shift;
+    Real s, rest_s, bump, swing_s, rest_swing_s, lift, ramp_in;  // the phase's courses (leg_pattern); rest = 1 - it
+    Real roll_step, yaw_step, crouch, lean, shift;  // shift: the lateral COM shift's leg roll now
     // The controllers' (control()).
     Real stance_foot_pitch, stance_foot_roll, stance_shortening;  // rad on the stance leg
     Real landing, side_step, clearance;                           // rad for the swing leg
@@ -168,6 +171,27 @@ class WalkEngine {
   // The step's half angle A and sideways angle b (atan2) for the ramped
   // speeds they were last taken for: taken again only when these change.
   Real angle_for_[3], a_, b_;
+  // 1 / dt, 1 / T, 1 / swing_end and the phase's step dt / T, taken again
+  // only when dt, T or swing_end change.
+  Real phase_for_[3], per_dt_, per_period_, per_swing_end_, phase_step_;
+  // sin(pi phase) and sin(pi phase / swing_end), the pattern's bumps, turned
+  // on by a fixed angle a cycle rather than taken anew (a sine is 1,700
+  // cycles on the ATmega128, a turn 4 multiplies).
+  struct Turning {
+    Real sin, cos, step_sin, step_cos;
+    void set_step(Real angle) {
+      step_sin = km::sin(angle);
+      step_cos = km::cos(angle);
+    }
+    void start() { sin = 0, cos = 1; }
+    void stop() { sin = 0, cos = -1; }  // at pi
+    void advance() {
+      const Real s = sin * step_cos + cos * step_sin;
+      cos = cos * step_cos - sin * step_sin;
+      sin = s;
+    }
+  };
+  Turning bump_, lift_;
   LegPik<Real> from_[2], last_[2];
   LinearPredictor<Real> sagittal_[2], frontal_[2];
   FrontalEnergyLimiter<Real> frontal_limiter_;
