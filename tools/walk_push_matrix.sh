@@ -1,7 +1,8 @@
 #!/bin/sh
 # The walk's push matrix (docs/walking.md): robot_sim walking at --vx 0.3,
 # one push each from behind (+x), the front (-x), the right (+y) and the
-# left (-y), at several phases of a step (T = 5.0 .. 5.2 s), per impulse;
+# left (-y), at several phases of a step (T = 5.0 .. 5.2 s), per impulse
+# (PUSH_TIMES, PUSH_DIRS, JOBS override);
 # prints survived/total per impulse and per direction.
 #   tools/walk_push_matrix.sh [ROBOT_SIM] [IMPULSES] [EXTRA robot_sim ARGS...]
 #   e.g. tools/walk_push_matrix.sh build/host/robot_sim "2 4"
@@ -11,11 +12,12 @@ SIM=${1:-build/host/robot_sim}
 IMPULSES=${2:-2 3 4}
 [ $# -ge 2 ] && shift 2 || shift $#
 TIMES=${PUSH_TIMES:-5.0 5.05 5.1 5.15 5.2}
+DIRS=${PUSH_DIRS:-+x -x +y -y}
 JOBS=${JOBS:-2}
 OUT=$(mktemp -d)
 trap 'rm -rf "$OUT"' EXIT
 for J in $IMPULSES; do
-  for DIR in +x -x +y -y; do
+  for DIR in $DIRS; do
     case $DIR in
       +x) F="$J,0,0" ;; -x) F="-$J,0,0" ;; +y) F="0,$J,0" ;; -y) F="0,-$J,0" ;;
     esac
@@ -29,7 +31,7 @@ done | EXTRA="$*" xargs -P "$JOBS" -L 1 sh -c '
     --push "$3:$4" --summary "'"$OUT"'/$1_$2_$3.json" $EXTRA > /dev/null 2>&1 || true' "$SIM"
 for J in $IMPULSES; do
   TOTAL=0; SURVIVED=0; LINE=""
-  for DIR in +x -x +y -y; do
+  for DIR in $DIRS; do
     N=0; S=0
     for T in $TIMES; do
       N=$((N + 1))
