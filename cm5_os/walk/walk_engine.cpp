@@ -209,7 +209,7 @@ void WalkEngine<Real>::control(PhaseTerms& t) {
     t.side_step = km::clamp(t.side_step, -outward, p_.gyro_step_max) * gate_;
   t.landing = -a;
   if (p_.step_length_control) t.landing = symmetric_swing_angle(p_.step_gain * gate_, -a, theta_s, theta_ref);
-  if (p_.capture_step) {
+  if (p_.capture_step && p_.capture_pitch != 0) {
     // The capture point's offset, (theta_s rate) / omega_0, as an angle:
     // running faster than the reference, the foot lands further forward.
     t.landing -= km::clamp(p_.capture_pitch * (theta_rate_ - ref_rate_), -p_.capture_max, p_.capture_max) * gate_;
