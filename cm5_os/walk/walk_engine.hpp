@@ -27,6 +27,7 @@
 #pragma once
 #include "pik.hpp"
 #include "stance_angle.hpp"
+#include "kin_math.hpp"
 #include "walk_controllers.hpp"
 
 namespace walk {
@@ -71,6 +72,21 @@ struct WalkParameters {
   Real gyro_pitch = Real(0.092), gyro_roll = Real(0.17);  // rad of stance foot pitch/roll per rad/s
   Real gyro_step = Real(0.051);       // rad of swing leg roll per rad/s of roll rate: the foot where the body goes
   Real gyro_step_max = Real(0.15);  // rad
+  // Beyond the thesis: a capture-point-like step, the swing leg landing
+  // further along where the stance angle runs faster than the pattern's
+  // (a push from behind) or slower (from the front).
+  bool capture_step = true;
+  // Off by default (gains 0): on, the pushes survive more often, but the
+  // 0.45 m/s walk and the sideways steps do not (docs/walking.md).
+  Real capture_pitch = Real(0);  // rad of landing per rad/s of stance angle rate error (s)
+  Real capture_max = Real(0.25);   // rad
+  // ... and sideways: past a dead band of the roll rate (the sway's own
+  // rocking), the swing foot lands out to the side the body rolls to, far
+  // out (capture_roll_max) when that is away from the stance foot, little
+  // (gyro_step_max) when it would cross in front of it.
+  Real capture_roll = Real(0);              // rad of leg roll per rad/s past the band
+  Real capture_roll_band = Real(0.4);       // rad/s
+  Real capture_roll_max = Real(0.35);       // rad
   bool frontal_limit = true;
   Real frontal_gain = Real(1.551);    // rad of clearance per rad of peak-to-peak
   Real frontal_smoothing = Real(0.3);
@@ -112,16 +128,28 @@ class WalkEngine {
  public:
   explicit WalkEngine(const WalkParameters<Real>& p = WalkParameters<Real>());
 
-  void set_command(const WalkCommand<Real>& c) { command_ = c; }
+  // Clamped to the parameters' max_v* as it is set.
+  void set_command(const WalkCommand<Real>& c);
   WalkParameters<Real>& parameters() { return p_; }
   const WalkState<Real>& state() const { return state_; }
   void step(const WalkInput<Real>& in, WalkOutput<Real>& out);
 
  private:
+  void take_rates(Real dt);
   void ramp_command(Real dt);
   void measure(const WalkInput<Real>& in);
   void exchange_legs();
-  void leg_pattern(Side side, LegPik<Real>& pik);
+  // What both legs' patterns share at this phase: computed once a cycle.
+  struct PhaseTerms {
+    Real s, rest_s, bump, swing_s, rest_swing_s, lift, ramp_in;  // the phase's courses (leg_pattern); rest = 1 - it
+    Real roll_step, yaw_step, crouch, lean, shift;  // shift: the lateral COM shift's leg roll now
+    // The controllers' (control()).
+    Real stance_foot_pitch, stance_foot_roll, stance_shortening;  // rad on the stance leg
+    Real landing, side_step, clearance;                           // rad for the swing leg
+  };
+  void phase_terms(PhaseTerms& t);
+  void control(PhaseTerms& t);
+  void leg_pattern(Side side, const PhaseTerms& t, LegPik<Real>& pik);
 
   WalkParameters<Real> p_;
   WalkCommand<Real> command_;
@@ -132,9 +160,38 @@ class WalkEngine {
   Real waited_;        // s at phase 1 waiting for the strike
   uint8_t last_corners_;  // swing sole corners down in the last reading
   Real leg_length_;    // m, hip to ankle at the crouch
+  Real inverse_length_;  // 1 / m
   Real tilt_[2];       // the last trunk pitch and roll from the IMU (rad)
   Real rate_[2];       // and its rates (rad/s)
+  Real theta_rate_;    // rad/s, the stance angle's (the predictor's slope)
+  Real ref_rate_;      // rad/s, the reference's: 2 A / T
   Real length_slope_;  // m of leg length per rad of shortening (negative)
+  Real shortening_per_m_;  // its inverse
+  StanceKinematics<Real> stance_kin_;  // the stance angle's constants at the crouch
+  // The step's half angle A and sideways angle b (atan2) for the ramped
+  // speeds they were last taken for: taken again only when these change.
+  Real angle_for_[3], a_, b_;
+  // 1 / dt, 1 / T, 1 / swing_end and the phase's step dt / T, taken again
+  // only when dt, T or swing_end change.
+  Real phase_for_[3], per_dt_, per_period_, per_swing_end_, phase_step_;
+  // sin(pi phase) and sin(pi phase / swing_end), the pattern's bumps, turned
+  // on by a fixed angle a cycle rather than taken anew (a sine is 1,700
+  // cycles on the ATmega128, a turn 4 multiplies).
+  struct Turning {
+    Real sin, cos, step_sin, step_cos;
+    void set_step(Real angle) {
+      step_sin = km::sin(angle);
+      step_cos = km::cos(angle);
+    }
+    void start() { sin = 0, cos = 1; }
+    void stop() { sin = 0, cos = -1; }  // at pi
+    void advance() {
+      const Real s = sin * step_cos + cos * step_sin;
+      cos = cos * step_cos - sin * step_sin;
+      sin = s;
+    }
+  };
+  Turning bump_, lift_;
   LegPik<Real> from_[2], last_[2];
   LinearPredictor<Real> sagittal_[2], frontal_[2];
   FrontalEnergyLimiter<Real> frontal_limiter_;
