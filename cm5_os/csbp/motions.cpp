@@ -1,7 +1,14 @@
 // The built-in static motions as keyframes in flash. The poses are written
 // as a few joint angles (degrees from the straight stance, sagittal angles
 // per leg, the knee split over the 2009 robot's two knee servos) and turned
-// into goal positions at compile time. They are starting points in the
+// into goal positions at compile time. The angles are the robot's joint
+// angles as the walk and host/world/robot_model count them: hip pitch
+// negative swings the thigh forward, the knee bends positive (0..130),
+// ankle pitch negative with a bent knee keeps the foot flat (the crouch:
+// hip -a, knees +2a, ankle -a); hip roll positive with ankle roll negative
+// moves the hips over the right foot. Arms: shoulder pitch negative forward,
+// roll outwards positive on the left. (tests/unit/keyframe_range_test.cpp
+// keeps every goal inside its joint's range.) They are starting points in the
 // shape the thesis describes, not yet tuned on the ODE robot or a real one:
 // record real ones with keyframe_record (docs/csbp.md).
 #include "ids.hpp"
@@ -47,54 +54,54 @@ constexpr Keyframe pose(uint16_t ms, Leg right, Leg left, Arms arms) {
 }
 
 constexpr Leg kStraight{0, 0, 0, 0, 0};
-constexpr Leg kCrouch{0, 20, -40, 20, 0};
+constexpr Leg kCrouch{0, -20, 40, -20, 0};
 constexpr Arms kArmsDown{0, 0, 0, 0};
 
 // Kick with the left leg: weight onto the right foot, lift, draw back,
 // swing through, put down (the mirror for the right).
 const Keyframe kKickLeft[] MCU_FLASH = {
-    pose(300, Leg{-8, 20, -40, 20, 8}, Leg{-8, 20, -40, 20, 8}, kArmsDown),
-    pose(300, Leg{-10, 20, -40, 20, 10}, Leg{-10, 35, -70, 35, 10}, kArmsDown),
-    pose(250, Leg{-10, 20, -40, 20, 10}, Leg{-10, 10, -80, 45, 10}, Arms{-20, 0, 20, 0}),
-    pose(120, Leg{-10, 20, -40, 20, 10}, Leg{-10, 50, -10, -10, 10}, Arms{20, 0, -20, 0}),
-    pose(300, Leg{-10, 20, -40, 20, 10}, Leg{-10, 35, -70, 35, 10}, kArmsDown),
+    pose(300, Leg{8, -20, 40, -20, -8}, Leg{8, -20, 40, -20, -8}, kArmsDown),
+    pose(300, Leg{10, -20, 40, -20, -10}, Leg{10, -35, 70, -35, -10}, kArmsDown),
+    pose(250, Leg{10, -20, 40, -20, -10}, Leg{10, -10, 80, -45, -10}, Arms{-20, 0, 20, 0}),
+    pose(120, Leg{10, -20, 40, -20, -10}, Leg{10, -50, 10, 10, -10}, Arms{20, 0, -20, 0}),
+    pose(300, Leg{10, -20, 40, -20, -10}, Leg{10, -35, 70, -35, -10}, kArmsDown),
     pose(400, kCrouch, kCrouch, kArmsDown),
 };
 const Keyframe kKickRight[] MCU_FLASH = {
-    pose(300, Leg{8, 20, -40, 20, -8}, Leg{8, 20, -40, 20, -8}, kArmsDown),
-    pose(300, Leg{10, 35, -70, 35, -10}, Leg{10, 20, -40, 20, -10}, kArmsDown),
-    pose(250, Leg{10, 10, -80, 45, -10}, Leg{10, 20, -40, 20, -10}, Arms{20, 0, -20, 0}),
-    pose(120, Leg{10, 50, -10, -10, -10}, Leg{10, 20, -40, 20, -10}, Arms{-20, 0, 20, 0}),
-    pose(300, Leg{10, 35, -70, 35, -10}, Leg{10, 20, -40, 20, -10}, kArmsDown),
+    pose(300, Leg{-8, -20, 40, -20, 8}, Leg{-8, -20, 40, -20, 8}, kArmsDown),
+    pose(300, Leg{-10, -35, 70, -35, 10}, Leg{-10, -20, 40, -20, 10}, kArmsDown),
+    pose(250, Leg{-10, -10, 80, -45, 10}, Leg{-10, -20, 40, -20, 10}, Arms{20, 0, -20, 0}),
+    pose(120, Leg{-10, -50, 10, 10, 10}, Leg{-10, -20, 40, -20, 10}, Arms{-20, 0, 20, 0}),
+    pose(300, Leg{-10, -35, 70, -35, 10}, Leg{-10, -20, 40, -20, 10}, kArmsDown),
     pose(400, kCrouch, kCrouch, kArmsDown),
 };
 // From the belly: arms under the chest, push up, knees under the hips,
 // rise over the feet.
 const Keyframe kStandUpFront[] MCU_FLASH = {
     pose(400, kStraight, kStraight, Arms{-90, 0, -90, 0}),
-    pose(500, Leg{0, 60, -90, 30, 0}, Leg{0, 60, -90, 30, 0}, Arms{-90, 0, -90, 0}),
-    pose(500, Leg{0, 100, -130, 30, 0}, Leg{0, 100, -130, 30, 0}, Arms{-40, 0, -40, 0}),
-    pose(600, Leg{0, 70, -120, 50, 0}, Leg{0, 70, -120, 50, 0}, Arms{0, 0, 0, 0}),
+    pose(500, Leg{0, -60, 90, -30, 0}, Leg{0, -60, 90, -30, 0}, Arms{-90, 0, -90, 0}),
+    pose(500, Leg{0, -100, 130, -30, 0}, Leg{0, -100, 130, -30, 0}, Arms{-40, 0, -40, 0}),
+    pose(600, Leg{0, -70, 120, -50, 0}, Leg{0, -70, 120, -50, 0}, Arms{0, 0, 0, 0}),
     pose(700, kCrouch, kCrouch, kArmsDown),
 };
 // From the back: arms behind, sit up, fold the legs, roll over the feet.
 const Keyframe kStandUpBack[] MCU_FLASH = {
     pose(400, kStraight, kStraight, Arms{90, 0, 90, 0}),
-    pose(500, Leg{0, -30, 0, 0, 0}, Leg{0, -30, 0, 0, 0}, Arms{110, 0, 110, 0}),
-    pose(500, Leg{0, 90, -130, 40, 0}, Leg{0, 90, -130, 40, 0}, Arms{110, 0, 110, 0}),
-    pose(600, Leg{0, 90, -130, 50, 0}, Leg{0, 90, -130, 50, 0}, Arms{0, 0, 0, 0}),
+    pose(500, Leg{0, 30, 0, 0, 0}, Leg{0, 30, 0, 0, 0}, Arms{110, 0, 110, 0}),
+    pose(500, Leg{0, -90, 130, -40, 0}, Leg{0, -90, 130, -40, 0}, Arms{110, 0, 110, 0}),
+    pose(600, Leg{0, -90, 130, -50, 0}, Leg{0, -90, 130, -50, 0}, Arms{0, 0, 0, 0}),
     pose(700, kCrouch, kCrouch, kArmsDown),
 };
 // The keeper falls sideways with the arms out, to cover the goal.
 const Keyframe kDiveLeft[] MCU_FLASH = {
-    pose(150, Leg{20, 20, -40, 20, -20}, Leg{20, 20, -40, 20, -20}, Arms{0, 0, 0, 80}),
-    pose(300, Leg{30, 10, -10, 0, -10}, Leg{40, 10, -10, 0, -10}, Arms{-90, 0, -90, 90}),
-    pose(500, Leg{30, 10, -10, 0, -10}, Leg{40, 10, -10, 0, -10}, Arms{-90, 0, -90, 90}),
+    pose(150, Leg{-20, -20, 40, -20, 20}, Leg{-20, -20, 40, -20, 20}, Arms{0, 0, 0, 80}),
+    pose(300, Leg{-30, -10, 10, 0, 10}, Leg{-40, -10, 10, 0, 10}, Arms{-90, 0, -90, 90}),
+    pose(500, Leg{-30, -10, 10, 0, 10}, Leg{-40, -10, 10, 0, 10}, Arms{-90, 0, -90, 90}),
 };
 const Keyframe kDiveRight[] MCU_FLASH = {
-    pose(150, Leg{-20, 20, -40, 20, 20}, Leg{-20, 20, -40, 20, 20}, Arms{0, -80, 0, 0}),
-    pose(300, Leg{-40, 10, -10, 0, 10}, Leg{-30, 10, -10, 0, 10}, Arms{-90, -90, -90, 0}),
-    pose(500, Leg{-40, 10, -10, 0, 10}, Leg{-30, 10, -10, 0, 10}, Arms{-90, -90, -90, 0}),
+    pose(150, Leg{20, -20, 40, -20, -20}, Leg{20, -20, 40, -20, -20}, Arms{0, -80, 0, 0}),
+    pose(300, Leg{40, -10, 10, 0, -10}, Leg{30, -10, 10, 0, -10}, Arms{-90, -90, -90, 0}),
+    pose(500, Leg{40, -10, 10, 0, -10}, Leg{30, -10, 10, 0, -10}, Arms{-90, -90, -90, 0}),
 };
 
 template <uint8_t N>
