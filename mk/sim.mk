@@ -25,6 +25,15 @@ MODEL_SCENARIOS := frontal walker ode_walker models
 #              at five phases, survived/total per impulse (WALK_SET=... adds
 #              --walk-set, e.g. capture_pitch=0.1,capture_roll=0.3)
 WALK_SCENARIOS := walk walk_open walk_push
+# make sim SCENARIO=penalty|play_seeds: the attacker (docs/playing.md)
+#   penalty     the ball on the penalty mark (1.8 m before the yellow goal,
+#               KidSize 2009), the robot 0.6 m behind it facing the goal; the
+#               report in build/sim/penalty/
+#   play_seeds  tools/play_seeds.sh: seeds 1..10 (SEEDS=N), 120 s each,
+#               each seed's result and "scored K/N" (issue 8's figure)
+PLAY_SCENARIOS := penalty
+penalty.args = --controller attacker --seed $(SEED) --duration 120 --ball 1.2,0 --start 0.6,0,0
+SEEDS ?= 10
 # The default scenario (docs/playing.md): cm5_os's planner plays the
 # Attacker on the camera's view; the run ends at the goal or after 120 s.
 # make sim SEED=N draws another start (host/sim/play_start.hpp).
@@ -37,6 +46,16 @@ ifeq ($(SCENARIO),walk_push_matrix)
 sim: deps
 	@$(MAKE) --no-print-directory -j$(JOBS) $(BUILD)/host/robot_sim
 	tools/walk_push_matrix.sh $(BUILD)/host/robot_sim "2 4" $(if $(WALK_SET),--walk-set $(WALK_SET))
+else ifeq ($(SCENARIO),play_seeds)
+sim: deps
+	@$(MAKE) --no-print-directory -j$(JOBS) $(BUILD)/host/robot_sim
+	tools/play_seeds.sh $(BUILD)/host/robot_sim $(SEEDS)
+else ifneq ($(filter $(SCENARIO),$(PLAY_SCENARIOS)),)
+sim: deps
+	@$(MAKE) --no-print-directory -j$(JOBS) $(BUILD)/host/robot_sim
+	@rm -rf $(SIM_DIR)/$(SCENARIO) && mkdir -p $(SIM_DIR)/$(SCENARIO)
+	$(SIM_ROBOT) $($(SCENARIO).args) --summary $(SIM_DIR)/$(SCENARIO)/summary.json --plot $(SIM_DIR)/$(SCENARIO)
+	@grep -h '"scored"\|"time_to_score_s"' $(SIM_DIR)/$(SCENARIO)/summary.json
 else ifneq ($(filter $(SCENARIO),$(MODEL_SCENARIOS)),)
 sim: deps
 	@$(MAKE) --no-print-directory -j$(JOBS) $(BUILD)/host/walking_models
