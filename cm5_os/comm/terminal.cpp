@@ -1,6 +1,12 @@
 #include "terminal.hpp"
 
 #include "cm5_os/csbp/keyframe.hpp"
+#include "mcu/hal/system.hpp"
+
+// Every text of the terminal is in flash (MCU_FLASH_STRING, MCU_FLASH
+// tables): on the ATmega128 a string literal would otherwise be copied to
+// RAM at reset.
+#define FLASH_TEXT(s) MCU_FLASH_STRING(s)
 
 namespace comm {
 
@@ -14,8 +20,15 @@ struct Reply {
     if (used + 2 < kTerminalReplyBytes) out[used++] = c;
     out[used] = 0;
   }
-  void put(const char* s) {
+  void put(const char* s) {  // a string in RAM (a keyframe line)
     while (*s) put(*s++);
+  }
+  void put(mcu::FlashString s) {
+    for (const char* p = s.chars;; ++p) {
+      const char c = mcu::flash_read(p);
+      if (c == 0) break;
+      put(c);
+    }
   }
   void put_int(int32_t v) {
     if (v < 0) {
@@ -35,10 +48,34 @@ struct Reply {
 
 int32_t milli(float v) { return static_cast<int32_t>(v * 1000.0f + (v < 0 ? -0.5f : 0.5f)); }
 
-bool same(const char* a, const char* b, uint8_t length) {
+// The word `a` (length bytes) is the flash string `b`.
+bool same(const char* a, mcu::FlashString b, uint8_t length) {
   for (uint8_t i = 0; i < length; ++i)
-    if (a[i] != b[i]) return false;
-  return b[length] == 0;
+    if (a[i] != mcu::flash_read(&b.chars[i])) return false;
+  return mcu::flash_read(&b.chars[length]) == 0;
+}
+
+// The names csbp/ids.cpp gives the scenarios, here in flash
+// (terminal_test checks that the two agree).
+const char kRoleNames[][11] MCU_FLASH = {"None", "Attacker", "Defender", "GoalKeeper"};
+const char kBehaviourNames[][14] MCU_FLASH = {"Stand", "SearchBall", "GoToBall", "Dribble",
+                                              "Kick", "BlockOpponent", "GoToPosition", "StandUp"};
+const char kMotionNames[][13] MCU_FLASH = {"Stand",        "Walk",        "KickLeft", "KickRight",
+                                           "StandUpFront", "StandUpBack", "DiveLeft", "DiveRight"};
+// The words `role` takes: csbp::RoleId order.
+const char kRoleWords[][11] MCU_FLASH = {"none", "attacker", "defender", "goalkeeper"};
+// start, stop, ready and the phase each sets.
+const char kPhaseWords[][6] MCU_FLASH = {"start", "stop", "ready"};
+const world::GamePhase kPhases[] = {world::GamePhase::kPlaying, world::GamePhase::kStopped, world::GamePhase::kReady};
+
+static_assert(sizeof kRoleNames / sizeof kRoleNames[0] == csbp::kRoleCount, "a name a role");
+static_assert(sizeof kRoleWords / sizeof kRoleWords[0] == csbp::kRoleCount, "a word a role");
+static_assert(sizeof kBehaviourNames / sizeof kBehaviourNames[0] == csbp::kBehaviourCount, "a name a behaviour");
+static_assert(sizeof kMotionNames / sizeof kMotionNames[0] == csbp::kMotionCount, "a name a motion");
+
+template <unsigned N, unsigned W>
+mcu::FlashString name_of(const char (&names)[N][W], uint8_t id) {
+  return id < N ? mcu::FlashString{names[id]} : FLASH_TEXT("?");
 }
 
 // The line's words: pointers and lengths, at most two.
@@ -78,8 +115,8 @@ int32_t number(const char* s, uint8_t length) {
   return v;
 }
 
-bool fail(Reply& r, const char* what) {
-  r.put("error: ");
+bool fail(Reply& r, mcu::FlashString what) {
+  r.put(FLASH_TEXT("error: "));
   r.put(what);
   r.end();
   return false;
@@ -87,25 +124,25 @@ bool fail(Reply& r, const char* what) {
 
 void status(Terminal& t, Reply& r) {
   const csbp::Planner& p = *t.planner;
-  r.put("role ");
-  r.put(csbp::role_name(csbp::role_status(p.role).scenario));
-  r.put(" behaviour ");
-  r.put(csbp::behaviour_name(csbp::behaviour_status(p.behaviour).scenario));
-  r.put(" motion ");
-  r.put(csbp::motion_name(csbp::motion_status(p.motion).scenario));
-  r.put(" pose ");
+  r.put(FLASH_TEXT("role "));
+  r.put(name_of(kRoleNames, csbp::role_status(p.role).scenario));
+  r.put(FLASH_TEXT(" behaviour "));
+  r.put(name_of(kBehaviourNames, csbp::behaviour_status(p.behaviour).scenario));
+  r.put(FLASH_TEXT(" motion "));
+  r.put(name_of(kMotionNames, csbp::motion_status(p.motion).scenario));
+  r.put(FLASH_TEXT(" pose "));
   r.put_int(milli(t.world->pose.mean.x));
   r.put(' ');
   r.put_int(milli(t.world->pose.mean.y));
   r.put(' ');
   r.put_int(milli(t.world->pose.mean.theta));
   if (t.world->ball.known) {
-    r.put(" ball ");
+    r.put(FLASH_TEXT(" ball "));
     r.put_int(milli(t.world->ball.field.x));
     r.put(' ');
     r.put_int(milli(t.world->ball.field.y));
   } else {
-    r.put(" ball none");
+    r.put(FLASH_TEXT(" ball none"));
   }
   r.end();
 }
@@ -116,62 +153,59 @@ bool terminal_command(Terminal& t, const char* line, char* reply) {
   Reply r{reply, 0};
   reply[0] = 0;
   const Words w = split(line);
-  if (w.count == 0) return fail(r, "empty line (help lists the commands)");
-  if (w.too_many) return fail(r, "too many words");
+  if (w.count == 0) return fail(r, FLASH_TEXT("empty line (help lists the commands)"));
+  if (w.too_many) return fail(r, FLASH_TEXT("too many words"));
   const char* cmd = w.word[0];
   const uint8_t n = w.length[0];
   const bool has_arg = w.count == 2;
   const int32_t arg = has_arg ? number(w.word[1], w.length[1]) : -1;
 
-  if (same(cmd, "help", n) && !has_arg) {
-    r.put("status start stop ready team <0|1> strategy <0..2> role <name> rec <ms> help");
+  if (same(cmd, FLASH_TEXT("help"), n) && !has_arg) {
+    r.put(FLASH_TEXT("status start stop ready team <0|1> strategy <0..2> role <name> rec <ms> help"));
     r.end();
     return true;
   }
-  if (same(cmd, "status", n) && !has_arg) {
+  if (same(cmd, FLASH_TEXT("status"), n) && !has_arg) {
     status(t, r);
     return true;
   }
-  const world::GamePhase phases[] = {world::GamePhase::kPlaying, world::GamePhase::kStopped, world::GamePhase::kReady};
-  const char* phase_names[] = {"start", "stop", "ready"};
   for (uint8_t i = 0; i < 3; ++i)
-    if (same(cmd, phase_names[i], n)) {
-      if (has_arg) return fail(r, "this command takes no argument");
-      t.world->game.phase = phases[i];
-      r.put("ok");
+    if (same(cmd, mcu::FlashString{kPhaseWords[i]}, n)) {
+      if (has_arg) return fail(r, FLASH_TEXT("this command takes no argument"));
+      t.world->game.phase = kPhases[i];
+      r.put(FLASH_TEXT("ok"));
       r.end();
       return true;
     }
-  if (same(cmd, "team", n)) {
-    if (arg < 0 || arg > 1) return fail(r, "team takes 0 or 1");
+  if (same(cmd, FLASH_TEXT("team"), n)) {
+    if (arg < 0 || arg > 1) return fail(r, FLASH_TEXT("team takes 0 or 1"));
     t.world->game.team = static_cast<uint8_t>(arg);
-    r.put("ok");
+    r.put(FLASH_TEXT("ok"));
     r.end();
     return true;
   }
-  if (same(cmd, "strategy", n)) {
-    if (arg < 0 || arg >= csbp::kStrategyCount) return fail(r, "strategy takes 0 (balanced), 1 (offensive) or 2 (defensive)");
+  if (same(cmd, FLASH_TEXT("strategy"), n)) {
+    if (arg < 0 || arg >= csbp::kStrategyCount) return fail(r, FLASH_TEXT("strategy takes 0 (balanced), 1 (offensive) or 2 (defensive)"));
     t.world->game.strategy = static_cast<uint8_t>(arg);
-    r.put("ok");
+    r.put(FLASH_TEXT("ok"));
     r.end();
     return true;
   }
-  if (same(cmd, "role", n)) {
-    if (!has_arg) return fail(r, "role takes a name: none attacker defender goalkeeper");
-    const char* names[] = {"none", "attacker", "defender", "goalkeeper"};
+  if (same(cmd, FLASH_TEXT("role"), n)) {
+    if (!has_arg) return fail(r, FLASH_TEXT("role takes a name: none attacker defender goalkeeper"));
     for (uint8_t id = 0; id < csbp::kRoleCount; ++id)
-      if (same(w.word[1], names[id], w.length[1])) {
+      if (same(w.word[1], mcu::FlashString{kRoleWords[id]}, w.length[1])) {
         csbp::switch_role(t.planner->role, id);
-        r.put("ok");
+        r.put(FLASH_TEXT("ok"));
         r.end();
         return true;
       }
-    return fail(r, "no such role (none attacker defender goalkeeper)");
+    return fail(r, FLASH_TEXT("no such role (none attacker defender goalkeeper)"));
   }
-  if (same(cmd, "rec", n)) {
-    if (arg < 1 || arg > 60000) return fail(r, "rec takes the frame's duration in ms, 1..60000");
+  if (same(cmd, FLASH_TEXT("rec"), n)) {
+    if (arg < 1 || arg > 60000) return fail(r, FLASH_TEXT("rec takes the frame's duration in ms, 1..60000"));
     uint16_t positions[csbp::kMotionJoints];
-    if (!t.read_positions || !t.read_positions(t.context, positions)) return fail(r, "the bus did not answer");
+    if (!t.read_positions || !t.read_positions(t.context, positions)) return fail(r, FLASH_TEXT("the bus did not answer"));
     csbp::Keyframe frame;
     csbp::keyframe_record(frame, static_cast<uint16_t>(arg), positions);
     char line_out[csbp::kKeyframeLineBytes];
@@ -179,7 +213,7 @@ bool terminal_command(Terminal& t, const char* line, char* reply) {
     r.put(line_out);
     return true;
   }
-  return fail(r, "unknown command (help lists them)");
+  return fail(r, FLASH_TEXT("unknown command (help lists them)"));
 }
 
 }  // namespace comm

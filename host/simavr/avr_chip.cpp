@@ -10,6 +10,8 @@
 #include <map>
 #include <stdexcept>
 
+#include "mcu/hal/console.hpp"
+
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wpedantic"
 #include <avr_adc.h>
@@ -252,6 +254,7 @@ AvrChip::AvrChip(Scheduler& scheduler, const std::string& elf_path, std::string 
     if (std::strcmp(io->kind, "uart") != 0) continue;
     avr_uart_t* uart = reinterpret_cast<avr_uart_t*>(io);  // avr_io_t is its first member
     if (!uart_ || uart->name == '0') uart_ = uart;
+    if (uart->name == '1') console_uart_ = uart;
   }
   if (!uart_) throw std::runtime_error("simavr: the " + mcu_name_ + " core has no UART");
   // simavr 1.6's ATmega8 core (sim_megax.h) gives Timer2's CS2 = 011 the
@@ -268,6 +271,11 @@ AvrChip::AvrChip(Scheduler& scheduler, const std::string& elf_path, std::string 
   uint32_t flags = 0;
   avr_ioctl(avr_, AVR_IOCTL_UART_SET_FLAGS('0'), &flags);
   install_usart();
+  if (console_uart_) {
+    avr_ioctl(avr_, AVR_IOCTL_UART_SET_FLAGS('1'), &flags);
+    avr_irq_register_notify(avr_io_getirq(avr_, AVR_IOCTL_UART_GETIRQ('1'), UART_IRQ_OUTPUT),
+                            &AvrChip::console_output_hook, this);
+  }
   // Each conversion start: servo_fw starts one per control step.
   avr_irq_register_notify(avr_io_getirq(avr_, AVR_IOCTL_ADC_GETIRQ, ADC_IRQ_OUT_TRIGGER),
                           [](avr_irq_t*, uint32_t, void* param) { ++static_cast<AvrChip*>(param)->adc_conversions_; },
@@ -349,6 +357,8 @@ void AvrChip::cold_reset() {
   stack_folded_at_ = 0;
   time_base_ = scheduler_.now() + tick_phase_;
   ++epoch_;
+  console_output_.clear();
+  console_line_free_ = 0;
   after_reset();
   for (uint8_t ch = 0; ch < 8; ++ch)
     avr_raise_irq(avr_io_getirq(avr_, AVR_IOCTL_ADC_GETIRQ, ADC_IRQ_ADC0 + ch), analog_mv_[ch]);
@@ -379,6 +389,25 @@ void AvrChip::after_reset() {
   data_overrun_ = false;
   baud_origin_cycle_ = avr_->cycle;
   paint_stack();
+}
+
+void AvrChip::console_output_hook(avr_irq_t*, uint32_t value, void* param) {
+  static_cast<AvrChip*>(param)->console_output_.push_back(static_cast<char>(value & 0xFF));
+}
+
+// A typed byte enters simavr's receive FIFO at its stop bit (simavr then
+// raises RXC a frame later again, and drops it while RXEN1 is off).
+bool AvrChip::console_type(uint8_t byte) {
+  if (!powered_ || !console_uart_) return false;
+  const Time frame = kBitsPerFrame * mcu::host::kS / static_cast<Time>(mcu::console::kActualBaud);
+  const Time start = std::max(scheduler_.now(), console_line_free_);
+  console_line_free_ = start + frame;
+  uint32_t epoch = epoch_;
+  scheduler_.at(start + frame, [this, epoch, byte] {
+    if (epoch != epoch_ || !powered_) return;
+    avr_raise_irq(avr_io_getirq(avr_, AVR_IOCTL_UART_GETIRQ('1'), UART_IRQ_INPUT), byte);
+  });
+  return true;
 }
 
 void AvrChip::paint_stack() {

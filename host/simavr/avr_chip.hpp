@@ -26,6 +26,7 @@
 
 struct avr_t;
 struct avr_uart_t;
+struct avr_irq_t;
 
 namespace host {
 namespace simavr {
@@ -63,6 +64,11 @@ class AvrChip final : public mcu::host::Chip, public mcu::host::SerialEndpoint {
   uint8_t eeprom(uint16_t address) const override;
   bool load_eeprom(const std::vector<uint8_t>& image) override;
   uint32_t watchdog_resets() const override { return watchdog_resets_; }
+  // USART1 (the ATmega128's console port) is simavr's own UART, wired by its
+  // IRQs: its UDR1 write is the byte's output (at the write, not the stop
+  // bit: a frame early), its receive FIFO paces what is typed.
+  bool console_type(uint8_t byte) override;
+  const std::string& console_output() const override { return console_output_; }
 
   // SerialEndpoint
   void frame_received(uint8_t byte, bool ok) override;
@@ -134,6 +140,10 @@ class AvrChip final : public mcu::host::Chip, public mcu::host::SerialEndpoint {
   Time tick_phase_;
   avr_t* avr_ = nullptr;
   avr_uart_t* uart_ = nullptr;
+  avr_uart_t* console_uart_ = nullptr;  // USART1, when the core has one
+  std::string console_output_;
+  Time console_line_free_ = 0;
+  static void console_output_hook(avr_irq_t* irq, uint32_t value, void* param);
   std::shared_ptr<Driver> driver_;
   mcu::host::SerialLine* line_ = nullptr;
   bool powered_ = false;

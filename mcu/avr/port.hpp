@@ -10,6 +10,7 @@
 // .progmem.gcc* comes before all other progmem): a large aligned table
 // there costs no padding in the middle of the others (vision_fw's LUT).
 #define MCU_FLASH_FIRST __attribute__((section(".progmem.gcc_first")))
+#define MCU_FLASH_STRING(s) (::mcu::FlashString{PSTR(s)})
 
 namespace mcu {
 namespace port {
@@ -34,6 +35,8 @@ inline T flash_read(const T* object) {
 }
 template <>
 inline uint8_t flash_read<uint8_t>(const uint8_t* object) { return pgm_read_byte(object); }
+template <>
+inline char flash_read<char>(const char* object) { return static_cast<char>(pgm_read_byte(object)); }
 template <>
 inline uint16_t flash_read<uint16_t>(const uint16_t* object) { return pgm_read_word(object); }
 

@@ -28,6 +28,14 @@ void wake();
 // flash_read(&object) reads it back (a plain copy on the host).
 using port::flash_read;
 
+// A string in flash: MCU_FLASH_STRING("text") is a FlashString whose chars
+// flash_read(&s.chars[i]) reads (PSTR on the AVR: the literal never takes
+// RAM; a plain literal on the host). A type of its own, so a RAM string and
+// a flash string cannot be mixed up.
+struct FlashString {
+  const char* chars;
+};
+
 // The one object of type T of the running firmware. On the AVR it is a
 // static object at a fixed address (no pointer, no overhead); on the host
 // each simulated MCU has its own, so many instances of a firmware run in one

@@ -66,6 +66,19 @@ class Chip {
   // would. Returns false when the image does not fit.
   virtual bool load_eeprom(const std::vector<uint8_t>& image) = 0;
   virtual uint32_t watchdog_resets() const = 0;
+
+  // The second UART (the ATmega128's USART1: the CM5's PC port) as a PC's
+  // serial adapter sees it, for the firmware's console (mcu/hal/console.hpp).
+  // console_type(byte) puts a byte on the chip's receive line: it starts now,
+  // or when the bytes typed before it are through, at the console's rate,
+  // and reaches the receiver at its stop bit. console_output() is every byte
+  // the chip has sent since power-on, in order, each at its stop bit. A chip
+  // without the port returns false and an empty string.
+  virtual bool console_type(uint8_t /*byte*/) { return false; }
+  virtual const std::string& console_output() const {
+    static const std::string none;
+    return none;
+  }
 };
 
 }  // namespace host

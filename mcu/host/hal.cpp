@@ -2,6 +2,7 @@
 // event is running.
 #include "../hal/adc.hpp"
 #include "../hal/clock.hpp"
+#include "../hal/console.hpp"
 #include "../hal/eeprom.hpp"
 #include "../hal/pwm.hpp"
 #include "../hal/system.hpp"
@@ -35,6 +36,13 @@ void transmit_ready(uint8_t ready, uint8_t length) { Mcu::current().uart_transmi
 bool busy() { return Mcu::current().uart_busy(); }
 void keep_burst(bool) {}  // the host's bytes cost no time
 }  // namespace uart
+
+namespace console {
+void init() { Mcu::current().console_init(); }
+bool read(uint8_t& byte) { return Mcu::current().console_read(byte); }
+uint8_t write(const uint8_t* data, uint8_t length) { return Mcu::current().console_write(data, length); }
+uint8_t lost() { return Mcu::current().console_lost(); }
+}  // namespace console
 
 namespace clock {
 void init() { Mcu::current().clock_start(); }

@@ -1,4 +1,5 @@
 #include "mcu.hpp"
+#include "../hal/console.hpp"
 #include "../hal/uart.hpp"
 
 #include <algorithm>
@@ -109,6 +110,7 @@ void Mcu::reset(bool by_watchdog) {
   rx_enabled_ = false;
   bit_time_ = bit_time_of_register(1);
   uart_ = Uart{};
+  console_ = Console{};
   ticks_ = 0;
   pending_ticks_ = 0;
   clock_running_ = false;
@@ -391,6 +393,59 @@ void Mcu::eeprom_write(uint16_t address, uint8_t value) {
 void Mcu::watchdog_enable() {
   watchdog_enabled_ = true;
   watchdog_kicked_at_ = scheduler_.now();
+}
+
+// --- the console UART ---
+
+namespace {
+constexpr Time kConsoleFrame = kBitsPerFrame * kS / static_cast<Time>(console::kActualBaud);
+}
+
+bool Mcu::console_type(uint8_t byte) {
+  if (!powered_) return false;
+  const Time start = std::max(scheduler_.now(), console_.rx_line_free);
+  console_.rx_line_free = start + kConsoleFrame;
+  uint32_t epoch = epoch_;
+  scheduler_.at(start + kConsoleFrame, [this, epoch, byte] {
+    if (epoch != epoch_ || !console_.on) return;
+    if (console_.rx.size() + 1 >= console::kRxRingBytes) {
+      if (console_.lost != 0xFF) ++console_.lost;
+      return;
+    }
+    console_.rx.push_back(byte);
+  });
+  return true;
+}
+
+bool Mcu::console_read(uint8_t& byte) {
+  if (console_.rx.empty()) return false;
+  byte = console_.rx.front();
+  console_.rx.pop_front();
+  return true;
+}
+
+uint8_t Mcu::console_write(const uint8_t* data, uint8_t length) {
+  uint8_t n = 0;
+  while (n < length && console_.tx.size() + 1 < console::kTxRingBytes) console_.tx.push_back(data[n++]);
+  if (!console_.sending) console_send_next();
+  return n;
+}
+
+// One frame at a time: the byte is out at its stop bit.
+void Mcu::console_send_next() {
+  if (console_.tx.empty()) {
+    console_.sending = false;
+    return;
+  }
+  console_.sending = true;
+  uint8_t byte = console_.tx.front();
+  console_.tx.pop_front();
+  uint32_t epoch = epoch_;
+  scheduler_.after(kConsoleFrame, [this, epoch, byte] {
+    if (epoch != epoch_) return;
+    console_.output.push_back(static_cast<char>(byte));
+    console_send_next();
+  });
 }
 
 }  // namespace host

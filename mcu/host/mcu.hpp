@@ -2,6 +2,7 @@
 // Scheduler's clock, running one firmware compiled for the PC.
 #pragma once
 #include <array>
+#include <deque>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -44,6 +45,8 @@ class Mcu final : public Chip, public SerialEndpoint {
   uint8_t eeprom(uint16_t address) const override;
   bool load_eeprom(const std::vector<uint8_t>& image) override;
   uint32_t watchdog_resets() const override { return watchdog_resets_; }
+  bool console_type(uint8_t byte) override;
+  const std::string& console_output() const override { return console_.output; }
 
   // SerialEndpoint
   void frame_received(uint8_t byte, bool ok) override;
@@ -96,6 +99,20 @@ class Mcu final : public Chip, public SerialEndpoint {
     bool busy = false;
     uint16_t result = 0;
   };
+  // The console UART (mcu/hal/console.hpp): rings as the AVR backend's.
+  struct Console {
+    bool on = false;
+    std::deque<uint8_t> rx;       // received, not yet read
+    std::deque<uint8_t> tx;       // queued, not yet on the line
+    bool sending = false;
+    Time rx_line_free = 0;        // when the line is free for the next typed byte
+    uint8_t lost = 0;
+    std::string output;           // every byte sent since power-on
+  };
+  void console_init() { console_.on = true; }
+  bool console_read(uint8_t& byte);
+  uint8_t console_write(const uint8_t* data, uint8_t length);
+  uint8_t console_lost() const { return console_.lost; }
   void uart_init(uint8_t baud_register) {
     uart_set_baud(baud_register);
     rx_enabled_ = true;
@@ -171,6 +188,7 @@ class Mcu final : public Chip, public SerialEndpoint {
   void reset(bool by_watchdog);
   void tick();
   void send_next_frame();
+  void console_send_next();
 
   [[noreturn]] static void outside_of_an_event();
   static Mcu* current_;
@@ -186,6 +204,7 @@ class Mcu final : public Chip, public SerialEndpoint {
   bool rx_enabled_ = false;
   Time bit_time_ = bit_time_of_register(1);
   Uart uart_;
+  Console console_;
   uint16_t ticks_ = 0;
   uint8_t pending_ticks_ = 0;
   bool clock_running_ = false;

@@ -13,6 +13,7 @@
 
 #define MCU_FLASH
 #define MCU_FLASH_FIRST
+#define MCU_FLASH_STRING(s) (::mcu::FlashString{s})
 
 namespace mcu {
 namespace host {
