@@ -1,21 +1,23 @@
 // cm5_os on the CM5 (ATmega128): the bus master under the scheduler
-// (thesis 4.1.2, 4.2). For now the image's threads are the control cycle and
-// a sensor loop; the CSBP layers take their place next.
+// (thesis 4.1.2, 4.2) and the robot's user interface (4.2.2).
 //   control (6): the scan at start-up, then every 10 ms one SYNC_WRITE of
 //                every servo's goal (a slow sweep, 412-612, for now)
+//   console (5): the serial terminal and the team station on USART1
+//                (image/console.cpp)
+//   panel (5):   the buttons and LEDs (image/panel.cpp)
 //   sensors (4): reads without pause: each servo's present position, the IO
 //                board's feet and IMU, the vision module (not on the bus
 //                yet: its reads time out and are counted); full bus traffic
-//   blink (2):   the Play LED at 2 Hz
+//   planner (3): the four CSBP engines every 10 ms (image/robot.cpp)
 // Results in the image's Cm5Report (report.hpp), one per CM5.
 #include <stdint.h>
 
-#include "board.hpp"
 #include "bus/link.hpp"
 #include "bus/master.hpp"
 #include "mcu/hal/system.hpp"
 #include "os/event.hpp"
 #include "os/scheduler.hpp"
+#include "image/robot.hpp"
 #include "os_firmware.hpp"
 #include "report.hpp"
 
@@ -100,20 +102,15 @@ void sensors(void*) {
   }
 }
 
-void blink(void*) {
-  board::LedPlay::output();
-  for (;;) {
-    board::LedPlay::toggle();
-    os::sleep(250);
-  }
-}
-
 void setup() {
   os::init();
   bus::init();
   os::create(&control, nullptr, 6, 448);
   os::create(&sensors, nullptr, 4, 448);
-  os::create(&blink, nullptr, 2, 96);
+  image::robot_init();
+  os::create(&image::console_thread, nullptr, 5, image::kConsoleStackBytes);
+  os::create(&image::panel_thread, nullptr, 5, image::kPanelStackBytes);
+  os::create(&image::planner_thread, nullptr, 3, image::kPlannerStackBytes);
 }
 
 }  // namespace

@@ -67,7 +67,10 @@ $(eval $(call atmega128_image,vision_edges_bench,tests/avr/vision_edges_bench/ma
 CM5_OS_SRC := $(wildcard cm5_os/os/*.cpp) $(wildcard cm5_os/os/avr/*.cpp)
 CM5_BUS_SRC := $(wildcard cm5_os/bus/*.cpp)
 CM5_OS_INC := -Icm5_os -Icm5_os/os/avr -Icm5_os/boards/cm5
-$(eval $(call atmega128_image,cm5_os,cm5_os/main.cpp $(CM5_OS_SRC) $(CM5_BUS_SRC),$(CM5_OS_INC)))
+# The flashable image adds the user interface (cm5_os/image: the terminal,
+# the station, the panel, the CSBP planner) and the console UART (USART1).
+CM5_IMAGE_SRC := $(wildcard cm5_os/image/*.cpp) $(foreach d,world comm csbp,$(wildcard cm5_os/$(d)/*.cpp)) mcu/avr/console/console.cpp
+$(eval $(call atmega128_image,cm5_os,cm5_os/main.cpp $(CM5_OS_SRC) $(CM5_BUS_SRC) $(CM5_IMAGE_SRC),$(CM5_OS_INC)))
 # walk_kin_test: the leg kinematics in fixed point and float on the
 # ATmega128 for simavr (tests/avr/walk_kin_test, docs/kinematics.md).
 WALK_KIN_SRC := $(addprefix cm5_os/walk/,dh.cpp pieper.cpp pik.cpp fixed.cpp)

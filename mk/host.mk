@@ -31,7 +31,8 @@ WALK_SRC := $(wildcard cm5_os/walk/*.cpp)
 # simulated MCU, docs/cm5_os.md), C++14 as on the AVR. Parts of cm5_os that
 # run on both add their folders here.
 # main.cpp is the image's set-up: on the host the firmware cm5_os_firmware.
-CM5_OS_HOST_SRC := $(wildcard cm5_os/os/*.cpp) $(wildcard cm5_os/os/host/*.cpp) $(wildcard cm5_os/bus/*.cpp) cm5_os/main.cpp
+CM5_OS_HOST_SRC := $(wildcard cm5_os/os/*.cpp) $(wildcard cm5_os/os/host/*.cpp) $(wildcard cm5_os/bus/*.cpp) \
+  $(wildcard cm5_os/image/*.cpp) cm5_os/main.cpp
 CM5_OS_HOST_INC := -Icm5_os -Icm5_os/os/host -Icm5_os/boards/cm5
 # The world model, the team messages and the CSBP layers: C++14 target code
 # that links into the host library as it is.

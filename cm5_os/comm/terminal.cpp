@@ -73,9 +73,11 @@ static_assert(sizeof kRoleWords / sizeof kRoleWords[0] == csbp::kRoleCount, "a w
 static_assert(sizeof kBehaviourNames / sizeof kBehaviourNames[0] == csbp::kBehaviourCount, "a name a behaviour");
 static_assert(sizeof kMotionNames / sizeof kMotionNames[0] == csbp::kMotionCount, "a name a motion");
 
+const char kUnknownName[] MCU_FLASH = "?";
+
 template <unsigned N, unsigned W>
 mcu::FlashString name_of(const char (&names)[N][W], uint8_t id) {
-  return id < N ? mcu::FlashString{names[id]} : FLASH_TEXT("?");
+  return mcu::FlashString{id < N ? names[id] : kUnknownName};
 }
 
 // The line's words: pointers and lengths, at most two.

@@ -10,7 +10,10 @@
 // .progmem.gcc* comes before all other progmem): a large aligned table
 // there costs no padding in the middle of the others (vision_fw's LUT).
 #define MCU_FLASH_FIRST __attribute__((section(".progmem.gcc_first")))
-#define MCU_FLASH_STRING(s) (::mcu::FlashString{PSTR(s)})
+// A flash literal: a lambda's static, not PSTR's statement expression,
+// which avr-gcc 5.4's LTO crashes on (lto_output_varpool_node) once the
+// function holding it is live.
+#define MCU_FLASH_STRING(s) ([] { static const char text_[] PROGMEM = s; return ::mcu::FlashString{text_}; }())
 
 namespace mcu {
 namespace port {

@@ -29,8 +29,8 @@ void wake();
 using port::flash_read;
 
 // A string in flash: MCU_FLASH_STRING("text") is a FlashString whose chars
-// flash_read(&s.chars[i]) reads (PSTR on the AVR: the literal never takes
-// RAM; a plain literal on the host). A type of its own, so a RAM string and
+// flash_read(&s.chars[i]) reads (on the AVR a PROGMEM array: the literal never
+// takes RAM; a plain literal on the host). A type of its own, so a RAM string and
 // a flash string cannot be mixed up.
 struct FlashString {
   const char* chars;
