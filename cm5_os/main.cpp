@@ -107,7 +107,6 @@ void setup() {
   bus::init();
   os::create(&control, nullptr, 6, 448);
   os::create(&sensors, nullptr, 4, 448);
-  image::robot_init();
   os::create(&image::console_thread, nullptr, 5, image::kConsoleStackBytes);
   os::create(&image::panel_thread, nullptr, 5, image::kPanelStackBytes);
   os::create(&image::planner_thread, nullptr, 3, image::kPlannerStackBytes);

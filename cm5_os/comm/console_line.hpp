@@ -18,7 +18,7 @@
 
 namespace comm {
 
-constexpr uint8_t kConsoleLineBytes = 40;  // the longest command is 16 characters
+constexpr uint8_t kConsoleLineBytes = 32;  // the longest command line is 15 characters
 constexpr uint8_t kStreamIdleMs = 20;      // a packet's 26 bytes take 4.5 ms at 57600 baud
 
 enum class ConsoleEvent : uint8_t {

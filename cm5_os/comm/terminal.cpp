@@ -149,6 +149,19 @@ void status(Terminal& t, Reply& r) {
   r.end();
 }
 
+// `rec`: its 200 bytes of buffers only on the stack while it runs (the
+// CM5's console thread has room for the other commands).
+__attribute__((noinline)) bool record(Terminal& t, Reply& r, uint16_t ms) {
+  uint16_t positions[csbp::kMotionJoints];
+  if (!t.read_positions(t.context, positions)) return fail(r, FLASH_TEXT("the bus did not answer"));
+  csbp::Keyframe frame;
+  csbp::keyframe_record(frame, ms, positions);
+  char line_out[csbp::kKeyframeLineBytes];
+  csbp::keyframe_format(frame, line_out);
+  r.put(line_out);
+  return true;
+}
+
 }  // namespace
 
 bool terminal_command(Terminal& t, const char* line, char* reply) {
@@ -206,14 +219,8 @@ bool terminal_command(Terminal& t, const char* line, char* reply) {
   }
   if (same(cmd, FLASH_TEXT("rec"), n)) {
     if (arg < 1 || arg > 60000) return fail(r, FLASH_TEXT("rec takes the frame's duration in ms, 1..60000"));
-    uint16_t positions[csbp::kMotionJoints];
-    if (!t.read_positions || !t.read_positions(t.context, positions)) return fail(r, FLASH_TEXT("the bus did not answer"));
-    csbp::Keyframe frame;
-    csbp::keyframe_record(frame, static_cast<uint16_t>(arg), positions);
-    char line_out[csbp::kKeyframeLineBytes];
-    csbp::keyframe_format(frame, line_out);
-    r.put(line_out);
-    return true;
+    if (!t.read_positions) return fail(r, FLASH_TEXT("no bus to record from here"));
+    return record(t, r, static_cast<uint16_t>(arg));
   }
   return fail(r, FLASH_TEXT("unknown command (help lists them)"));
 }

@@ -3,7 +3,6 @@
 // terminal and packets for the team station; one answer a line; once the
 // bridge has been heard, the station's status every kStatusPeriodMs.
 // Answers end in "\r\n" for a terminal.
-#include "cm5_os/bus/master.hpp"
 #include "cm5_os/comm/terminal.hpp"
 #include "cm5_os/os/scheduler.hpp"
 #include "mcu/hal/console.hpp"
@@ -38,20 +37,6 @@ void send_text(mcu::FlashString text) {
   }
 }
 
-// The terminal's `rec`: torque off, then every joint's present position
-// (ids 1..kMotionJoints), 0xFFFF for one that did not answer.
-bool read_positions(void*, uint16_t* positions) {
-  for (uint8_t i = 0; i < csbp::kMotionJoints; ++i) {
-    const uint8_t id = static_cast<uint8_t>(i + 1);
-    positions[i] = 0xFFFF;
-    if (!bus::find(id)) continue;
-    bus::write_word(id, 24, 0);
-    uint16_t position = 0;
-    if (bus::read_word(id, 36, position).result == dxl::Result::kOk) positions[i] = position;
-  }
-  return true;
-}
-
 const char kBadLine[] MCU_FLASH = "error: bad line (a corrupt byte or too long)\r\n";
 
 comm::Decision decision(const csbp::Planner& p) {
@@ -63,8 +48,11 @@ comm::Decision decision(const csbp::Planner& p) {
 
 void console_thread(void*) {
   Robot& r = robot();
+  robot_init();
   mcu::console::init();
-  comm::Terminal terminal{&r.world, &r.planner, read_positions, nullptr};
+  // No `rec` here: a bus transaction's 250 bytes of stack on top of this
+  // thread's do not fit the pool (docs/cm5_os.md); it answers an error.
+  comm::Terminal terminal{&r.world, &r.planner, nullptr, nullptr};
   Clock clock{0, os::ticks()};
   char reply[comm::kTerminalReplyBytes];
   uint8_t packet[comm::kMaxPacketBytes];

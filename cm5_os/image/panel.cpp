@@ -2,6 +2,7 @@
 // comm/panel's masks, sampled every kPanelPeriodMs; the panel logic
 // debounces (20 ms) and acts once a press.
 #include "board.hpp"
+#include "cm5_os/os/event.hpp"
 #include "cm5_os/os/scheduler.hpp"
 #include "robot.hpp"
 
@@ -41,6 +42,7 @@ void show_leds(uint8_t lit) {
 
 void panel_thread(void*) {
   Robot& r = robot();
+  os::wait(r.ready, os::kForever);
   board::ButtonStart::pull_up();
   board::ButtonUp::pull_up();
   board::ButtonDown::pull_up();

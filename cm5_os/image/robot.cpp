@@ -1,5 +1,6 @@
 #include "robot.hpp"
 
+#include "cm5_os/os/event.hpp"
 #include "cm5_os/os/scheduler.hpp"
 
 namespace image {
@@ -19,14 +20,17 @@ void robot_init() {
   Robot& r = robot();
   world::world_init(r.world, kOwnId, world::Pose2{0.0f, 0.0f, 0.0f});
   csbp::standin_init(r.walk);
-  for (uint16_t& g : r.goals) g = 512;
+  uint16_t goals[csbp::kMotionJoints];  // the motion layer keeps its own copy
+  for (uint16_t& g : goals) g = 512;
   csbp::planner_init(r.planner, r.world, csbp::standin_interface(r.walk), csbp::JointSink{nullptr, discard_goals},
-                     r.goals, kOwnId);
+                     goals, kOwnId);
   comm::station_init(r.station, kOwnId, kStatusPeriodMs,
                      comm::FieldLimits{csbp::kRoleCount, csbp::kBehaviourCount, csbp::kMotionCount,
                                        csbp::kStrategyCount});
   comm::console_line_init(r.console);
   comm::panel_init(r.panel);
+  os::signal(r.ready);  // the panel
+  os::signal(r.ready);  // the planner
 }
 
 // The four CSBP engines stepped top-down in one thread every motion period,
@@ -37,6 +41,7 @@ void robot_init() {
 // ROLE button) holds until the game starts; the Strategy would set None.
 void planner_thread(void*) {
   Robot& r = robot();
+  os::wait(r.ready, os::kForever);
   uint32_t now = 0;
   uint16_t next = os::ticks();
   for (;;) {

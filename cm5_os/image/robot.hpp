@@ -10,6 +10,7 @@
 #include "cm5_os/comm/station.hpp"
 #include "cm5_os/csbp/planner.hpp"
 #include "cm5_os/csbp/walk_standin.hpp"
+#include "cm5_os/os/event.hpp"
 #include "cm5_os/os/mutex.hpp"
 #include "cm5_os/world/world_model.hpp"
 #include "mcu/hal/system.hpp"
@@ -22,19 +23,19 @@ constexpr uint8_t kConsolePollMs = 5;         // the console thread drains USART
 constexpr uint8_t kPanelPeriodMs = 5;         // the panel's sampling (debounce 20 ms: 4 samples)
 // The threads' stacks, from the simavr high-water marks with the
 // preemption reserve and an interrupt's frames on top (docs/cm5_os.md).
-constexpr uint16_t kPlannerStackBytes = 352;
-constexpr uint16_t kConsoleStackBytes = 448;  // the terminal's reply (128) and `rec`'s bus reads
-constexpr uint16_t kPanelStackBytes = 128;
+constexpr uint16_t kPlannerStackBytes = 384;
+constexpr uint16_t kConsoleStackBytes = 480;  // robot_init at its start; then the terminal's reply (128) and frames
+constexpr uint16_t kPanelStackBytes = 112;
 
 struct Robot {
   world::WorldModel world;
   csbp::WalkStandIn walk;
   csbp::Planner planner;
-  uint16_t goals[csbp::kMotionJoints];  // the planner's joint goals (not sent yet: docs/cm5_os.md)
   comm::Station station;
   comm::ConsoleLine console;
   comm::Panel panel;
   os::Mutex mutex;  // world, planner, station, console
+  os::Event ready;  // robot_init has run: the panel and the planner wait for it
   bool bridge_heard;  // a valid team packet came in: the status broadcast runs
 };
 
@@ -47,8 +48,11 @@ struct Clock {
 };
 uint32_t clock_now(Clock& clock);
 
+// Run by the console thread first, not by main(): main()'s stack is the
+// RAM left above the static data (under 100 bytes), too little for the
+// world model's and the planner's set-up. Signals `ready` twice.
 void robot_init();
-// The threads (each after os::init, before os::start).
+// The threads (each created after os::init, before os::start).
 void planner_thread(void*);
 void console_thread(void*);
 void panel_thread(void*);

@@ -23,7 +23,7 @@ constexpr uint8_t kRxMask = mcu::console::kRxRingBytes - 1;
 constexpr uint8_t kTxMask = mcu::console::kTxRingBytes - 1;
 constexpr uint8_t kRxOn = (1 << RXEN1) | (1 << TXEN1) | (1 << RXCIE1);
 
-inline void count_lost() {
+__attribute__((always_inline)) inline void count_lost() {  // a call would make the ISR save every register
   if (g_lost != 0xFF) g_lost = static_cast<uint8_t>(g_lost + 1);
 }
 }  // namespace
