@@ -31,6 +31,7 @@ ConsoleEvent console_line_feed(ConsoleLine& console, Station& station, world::Wo
     return ConsoleEvent::kPacket;
   }
   if (byte == '\r' || byte == '\n') {
+    if (console.length == 0 && !console.bad) return ConsoleEvent::kNone;  // the last line stays readable
     const bool bad = console.bad;
     const uint8_t length = console.length;
     console.line[length] = 0;

@@ -77,4 +77,21 @@ TEST(Terminal, ABadLineGetsItsReasonAndChangesNothing) {
   EXPECT_EQ(csbp::role_status(rig.planner.role).scenario, csbp::kRoleNone);
 }
 
+// The terminal keeps its names in flash: they are csbp/ids.cpp's.
+TEST(Terminal, StatusNamesAreCsbpsNames) {
+  Rig rig;
+  uint32_t now = 0;
+  for (uint8_t id = 0; id < csbp::kRoleCount; ++id) {
+    csbp::switch_role(rig.planner.role, id);
+    for (int i = 0; i < 4; ++i) csbp::role_step(rig.planner.role, now += 50);
+    ASSERT_EQ(csbp::role_status(rig.planner.role).scenario, id);
+    const std::string status = rig.run("status");
+    EXPECT_EQ(status.rfind(std::string("role ") + csbp::role_name(id) + " behaviour ", 0), 0u) << status;
+    const std::string behaviour = csbp::behaviour_name(csbp::behaviour_status(rig.planner.behaviour).scenario);
+    EXPECT_NE(status.find(" behaviour " + behaviour + " motion "), std::string::npos) << status;
+    const std::string motion = csbp::motion_name(csbp::motion_status(rig.planner.motion).scenario);
+    EXPECT_NE(status.find(" motion " + motion + " pose "), std::string::npos) << status;
+  }
+}
+
 }  // namespace
