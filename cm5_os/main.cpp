@@ -106,7 +106,7 @@ void setup() {
   os::init();
   bus::init();
   os::create(&control, nullptr, 6, 448);
-  os::create(&sensors, nullptr, 4, 448);
+  os::create(&sensors, nullptr, 4, 416);
   os::create(&image::console_thread, nullptr, 5, image::kConsoleStackBytes);
   os::create(&image::panel_thread, nullptr, 5, image::kPanelStackBytes);
   os::create(&image::planner_thread, nullptr, 3, image::kPlannerStackBytes);

@@ -17,7 +17,7 @@ TEST(Cm5ConsoleSimavr, TerminalStationAndPanelOnUsart1AndThePins) {
   test::Cm5BusRig rig(test::Cm5BusRig::Backend::kSimavr);
   test::expect_console_script(rig);
   Cm5Report r = rig.report();
-  const uint16_t area[6] = {os::kIdleStackBytes, 448, 448, image::kConsoleStackBytes, image::kPanelStackBytes,
+  const uint16_t area[6] = {os::kIdleStackBytes, 448, 416, image::kConsoleStackBytes, image::kPanelStackBytes,
                             image::kPlannerStackBytes};
   const char* names[6] = {"idle", "control", "sensors", "console", "panel", "planner"};
   for (int t = 0; t < 6; ++t) {

@@ -24,9 +24,9 @@ TEST(Cm5OsBusSimavr, TheRealImagesScanSyncWriteReadAndReportErrorsAndTimeouts) {
   std::printf("RESULT cm5_os.bus_reads %u ok, %u failed, io %u; the CM5's USART lost %llu bytes\n", r.reads_ok, r.reads_failed,
               r.io_reads_ok, static_cast<unsigned long long>(static_cast<host::simavr::AvrChip*>(rig.cm5)->overruns()));
   // Every thread's stack high-water mark stays inside its area (and its
-  // reserve): idle 128, control 448, sensors 448, then the user interface's
+  // reserve): idle 128, control 448, sensors 416, then the user interface's
   // console, panel and planner (cm5_os/image/robot.hpp).
-  const uint16_t area[6] = {os::kIdleStackBytes, 448, 448, image::kConsoleStackBytes, image::kPanelStackBytes,
+  const uint16_t area[6] = {os::kIdleStackBytes, 448, 416, image::kConsoleStackBytes, image::kPanelStackBytes,
                             image::kPlannerStackBytes};
   for (int t = 0; t < 6; ++t) {
     std::printf("RESULT cm5_os.stack_used_%d %u of %u bytes\n", t, r.stack_used[t], area[t]);
