@@ -52,12 +52,17 @@ endef
 # servo_fw is the AX-12 build; the RX boards differ only in their board
 # header. io_fw is the IO board (thesis 3.2.6). vision_fw is the vision
 # module (thesis 10): its 4 KB colour LUT counts in its flash.
-FIRMWARES := servo_fw servo_fw_rx28 servo_fw_rx64 io_fw vision_fw vision_edges_bench cm5_os cm5_os_test cm5_csbp
+FIRMWARES := servo_fw servo_fw_rx28 servo_fw_rx64 io_fw vision_fw vision_grid_bench vision_edges_bench cm5_os cm5_os_test cm5_csbp
 $(eval $(call atmega8_image,servo_fw,$(SERVO_SRC),-Iservo_fw -Iservo_fw/boards/ax12))
 $(eval $(call atmega8_image,servo_fw_rx28,$(SERVO_SRC),-Iservo_fw -Iservo_fw/boards/rx28))
 $(eval $(call atmega8_image,servo_fw_rx64,$(SERVO_SRC),-Iservo_fw -Iservo_fw/boards/rx64))
 $(eval $(call atmega8_image,io_fw,$(IO_SRC),-Iio_fw -Iio_fw/boards/gpio))
-$(eval $(call atmega8_image,vision_fw,$(VISION_SRC),-Ivision_fw -Ivision_fw/boards/camera))
+# The vision module takes short packets in: an 8-byte receive ring (RAM).
+$(eval $(call atmega8_image,vision_fw,$(VISION_SRC),-Ivision_fw -Ivision_fw/boards/camera -DMCU_RX_RING_SIZE=8))
+# vision_grid_bench: vision_fw's region and grid frames in turn without the
+# bus slave, for the grid's cycles in simavr (tests/avr/vision_grid_bench).
+VISION_FRAMES_SRC := $(addprefix vision_fw/,frames.cpp regions.cpp grid.cpp colour_lut.cpp) $(wildcard vision_fw/avr/*.cpp)
+$(eval $(call atmega8_image,vision_grid_bench,tests/avr/vision_grid_bench/main.cpp $(VISION_FRAMES_SRC),-Ivision_fw -Ivision_fw/boards/camera))
 # vision_edges_bench: vision_fw's edge clustering on the camera's stream in
 # simavr, an ATmega128 test image (tests/avr/vision_edges_bench/main.cpp).
 $(eval $(call atmega128_image,vision_edges_bench,tests/avr/vision_edges_bench/main.cpp vision_fw/edges.cpp,-Ivision_fw -Itests/avr/cm5_board))

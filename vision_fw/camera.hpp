@@ -20,14 +20,23 @@ namespace camera {
 constexpr uint8_t kCyclesPerByte = 9;
 constexpr uint16_t kBytesPerLine = 2 * kImageWidth;  // Cb Y Cr Y per pixel pair
 
+// The module's colour table in the backend's form, for read_line(): on the
+// AVR the 2048-entry table in flash (kDefaultFlashLut, colour_lut.hpp), on
+// the host the 4096-entry kDefaultLut it folds (the same classes).
+const uint8_t* module_lut();
+// The class of a colour code through module_lut().
+uint8_t module_class(uint16_t code);
+
 // Waits for the start of the next frame (VSYNC high, then low).
 void wait_frame();
 
 // Waits for the next line (HREF rising) and reads it: the class of each of
-// its 160 pixels through the 4096-entry LUT at `lut` (in flash; 64-byte
-// aligned), pixel 2i and 2i+1 from the pair's Cb, Y, Cr, Y. Returns false
+// its 160 pixels through the LUT at `lut` (module_lut(); on the host any
+// 4096-entry table), pixel 2i and 2i+1 from the pair's Cb, Y, Cr, Y. Returns false
 // when the line had started already (the caller was late): then it waited
-// for the one after, and that one is in `classes`.
+// for the one after, and that one is in `classes`. Called with interrupts
+// off (an interrupt would break the cycle count), from the wait for HREF to
+// the line's last byte; they stay off.
 bool read_line(uint8_t* classes, const uint8_t* lut);
 
 }  // namespace camera

@@ -46,9 +46,28 @@ struct Lut {
   uint8_t entry[kLutSize];
 };
 
-// The firmware's built-in table, until the bootloader writes a calibrated
-// one: coarse boxes in nibble space, made at compile time (colour_lut.cpp).
-extern const Lut kDefaultLut MCU_FLASH_FIRST;
+// The built-in table: coarse boxes in nibble space, made at compile time
+// (colour_lut.cpp); the host's tools and its build of the firmware use it.
+extern const Lut kDefaultLut;
+
+// The module's table in flash holds 2048 entries, not 4096: with the bus
+// slave the ATmega8's 8 KB have no room for a 4 KB table (docs/vision_fw.md,
+// "RAM and flash"), so Y's lowest bit is dropped, 8 luma levels x 16 x 16.
+// A 4096-entry table that gives both Y of every pair (2k, 2k + 1) the same
+// class (lut_is_foldable) classifies exactly as its folded form.
+constexpr uint16_t kFlashLutSize = 2048;
+inline uint16_t flash_lut_index(uint16_t code) {
+  return static_cast<uint16_t>(((code >> 1) & 0x0700) | (code & 0x00FF));
+}
+struct FlashLut {
+  uint8_t entry[kFlashLutSize];
+};
+// kDefaultLut folded, 64-byte aligned (an SPM page holds 64 entries).
+extern const FlashLut kDefaultFlashLut MCU_FLASH_FIRST;
+inline uint8_t flash_lut_class(const uint8_t* lut, uint16_t code) {
+  return mcu::flash_read(&lut[flash_lut_index(code)]);
+}
+bool lut_is_foldable(const Lut& lut);
 
 // The rule kDefaultLut is made of, for one code (host tools and tests).
 uint8_t default_class(uint8_t y_nibble, uint8_t cr_nibble, uint8_t cb_nibble);

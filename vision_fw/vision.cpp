@@ -1,104 +1,70 @@
 #include "vision.hpp"
 
+#include <string.h>
+
 #include "boards/camera/board.hpp"
-#include "camera.hpp"
-#include "colour_lut.hpp"
+#include "mcu/hal/clock.hpp"
 #include "mcu/hal/system.hpp"
+#include "mcu/hal/uart.hpp"
 
 namespace vision_fw {
 namespace {
 
 State& state() { return mcu::instance<State>(); }
+Slave& slave() { return mcu::instance<Slave>(); }
 
-// Nibble codes (Y, Cr, Cb) of the pattern's colours.
-constexpr uint16_t kFieldCode = 0x766;  // Y 7, Cr 6, Cb 6: green
-constexpr uint16_t kLineCode = 0xE88;   // Y 14, Cr 8, Cb 8: white
-constexpr uint16_t kBallCode = 0x9C4;   // Y 9, Cr 12, Cb 4: orange
-constexpr uint8_t kBallX = 100, kBallY = 80, kBallRadius = 10;
-constexpr uint8_t kLineTop = 40, kLineBottom = 42;
-
-// One line of the pattern: the base class and the ball's span on it.
-struct PatternLine {
-  uint8_t base, ball;
-  uint8_t ball_first, ball_last;  // first > last: no ball on this line
-};
-
-// The ball's half-width on the lines dy = 0..10 from its centre:
-// floor(sqrt(r^2 - dy^2)), r = 10.
-constexpr uint8_t kBallHalfWidth[kBallRadius + 1] MCU_FLASH = {10, 9, 9, 9, 9, 8, 8, 7, 6, 4, 0};
-
-PatternLine pattern_line(uint8_t y) {
-  PatternLine line;
-  line.base = lut_class(kDefaultLut.entry, y >= kLineTop && y <= kLineBottom ? kLineCode : kFieldCode);
-  line.ball = lut_class(kDefaultLut.entry, kBallCode);
-  line.ball_first = 1;
-  line.ball_last = 0;
-  uint8_t dy = static_cast<uint8_t>(y >= kBallY ? y - kBallY : kBallY - y);
-  if (dy <= kBallRadius) {
-    uint8_t half = mcu::flash_read(&kBallHalfWidth[dy]);
-    line.ball_first = static_cast<uint8_t>(kBallX - half);
-    line.ball_last = static_cast<uint8_t>(kBallX + half);
-  }
-  return line;
+// After each camera line, interrupts still off: bus bytes that came while
+// it was read and overran the USART cut a packet, which is dropped whole.
+void check_bus_after_line() {
+  if (mcu::uart::take_overrun()) slave().resync();
 }
 
-// Pixels x0 .. x0 + count - 1 of a pattern line into `out`.
-void fill_pattern(const PatternLine& line, uint8_t x0, uint8_t count, uint8_t* out) {
-  for (uint8_t i = 0; i < count; ++i) {
-    uint8_t x = static_cast<uint8_t>(x0 + i);
-    out[i] = x >= line.ball_first && x <= line.ball_last ? line.ball : line.base;
-  }
+// A region's 9 bytes in the window: object, pixels (low byte first),
+// centroid x, y, x_min, x_max, y_min, y_max.
+void put_region(const RegionResult& r, uint8_t* out) {
+  const uint8_t bytes[kRegionRecordBytes] = {r.object,       static_cast<uint8_t>(r.pixels),
+                                             static_cast<uint8_t>(r.pixels >> 8), r.centroid_x,
+                                             r.centroid_y,   r.x_min, r.x_max, r.y_min, r.y_max};
+  memcpy(out, bytes, kRegionRecordBytes);
 }
 
-// A region frame from the camera (thesis 10.2: READ Line, then the
-// algorithm, line by line). A line that came before the last one was done
-// is counted; the next one takes its place (docs/vision_fw.md).
-void run_regions_frame(State& s) {
-  RegionsWork& w = s.work.regions;
-  regions_begin_frame(w.regions, RegionSettings{4});
-  camera::wait_frame();
-  for (uint8_t y = 0; y < kImageHeight; ++y) {
-    if (!camera::read_line(w.line, kDefaultLut.entry) && s.late_lines != 0xFF) ++s.late_lines;
-    regions_add_line(w.regions, w.line);
+// Window byte `at` (0..kWindowSize-1): byte `at` of the regions from record
+// `index` on, 0 past the last.
+uint8_t window_byte(const RegionState& r, uint8_t index, uint8_t at) {
+  while (at >= kRegionRecordBytes) {
+    at = static_cast<uint8_t>(at - kRegionRecordBytes);
+    ++index;
   }
-  regions_end_frame(w.regions);
-  s.result_count = w.regions.result_count;
-}
-
-// The grid's frame still runs on the test pattern: its 869 B and a
-// 160-byte line do not fit in 1 KB together (docs/vision_fw.md). The
-// pattern stands in for the camera, so a buffer is only refilled when its
-// pixels change (the ball's lines, the white line's edges), and the
-// frame's cycles are the algorithm's but for that.
-void run_grid_frame(State& s) {
-  GridWork& w = s.work.grid;
-  grid_begin_frame(w.grid, 3);
-  uint8_t chunk_class = 0xFF;  // the chunk's class when all its pixels are one, else 0xFF
-  for (uint8_t y = 0; y < kImageHeight; ++y) {
-    PatternLine line = pattern_line(y);
-    for (uint8_t x = 0; x < kImageWidth; x = static_cast<uint8_t>(x + kGridChunk)) {
-      bool plain = line.ball_first > line.ball_last || x > line.ball_last || static_cast<uint8_t>(x + kGridChunk - 1) < line.ball_first;
-      if (!plain || chunk_class != line.base) {
-        fill_pattern(line, x, kGridChunk, w.chunk);
-        chunk_class = plain ? line.base : 0xFF;
-      }
-      grid_add_pixels(w.grid, w.chunk, kGridChunk);
-    }
-    grid_end_line(w.grid);
-  }
+  if (index >= r.result_count || index >= kMaxResults) return 0;
+  uint8_t record[kRegionRecordBytes];
+  put_region(r.results[index], record);
+  return record[at];
 }
 
 }  // namespace
 
-uint8_t test_pattern_class(uint8_t x, uint8_t y) {
-  uint8_t out;
-  fill_pattern(pattern_line(y), x, 1, &out);
-  return out;
+// In the receive interrupt, as the slave answers a READ. The window shows
+// the last region frame's results until the next frame's first line (the
+// vertical blanking); frame_counter says which frame they are.
+void ControlTable::read_into(const uint8_t* regs, uint8_t address, uint8_t count, uint8_t* out) {
+  const RegionState& r = state().regions.regions;
+  for (uint8_t i = 0; i < count; ++i, ++address) {
+    out[i] = address < reg::results ? regs[address]
+                                    : window_byte(r, regs[reg::result_index], static_cast<uint8_t>(address - reg::results));
+  }
+}
+
+// Only region growing is in this image (docs/vision_fw.md).
+uint8_t ControlTable::check_write(const uint8_t* regs, uint8_t address, const uint8_t* data, uint8_t count) {
+  uint16_t algorithm = dxl::value_after_write(regs, address, data, count, reg::algorithm, 1);
+  return algorithm == kRegions ? 0 : dxl::kRangeError;
 }
 
 void App::init() {
-  State& s = state();
-  s.algorithm = kRegions;
+  Slave& bus = slave();
+  bus.init();
+  mcu::clock::init();  // the parser's inter-byte timeout
+  mcu::uart::init(bus.byte(reg::baud_rate));
   board::FrameDone::clear();
   board::FrameDone::output();
   board::Busy::set();
@@ -106,26 +72,23 @@ void App::init() {
   mcu::wake();
 }
 
-// A region frame from the camera, then a grid frame on the test pattern:
-// without a bus slave (next slice) nothing selects the algorithm. The
-// test point toggles after each, so simavr can time the frames: it goes
-// high after a region frame and low after a grid frame.
+// One region frame. The bus is heard all along but for the line reads
+// (docs/vision_fw.md: the bus and the camera); the test point PB1 is high
+// from a frame's end to the next frame's first line, so simavr can time it.
 void App::poll() {
   State& s = state();
-  if (s.algorithm == kRegions) {
-    run_regions_frame(s);
-    board::FrameDone::set();
-    s.algorithm = kGrid;
-  } else {
-    run_grid_frame(s);
-    board::FrameDone::clear();
-    s.algorithm = kRegions;
-  }
-  ++s.frame_counter;
+  Slave& bus = slave();
+  bus.service();  // a new baud rate, once the answer that set it is out
+  uint8_t late = bus.byte(reg::late_lines);
+  board::FrameDone::clear();
+  run_regions_frame(s.regions, bus.byte(reg::min_pixels), late, check_bus_after_line);
+  board::FrameDone::set();
+  bus.set_byte(reg::late_lines, late);
+  bus.set_byte(reg::result_count, s.regions.regions.result_count);
+  bus.set_byte(reg::frame_counter, static_cast<uint8_t>(bus.byte(reg::frame_counter) + 1));
   mcu::wake();
 }
 
-// No bus slave yet: received bytes are ignored.
-void App::on_uart_receive(uint8_t) {}
+void App::on_uart_receive(uint8_t byte) { slave().receive(byte, mcu::clock::ticks()); }
 
 }  // namespace vision_fw

@@ -1,46 +1,23 @@
-// vision_fw: the colour vision module (thesis chapter 10): the on-line
-// colour algorithms and the camera interface (10.1, camera.hpp); the bus
-// slave and the LUT bootloader (10.2) come next (docs/vision_fw.md). Until
-// then the firmware runs a region frame on the camera and a grid frame on a
-// test pattern in turn.
+// vision_fw: the colour vision module (thesis chapter 10) as a slave on the
+// servo bus: region growing on the camera (frames.hpp) and the control
+// table (control_table.def) that sets it and shows its results. The grid
+// and the edge clustering are not in this image (RAM and flash:
+// docs/vision_fw.md); tests/avr/vision_grid_bench runs the grid.
 #pragma once
 #include <stdint.h>
-#include "grid.hpp"
-#include "image_format.hpp"
-#include "regions.hpp"
+#include "control_table.hpp"
+#include "frames.hpp"
+#include "mcu/dxl/slave.hpp"
 
 namespace vision_fw {
 
-enum Algorithm : uint8_t { kRegions = 0, kGrid = 1 };
-
-// The algorithms run one at a time (selected by command, issue 4), so their
-// buffers share RAM.
-struct RegionsWork {
-  uint8_t line[kImageWidth];  // one line of colour classes
-  RegionState regions;
-};
-constexpr uint8_t kGridChunk = 20;  // the grid takes a line in pieces of four cells
-struct GridWork {
-  uint8_t chunk[kGridChunk];
-  GridState grid;
-};
-union Work {
-  RegionsWork regions;
-  GridWork grid;
-};
-
-// Everything the firmware remembers (mcu::instance).
+// The frame's memory (mcu::instance). The settings and the frame's figures
+// (frame_counter, result_count, late_lines) are the slave's registers, an
+// instance of its own.
 struct State {
-  Work work;
-  uint8_t algorithm;
-  uint8_t late_lines;  // camera lines lost since reset (saturates at 255)
-  uint8_t frame_counter;
-  uint8_t result_count;  // regions of the last region frame
+  RegionsWork regions;
 };
-
-// The test pattern's colour class at (x, y): a green field, a white line
-// and an orange ball, classified through the built-in LUT.
-uint8_t test_pattern_class(uint8_t x, uint8_t y);
+using Slave = dxl::Slave<ControlTable>;
 
 struct App {
   static void init();

@@ -18,6 +18,7 @@
 #define MCU_U2X U2X
 #define MCU_TXC TXC
 #define MCU_FE FE
+#define MCU_DOR DOR
 #define MCU_RXEN RXEN
 #define MCU_TXEN TXEN
 #define MCU_RXCIE RXCIE
@@ -56,6 +57,7 @@
 #define MCU_U2X U2X0
 #define MCU_TXC TXC0
 #define MCU_FE FE0
+#define MCU_DOR DOR0
 #define MCU_RXEN RXEN0
 #define MCU_TXEN TXEN0
 #define MCU_RXCIE RXCIE0

@@ -24,8 +24,14 @@
 #include "chip.hpp"
 
 extern "C" {
-// The ring the receive interrupt fills (mcu/avr/uart.cpp).
-constexpr uint8_t kMcuRxRingSize = 32;  // 320 us of bytes at 1 Mbps
+// The ring the receive interrupt fills (mcu/avr/uart.cpp): 320 us of bytes
+// at 1 Mbps. An image whose packets are short and that has no RAM to spare
+// sets a smaller power of two with -DMCU_RX_RING_SIZE (the vision module: 8).
+#ifndef MCU_RX_RING_SIZE
+#define MCU_RX_RING_SIZE 32
+#endif
+constexpr uint8_t kMcuRxRingSize = MCU_RX_RING_SIZE;
+static_assert((kMcuRxRingSize & (kMcuRxRingSize - 1)) == 0 && kMcuRxRingSize >= 4, "the ring's index is masked");
 extern volatile uint8_t mcu_rx_ring[kMcuRxRingSize];
 extern volatile uint8_t mcu_rx_head;
 extern volatile uint8_t mcu_rx_tail;

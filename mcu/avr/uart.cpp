@@ -192,6 +192,13 @@ bool busy() { return g_tx_busy; }
 
 void keep_burst(bool on) { mcu_rx_keep_burst = on ? 1 : 0; }
 
+bool take_overrun() {
+  if (!(MCU_UCSRA & (1 << MCU_DOR))) return false;
+  (void)MCU_UDR;  // the bytes before the gap (a read of an empty UDR is harmless)
+  (void)MCU_UDR;
+  return true;
+}
+
 }  // namespace uart
 }  // namespace mcu
 

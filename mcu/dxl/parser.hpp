@@ -7,23 +7,30 @@
 // - Stores parameters only of packets addressed to this device (or
 //   broadcast); of a SYNC_WRITE only the block for this device's ID, so a
 //   SYNC_WRITE to any number of servos is followed in constant memory.
+// - Stores at most Capacity parameters (the RX buffer): a device that takes
+//   only short packets in (the vision module) sets a smaller one through
+//   its table (dxl::max_params_of); Parser is the family's default.
 #pragma once
 #include <stdint.h>
 #include "protocol.hpp"
 
 namespace dxl {
 
-struct Packet {
+template <uint8_t Capacity>
+struct BasicPacket {
+  static constexpr uint8_t kCapacity = Capacity;
   uint8_t id;
   uint8_t instruction;
   uint8_t param_count;          // stored parameters
-  bool overflow;                // more parameters came than kMaxParams
+  bool overflow;                // more parameters came than Capacity
   bool sync_includes_us;        // SYNC_WRITE: our block was in it, stored as addr, len, data
-  uint8_t params[kMaxParams];
+  uint8_t params[Capacity];
 };
 
-class Parser {
+template <uint8_t Capacity>
+class BasicParser {
  public:
+  using Packet = BasicPacket<Capacity>;
   enum Result : uint8_t {
     kNothing,        // keep feeding
     kPacket,         // a complete packet for this device or broadcast
@@ -75,4 +82,9 @@ class Parser {
   Packet packet_;
 };
 
+using Packet = BasicPacket<kMaxParams>;
+using Parser = BasicParser<kMaxParams>;
+
 }  // namespace dxl
+
+#include "parser_impl.hpp"

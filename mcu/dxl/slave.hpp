@@ -14,6 +14,17 @@
 //   optionally register_conditions(regs) -> alarm bits that follow from register values
 //   alone (the servo's goal outside its angle limits): kept current from the
 //   moment a write changes them, so the answer to that write reports them.
+//   The sizes and the answer path are the table's too, with the family's
+//   defaults when it names none (a small slave, the vision module, sets them):
+//   kMaxParams (parameters one packet may store: the RX buffer),
+//   kMaxReadLength (data bytes one answer holds: the TX buffer),
+//   kArmedAnswers (false: no zero-delay answers armed before the checksum,
+//   the answer starts once the packet is in), and
+//   read_into(regs, address, count, out): copies a READ's bytes to `out`
+//   itself (default: from regs), so a device can show memory of its own
+//   through a window (a read-only block register) without a copy in the
+//   table; kStorageSize (default kSize) is then the bytes of regs kept, the
+//   registers below the window.
 #pragma once
 #include <stdint.h>
 #include <string.h>
@@ -64,10 +75,63 @@ uint8_t conditions_of(const uint8_t*, long) {
   return 0;
 }
 
+// The optional members above, or their defaults.
+template <class T>
+constexpr auto max_params_of(int) -> decltype(uint8_t(T::kMaxParams)) {
+  return T::kMaxParams;
+}
+template <class T>
+constexpr uint8_t max_params_of(long) {
+  return kMaxParams;
+}
+template <class T>
+constexpr auto max_read_of(int) -> decltype(uint8_t(T::kMaxReadLength)) {
+  return T::kMaxReadLength;
+}
+template <class T>
+constexpr uint8_t max_read_of(long) {
+  return kMaxReadLength;
+}
+template <class T>
+constexpr auto armed_answers_of(int) -> decltype(bool(T::kArmedAnswers)) {
+  return T::kArmedAnswers;
+}
+template <class T>
+constexpr bool armed_answers_of(long) {
+  return true;
+}
+template <class T>
+auto read_into_of(const uint8_t* regs, uint8_t address, uint8_t count, uint8_t* out, int)
+    -> decltype(T::read_into(regs, address, count, out), bool()) {
+  T::read_into(regs, address, count, out);
+  return true;
+}
+template <class T>
+constexpr bool read_into_of(const uint8_t*, uint8_t, uint8_t, uint8_t*, long) {
+  return false;  // the answer copies from regs
+}
+template <class T>
+constexpr auto storage_size_of(int) -> decltype(uint8_t(T::kStorageSize)) {
+  return T::kStorageSize;
+}
+template <class T>
+constexpr uint8_t storage_size_of(long) {
+  return T::kSize;
+}
+
 template <class Table>
 class Slave {
  public:
   static constexpr uint8_t kSize = Table::kSize;
+  static constexpr uint8_t kMaxParams = max_params_of<Table>(0);
+  static constexpr uint8_t kMaxReadLength = max_read_of<Table>(0);
+  static constexpr bool kArmedAnswers = armed_answers_of<Table>(0);
+  static_assert(kMaxParams >= 3 && kMaxParams <= ::dxl::kMaxParams, "a WRITE of one register must fit");
+  static_assert(kMaxReadLength >= 2 && kMaxReadLength <= ::dxl::kMaxReadLength, "a READ of a word must fit");
+  static constexpr uint8_t kStorageSize = storage_size_of<Table>(0);
+  static_assert(kStorageSize <= kSize && kStorageSize > kStatusReturnLevelAddress, "the common part is stored");
+  using Parser = BasicParser<kMaxParams>;
+  using Packet = typename Parser::Packet;
 
   // Every setting to its factory default. Read-only RAM registers are
   // measurements (present position, voltage...) and keep their values.
@@ -97,9 +161,15 @@ class Slave {
   // `now` is mcu::clock::ticks(). True when the byte completed a packet
   // that left events for the main loop.
   bool receive(uint8_t byte, uint16_t now) {
+    if (!kArmedAnswers) {  // answered once the packet is in (transmit(), from its checksum's interrupt)
+      typename Parser::Result got = parser_.feed(byte, now, regs_[kIdAddress]);
+      if (got == Parser::kNothing) return false;
+      execute(parser_.packet(), got == Parser::kBadChecksum, false);
+      return events_ != 0;
+    }
     bool armed = answer_armed_;
     answer_armed_ = false;
-    Parser::Result result = parser_.feed(byte, now, regs_[kIdAddress]);
+    typename Parser::Result result = parser_.feed(byte, now, regs_[kIdAddress]);
     if (result == Parser::kNothing) {
       if (!parser_.near_end()) {
         // Up to the instruction: off the answer's critical bytes. Others'
@@ -120,6 +190,14 @@ class Slave {
     // since it was armed (idle then): busy() means the answer is on its way.
     execute(parser_.packet(), result == Parser::kBadChecksum, armed && mcu::uart::busy());
     return events_ != 0;
+  }
+
+  // Bytes were lost on the way in (the receiver was not served in time):
+  // the packet in progress, if any, is dropped, so a cut packet never
+  // reaches execute() with other bytes in its place.
+  void resync() {
+    mcu::CriticalSection cs;
+    parser_.reset();
   }
 
   // --- for the device's main loop ---
@@ -273,7 +351,9 @@ class Slave {
     }
     if (!bad_checksum) errors |= run(p);
     if (answer) {
-      build_status(errors, length == 0 ? nullptr : &regs_[p.params[0]], length);
+      const uint8_t* data = length == 0 ? nullptr : &regs_[p.params[0]];
+      if (length != 0 && read_into_of<Table>(regs_, p.params[0], length, &tx_[5], 0)) data = &tx_[5];
+      build_status(errors, data, length);
       mcu::uart::transmit_ready(static_cast<uint8_t>(length + 6));
     }
   }
@@ -342,10 +422,11 @@ class Slave {
     tx_[5 + length] = checksum_final(sum);
   }
 
-  uint8_t regs_[kSize];
+  uint8_t regs_[kStorageSize];
   Parser parser_;
-  uint8_t tx_[kMaxStatusLength];
-  uint8_t registered_write_[kMaxParams];  // REG_WRITE: address, data
+  static constexpr bool kHasRegWrite = Table::kRegisteredAddress != kNoRegister;
+  uint8_t tx_[kMaxReadLength + 6];
+  uint8_t registered_write_[kHasRegWrite ? kMaxParams : 1];  // REG_WRITE: address, data
   uint8_t registered_count_;
   uint8_t alarm_errors_;
   uint8_t register_alarms_;

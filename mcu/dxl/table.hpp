@@ -23,7 +23,7 @@ constexpr uint8_t RAM = 0;
 
 struct Register {
   uint8_t address;
-  uint8_t size;    // 1 or 2 bytes, low byte first
+  uint8_t size;    // 1 or 2 bytes, low byte first; a read-only RAM block may be longer (a window)
   uint8_t flags;   // RegisterFlags
   uint16_t initial;
   uint16_t min;
@@ -48,14 +48,17 @@ constexpr ByteMap<Size> make_byte_map(const Register (&registers)[Count]) {
 }
 
 // True when the registers are sorted, do not overlap, fit in `size`, are 1
-// or 2 bytes, keep EEPROM below `eeprom_size` and RAM above it, and every
-// initial value lies within its range.
+// or 2 bytes (or a read-only RAM block: a window the device fills itself,
+// one row instead of one a byte), keep EEPROM below `eeprom_size` and RAM
+// above it, and every initial value lies within its range.
 template <uint8_t Count>
 constexpr bool table_is_well_formed(const Register (&registers)[Count], uint8_t size, uint8_t eeprom_size) {
   unsigned next_free = 0;
   for (uint8_t i = 0; i < Count; ++i) {
     const Register& r = registers[i];
-    if (r.size != 1 && r.size != 2) return false;
+    bool block = (r.flags & (kWritable | kEeprom)) == 0 && r.size > 2;
+    if (r.size == 0 || (r.size > 2 && !block)) return false;
+    if (block && (r.initial != 0 || r.min != 0 || r.max != 0)) return false;
     if (r.address < next_free) return false;
     if (r.address + r.size > size) return false;
     bool in_eeprom = (r.flags & kEeprom) != 0;

@@ -73,6 +73,15 @@ bool busy();
 // pending tick between bytes. A hint: backends without the choice ignore it.
 void keep_burst(bool on);
 
+// True when the receiver lost bytes since the last call: it held two, a
+// third came and none was read in time (the USART's data overrun), because
+// the firmware kept interrupts off (the vision module while it reads a
+// camera line). The bytes it still holds are dropped, being the ones before
+// the gap: the caller drops the packet they belonged to (dxl::Slave::resync).
+// Call with interrupts off, before the receive interrupt reads the next byte.
+// The host's receiver never overruns.
+bool take_overrun();
+
 }  // namespace uart
 }  // namespace mcu
 

@@ -34,6 +34,7 @@ void transmit_ready(uint8_t ready) { Mcu::current().uart_transmit_ready(ready); 
 void transmit_ready(uint8_t ready, uint8_t length) { Mcu::current().uart_transmit_ready(ready, length); }
 bool busy() { return Mcu::current().uart_busy(); }
 void keep_burst(bool) {}  // the host's bytes cost no time
+bool take_overrun() { return false; }  // its receive interrupt is never held off
 }  // namespace uart
 
 namespace clock {

@@ -13,6 +13,9 @@ Feed* g_feed = nullptr;
 uint8_t g_next_line = 0;
 }  // namespace
 
+const uint8_t* module_lut() { return kDefaultLut.entry; }
+uint8_t module_class(uint16_t code) { return lut_class(kDefaultLut.entry, code); }
+
 void set_feed(Feed* feed) {
   g_feed = feed;
   g_next_line = 0;

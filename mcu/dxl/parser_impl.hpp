@@ -1,8 +1,10 @@
-#include "parser.hpp"
+// BasicParser's byte-wise state machine (parser.hpp).
+#pragma once
 
 namespace dxl {
 
-Parser::Result Parser::feed(uint8_t byte, uint16_t now, uint8_t own_id) {
+template <uint8_t Capacity>
+typename BasicParser<Capacity>::Result BasicParser<Capacity>::feed(uint8_t byte, uint16_t now, uint8_t own_id) {
   if (state_ != kWaitHeader1 && static_cast<uint16_t>(now - last_byte_at_) > kInterByteTimeoutTicks) {
     state_ = kWaitHeader1;  // the rest of that packet never came
   }
@@ -56,11 +58,12 @@ Parser::Result Parser::feed(uint8_t byte, uint16_t now, uint8_t own_id) {
   }
 }
 
-void Parser::store(uint8_t byte, uint8_t own_id) {
+template <uint8_t Capacity>
+void BasicParser<Capacity>::store(uint8_t byte, uint8_t own_id) {
   if (packet_.instruction != kSyncWrite || received_ < 2) {
     // SYNC_WRITE's first two parameters (address, data length) are stored
     // like any others.
-    if (packet_.param_count < kMaxParams) packet_.params[packet_.param_count++] = byte;
+    if (packet_.param_count < Capacity) packet_.params[packet_.param_count++] = byte;
     else packet_.overflow = true;
     return;
   }
@@ -73,7 +76,7 @@ void Parser::store(uint8_t byte, uint8_t own_id) {
   }
   --sync_block_;
   if (!sync_ours_) return;
-  if (packet_.param_count < kMaxParams) packet_.params[packet_.param_count++] = byte;
+  if (packet_.param_count < Capacity) packet_.params[packet_.param_count++] = byte;
   else packet_.overflow = true;
 }
 

@@ -1,0 +1,56 @@
+// vision_fw's control table type, from control_table.def: a small slave of
+// the family's core (short packets in, results out through a window).
+#pragma once
+#include <stdint.h>
+#include "mcu/dxl/table.hpp"
+
+namespace vision_fw {
+
+constexpr uint8_t kFirmwareVersion = 1;
+// Ours, not a ROBOTIS number: 0x52 "vision module", variant 01 (docs/vision_fw.md).
+constexpr uint16_t kModelNumber = 0x5201;
+
+// algorithm values (thesis 10.2.1-10.2.3). This image runs region growing
+// only: a write of another is a range error (docs/vision_fw.md).
+enum Algorithm : uint8_t { kRegions = 0, kGrid = 1, kEdges = 2 };
+
+// reg::results == 32, ...
+namespace reg {
+enum : uint8_t {
+#define DXL_REGISTER(address, name, size, access, area, initial, min, max) name = address,
+#include "control_table.def"
+#undef DXL_REGISTER
+};
+}  // namespace reg
+
+// The results window: three of the last frame's regions from record
+// result_index on, 9 bytes a region (vision.cpp), zeros past the last.
+constexpr uint8_t kRegionRecordBytes = 9;
+constexpr uint8_t kWindowSize = 3 * kRegionRecordBytes;
+
+struct ControlTable {
+  static constexpr uint8_t kSize = reg::results + kWindowSize;
+  static constexpr uint8_t kStorageSize = reg::results;  // the window is served by read_into
+  static constexpr uint8_t kEepromSize = 24;
+  static constexpr uint8_t kRegisteredAddress = dxl::kNoRegister;  // no REG_WRITE/ACTION
+  static constexpr uint8_t kLockAddress = dxl::kNoRegister;        // no lock
+  static constexpr uint8_t kLockedFirst = 0;
+  static constexpr uint8_t kLockedLast = 0;
+  static constexpr uint16_t kEepromBase = 0;
+  // A small slave: a WRITE of up to 7 bytes in, a READ of the window out;
+  // answered once the packet is in (no zero-delay arming: the module
+  // answers between camera lines anyway).
+  static constexpr uint8_t kMaxParams = 8;
+  static constexpr uint8_t kMaxReadLength = kWindowSize;
+  static constexpr bool kArmedAnswers = false;
+  static const uint8_t kRegisterCount;
+  static const uint16_t kLayoutVersion;
+  static const dxl::Register* registers();  // in flash
+  static const uint8_t* byte_map();         // in flash
+  static uint8_t check_write(const uint8_t* regs, uint8_t address, const uint8_t* data, uint8_t count);
+  // A READ's bytes: the registers from regs, the window's from the last
+  // frame's results (vision.cpp), in the receive interrupt.
+  static void read_into(const uint8_t* regs, uint8_t address, uint8_t count, uint8_t* out);
+};
+
+}  // namespace vision_fw
