@@ -11,7 +11,8 @@ constexpr uint8_t kFirmwareVersion = 1;
 constexpr uint16_t kModelNumber = 0x5201;
 
 // algorithm values (thesis 10.2.1-10.2.3). This image runs region growing
-// only: a write of another is a range error (docs/vision_fw.md).
+// only: its table's range for algorithm is 0..kRegions, a write of another
+// a range error (docs/vision_fw.md).
 enum Algorithm : uint8_t { kRegions = 0, kGrid = 1, kEdges = 2 };
 
 // reg::results == 32, ...
@@ -28,19 +29,22 @@ enum : uint8_t {
 constexpr uint8_t kRegionRecordBytes = 9;
 constexpr uint8_t kWindowSize = 3 * kRegionRecordBytes;
 
+// result_count while a frame's regions grow: the window is not one frame's.
+constexpr uint8_t kGrowing = 0xFF;
+
 struct ControlTable {
   static constexpr uint8_t kSize = reg::results + kWindowSize;
   static constexpr uint8_t kStorageSize = reg::results;  // the window is served by read_into
-  static constexpr uint8_t kEepromSize = 24;
+  static constexpr uint8_t kEepromSize = 17;
   static constexpr uint8_t kRegisteredAddress = dxl::kNoRegister;  // no REG_WRITE/ACTION
   static constexpr uint8_t kLockAddress = dxl::kNoRegister;        // no lock
   static constexpr uint8_t kLockedFirst = 0;
   static constexpr uint8_t kLockedLast = 0;
   static constexpr uint16_t kEepromBase = 0;
-  // A small slave: a WRITE of up to 7 bytes in, a READ of the window out;
+  // A small slave: a WRITE of up to 5 bytes in, a READ of the window out;
   // answered once the packet is in (no zero-delay arming: the module
   // answers between camera lines anyway).
-  static constexpr uint8_t kMaxParams = 8;
+  static constexpr uint8_t kMaxParams = 6;
   static constexpr uint8_t kMaxReadLength = kWindowSize;
   static constexpr bool kArmedAnswers = false;
   static const uint8_t kRegisterCount;

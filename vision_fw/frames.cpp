@@ -14,7 +14,7 @@ void run_regions_frame(RegionsWork& w, uint8_t min_pixels, uint8_t& late_lines, 
     {
       mcu::CriticalSection line_read_off;  // READ Line counts cycles (camera.hpp)
       on_time = camera::read_line(w.line, camera::module_lut());
-      if (line_read) line_read();
+      if (line_read) line_read(y);
     }
     if (!on_time && late_lines != 0xFF) ++late_lines;
     regions_add_line(w.regions, w.line);

@@ -22,9 +22,9 @@ struct GridWork {
   GridState grid;
 };
 
-// Called after each camera line is read, interrupts still off (the bus
+// Called after camera line `y` is read, interrupts still off (the bus
 // slave checks what the USART lost meanwhile); may be null.
-using LineRead = void (*)();
+using LineRead = void (*)(uint8_t y);
 
 // Waits for the frame (VSYNC), then grows the regions of its 120 lines. A
 // line that came before the last one was done is lost and counted in

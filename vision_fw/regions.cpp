@@ -22,15 +22,22 @@ uint8_t root_of(const RegionState& s, uint8_t index) {
   return index;
 }
 
+// The free regions are a FILO linked through their father field (free
+// ones have no father), so the list costs no RAM of its own.
 void free_region(RegionState& s, uint8_t index) {
-  s.regions[index].flags = 0;
-  if (s.free_count < kMaxRegions) s.free_stack[s.free_count++] = index;
+  Region& r = s.regions[index];
+  r.flags = 0;
+  r.father = s.free_head;
+  s.free_head = index;
+  ++s.free_count;
 }
 
 uint8_t new_region(RegionState& s, uint8_t object) {
-  if (s.free_count == 0) return kNoRegion;
-  uint8_t index = s.free_stack[--s.free_count];
+  uint8_t index = s.free_head;
+  if (index >= kMaxRegions) return kNoRegion;
   Region& r = s.regions[index];
+  s.free_head = r.father;
+  --s.free_count;
   r.father = index;
   r.object = object;
   r.pixels = 0;
@@ -254,7 +261,8 @@ void regions_begin_frame(RegionState& s, const RegionSettings& settings) {
   memset(&s, 0, sizeof s);
   s.min_pixels = settings.min_pixels;
   // FILO: index 0 comes out first.
-  for (uint8_t i = 0; i < kMaxRegions; ++i) s.free_stack[i] = static_cast<uint8_t>(kMaxRegions - 1 - i);
+  for (uint8_t i = 0; i < kMaxRegions; ++i) s.regions[i].father = static_cast<uint8_t>(i + 1 < kMaxRegions ? i + 1 : kNoRegion);
+  s.free_head = 0;
   s.free_count = kMaxRegions;
 }
 

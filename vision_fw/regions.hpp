@@ -4,15 +4,17 @@
 // they form are grown, merged and, once no run of a new line touches them,
 // moved to the frame's result list. No frame buffer: two lines of runs.
 //
-// RAM (AVR, no padding): runs 2 x 24 x 4 = 192 B, regions 20 x 17 = 340 B,
-// free stack 20 B, results 16 x 9 = 144 B, counters 7 B: 703 B.
+// RAM (AVR, no padding): runs 2 x 20 x 4 = 160 B, regions 20 x 17 = 340 B,
+// results 16 x 9 = 144 B, the free list's head and counters 8 B: 652 B.
 #pragma once
 #include <stdint.h>
 #include "image_format.hpp"
 
 namespace vision_fw {
 
-constexpr uint8_t kMaxRunsPerLine = 24;  // more in one line are dropped (counted)
+// More in one line are dropped (counted). 20, not 24: the module's 1 KB
+// holds the bus slave and its interrupt's stack too (docs/vision_fw.md).
+constexpr uint8_t kMaxRunsPerLine = 20;
 constexpr uint8_t kMaxRegions = 20;      // regions growing at once
 constexpr uint8_t kMaxResults = 16;      // regions reported a frame (thesis 10)
 constexpr uint8_t kNoRegion = 0xFF;
@@ -29,7 +31,7 @@ struct Run {
 // the runs added to it; after a logical merge the child's still count until
 // the physical merge at the end of the line adds them to the father.
 struct Region {
-  uint8_t father;  // itself when a root
+  uint8_t father;  // itself when a root; while free, the next free region (kNoRegion: the last)
   uint8_t object;
   uint16_t pixels;
   uint32_t sum_x;
@@ -59,7 +61,7 @@ struct RegionState {
   uint8_t previous;              // which half holds the line before
   uint8_t line;                  // y of the next line
   Region regions[kMaxRegions];
-  uint8_t free_stack[kMaxRegions];  // FILO of free region indices
+  uint8_t free_head;             // the free regions' FILO, linked through their father
   uint8_t free_count;
   RegionResult results[kMaxResults];  // the largest finished regions, unordered
   uint8_t result_count;

@@ -1,7 +1,5 @@
 #include "vision.hpp"
 
-#include <string.h>
-
 #include "boards/camera/board.hpp"
 #include "mcu/hal/clock.hpp"
 #include "mcu/hal/system.hpp"
@@ -15,30 +13,33 @@ Slave& slave() { return mcu::instance<Slave>(); }
 
 // After each camera line, interrupts still off: bus bytes that came while
 // it was read and overran the USART cut a packet, which is dropped whole.
-void check_bus_after_line() {
-  if (mcu::uart::take_overrun()) slave().resync();
+// The frame's first line: the last frame's results are gone (the window
+// reads the new frame's as they grow), so result_count says so until the
+// frame ends (kGrowing).
+void check_bus_after_line(uint8_t y) {
+  Slave& bus = slave();
+  if (mcu::uart::take_overrun()) bus.resync();
+  if (y == 0) bus.set_byte(reg::result_count, kGrowing);
 }
 
-// A region's 9 bytes in the window: object, pixels (low byte first),
-// centroid x, y, x_min, x_max, y_min, y_max.
-void put_region(const RegionResult& r, uint8_t* out) {
-  const uint8_t bytes[kRegionRecordBytes] = {r.object,       static_cast<uint8_t>(r.pixels),
-                                             static_cast<uint8_t>(r.pixels >> 8), r.centroid_x,
-                                             r.centroid_y,   r.x_min, r.x_max, r.y_min, r.y_max};
-  memcpy(out, bytes, kRegionRecordBytes);
-}
-
-// Window byte `at` (0..kWindowSize-1): byte `at` of the regions from record
-// `index` on, 0 past the last.
-uint8_t window_byte(const RegionState& r, uint8_t index, uint8_t at) {
-  while (at >= kRegionRecordBytes) {
-    at = static_cast<uint8_t>(at - kRegionRecordBytes);
-    ++index;
+// Byte `at` (0..8) of region `index` in the window: object, pixels (low
+// byte first), centroid x, y, x_min, x_max, y_min, y_max; 0 past the last
+// region. Byte by byte, with no copy on the stack: it runs in the receive
+// interrupt on top of a line's growing (RAM).
+uint8_t region_byte(const RegionState& s, uint8_t index, uint8_t at) {
+  if (index >= s.result_count || index >= kMaxResults) return 0;
+  const RegionResult& r = s.results[index];
+  switch (at) {
+    case 0: return r.object;
+    case 1: return static_cast<uint8_t>(r.pixels);
+    case 2: return static_cast<uint8_t>(r.pixels >> 8);
+    case 3: return r.centroid_x;
+    case 4: return r.centroid_y;
+    case 5: return r.x_min;
+    case 6: return r.x_max;
+    case 7: return r.y_min;
+    default: return r.y_max;
   }
-  if (index >= r.result_count || index >= kMaxResults) return 0;
-  uint8_t record[kRegionRecordBytes];
-  put_region(r.results[index], record);
-  return record[at];
 }
 
 }  // namespace
@@ -47,18 +48,23 @@ uint8_t window_byte(const RegionState& r, uint8_t index, uint8_t at) {
 // the last region frame's results until the next frame's first line (the
 // vertical blanking); frame_counter says which frame they are.
 void ControlTable::read_into(const uint8_t* regs, uint8_t address, uint8_t count, uint8_t* out) {
-  const RegionState& r = state().regions.regions;
-  for (uint8_t i = 0; i < count; ++i, ++address) {
-    out[i] = address < reg::results ? regs[address]
-                                    : window_byte(r, regs[reg::result_index], static_cast<uint8_t>(address - reg::results));
+  uint8_t i = 0;
+  for (; i < count && address < reg::results; ++i, ++address) out[i] = regs[address];
+  uint8_t index = regs[reg::result_index];
+  uint8_t at = static_cast<uint8_t>(address - reg::results);
+  for (; at >= kRegionRecordBytes; at = static_cast<uint8_t>(at - kRegionRecordBytes)) ++index;
+  for (; i < count; ++i) {
+    out[i] = region_byte(state().regions.regions, index, at);
+    if (++at == kRegionRecordBytes) {
+      at = 0;
+      ++index;
+    }
   }
 }
 
-// Only region growing is in this image (docs/vision_fw.md).
-uint8_t ControlTable::check_write(const uint8_t* regs, uint8_t address, const uint8_t* data, uint8_t count) {
-  uint16_t algorithm = dxl::value_after_write(regs, address, data, count, reg::algorithm, 1);
-  return algorithm == kRegions ? 0 : dxl::kRangeError;
-}
+// Every rule is a register's range (algorithm's too: region growing is
+// the only one in this image, docs/vision_fw.md).
+uint8_t ControlTable::check_write(const uint8_t*, uint8_t, const uint8_t*, uint8_t) { return 0; }
 
 void App::init() {
   Slave& bus = slave();
@@ -82,10 +88,10 @@ void App::poll() {
   uint8_t late = bus.byte(reg::late_lines);
   board::FrameDone::clear();
   run_regions_frame(s.regions, bus.byte(reg::min_pixels), late, check_bus_after_line);
-  board::FrameDone::set();
   bus.set_byte(reg::late_lines, late);
   bus.set_byte(reg::result_count, s.regions.regions.result_count);
   bus.set_byte(reg::frame_counter, static_cast<uint8_t>(bus.byte(reg::frame_counter) + 1));
+  board::FrameDone::set();
   mcu::wake();
 }
 

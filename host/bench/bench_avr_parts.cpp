@@ -38,14 +38,19 @@ void result(const char* name, double value, const char* unit, const char* limit)
 
 // vision_fw with the simulated camera on its pins, on the busy field view
 // (host/vision/frame_regions.hpp): the cycles PB2 is high in a region frame
-// (READ Line and region growing) and in a grid frame (the test pattern).
+// (READ Line and region growing) and, in vision_grid_bench, in a grid frame
+// (the test pattern).
 void vision() {
   host::vision::SimavrVisionRun run =
       host::vision::run_vision_simavr(host::vision::vision_fw_elf(), host::vision::busy_field_frame(1).stream, 3);
   const host::vision::SimavrRegionFrame& f = run.frames.back();
   result("vision_fw.regions_cycles_per_frame", static_cast<double>(f.busy_cycles), "cycles", "533000");
   result("vision_fw.regions_longest_line_cycles", static_cast<double>(f.worst_line_cycles), "cycles", "null");
-  result("vision_fw.grid_cycles_per_frame", static_cast<double>(f.grid_cycles), "cycles", "533000");
+  // The grid: the bench image with region and grid frames in turn (no RAM
+  // for it beside the bus slave in vision_fw: docs/vision_fw.md).
+  host::vision::SimavrVisionRun grid =
+      host::vision::run_vision_simavr(host::vision::vision_grid_bench_elf(), host::vision::busy_field_frame(1).stream, 2);
+  result("vision_fw.grid_cycles_per_frame", static_cast<double>(grid.frames.back().grid_cycles), "cycles", "533000");
   result("vision_fw.late_lines", run.late_lines, "lines", "0");
   // Edge clustering: the ATmega128 test image (no flash for it in the
   // module yet), lines slow enough for its C (some 64,000 cycles a line).

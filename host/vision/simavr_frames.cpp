@@ -5,28 +5,37 @@
 #include "host/simavr/avr_chip.hpp"
 #include "host/simavr/pin_meter.hpp"
 #include "host/simavr/probe.hpp"
+#include "vision_fw/control_table.hpp"
 
 namespace host {
 namespace vision {
 namespace {
 
-// vision_fw::State on the AVR (no padding): the Work union, then algorithm,
-// late_lines, frame_counter, result_count; the region results in
-// RegionsWork after the 160-byte line and the RegionState fields before
+// vision_fw::State on the AVR (no padding): RegionsWork first (in the
+// grid bench image, a union with the grid's work, then algorithm,
+// late_lines, frame_counter, result_count; in vision_fw the counters are
+// the slave's registers, its regs_ first in dxl::Slave); the region results
+// in RegionsWork after the 160-byte line and the RegionState fields before
 // them (regions.hpp: runs 4 B, two counts, previous, line, regions 17 B,
-// free stack, free count). A wrong offset reads results that do not match
+// free head, free count). A wrong offset reads results that do not match
 // the host build's, which the simavr tests compare.
-constexpr uint16_t kAvrRegionStateResults =
-    2 * vision_fw::kMaxRunsPerLine * 4 + 4 + vision_fw::kMaxRegions * 17 + vision_fw::kMaxRegions + 1;
+constexpr uint16_t kAvrRegionStateResults = 2 * vision_fw::kMaxRunsPerLine * 4 + 4 + vision_fw::kMaxRegions * 17 + 2;
 constexpr uint16_t kAvrResultsOffset = vision_fw::kImageWidth + kAvrRegionStateResults;
 constexpr uint16_t kAvrResultBytes = 9;
+
+constexpr const char* kSlaveSymbol = "_ZN3mcu4port8InstanceIN3dxl5SlaveIN9vision_fw12ControlTableEEEE6objectE";
 
 struct StateView {
   const simavr::AvrChip& chip;
   uint16_t base, size;
+  int registers;  // the slave's regs_, -1 in an image without it
   uint8_t byte(uint16_t offset) const { return chip.data(static_cast<uint16_t>(base + offset)); }
-  uint8_t result_count() const { return byte(static_cast<uint16_t>(size - 1)); }
-  uint8_t late_lines() const { return byte(static_cast<uint16_t>(size - 3)); }
+  uint8_t counter(uint8_t address, uint16_t tail_offset) const {
+    return registers >= 0 ? chip.data(static_cast<uint16_t>(registers + address))
+                          : byte(static_cast<uint16_t>(size - tail_offset));
+  }
+  uint8_t result_count() const { return counter(vision_fw::reg::result_count, 1); }
+  uint8_t late_lines() const { return counter(vision_fw::reg::late_lines, 3); }
   std::vector<vision_fw::RegionResult> results() const {
     std::vector<vision_fw::RegionResult> out;
     for (uint16_t i = 0; i < result_count() && i < vision_fw::kMaxResults; ++i) {
@@ -54,6 +63,7 @@ uint64_t longest_high(const std::vector<simavr::PinEdge>& edges, uint64_t from, 
 }  // namespace
 
 std::string vision_fw_elf() { return simavr::avr_image_dir() + "/vision_fw.elf"; }
+std::string vision_grid_bench_elf() { return simavr::avr_image_dir() + "/vision_grid_bench.elf"; }
 
 SimavrVisionRun run_vision_simavr(const std::string& elf, const std::vector<uint8_t>& stream, int frames,
                                   const simavr::CameraTiming& timing) {
@@ -63,7 +73,7 @@ SimavrVisionRun run_vision_simavr(const std::string& elf, const std::vector<uint
   if (!symbols.count(name) || size < 4) throw std::runtime_error(elf + ": no vision_fw::State (not a vision_fw image?)");
   mcu::host::Scheduler scheduler;
   simavr::AvrChip chip(scheduler, elf, "vision");
-  StateView state{chip, symbols.at(name), size};
+  StateView state{chip, symbols.at(name), size, symbols.count(kSlaveSymbol) ? symbols.at(kSlaveSymbol) : -1};
   simavr::CameraPart camera(chip, timing);
   camera.set_frame(stream);
   simavr::PinMeter busy(chip, 'B', 2);

@@ -26,7 +26,7 @@
 extern "C" {
 // The ring the receive interrupt fills (mcu/avr/uart.cpp): 320 us of bytes
 // at 1 Mbps. An image whose packets are short and that has no RAM to spare
-// sets a smaller power of two with -DMCU_RX_RING_SIZE (the vision module: 8).
+// sets a smaller power of two with -DMCU_RX_RING_SIZE (the vision module: 4).
 #ifndef MCU_RX_RING_SIZE
 #define MCU_RX_RING_SIZE 32
 #endif

@@ -1,10 +1,11 @@
 // The real vision_fw image (build/avr/vision_fw.elf) in simavr with the
-// simulated camera on its pins (host/simavr/camera_part.hpp): a region frame
-// from the camera, then a grid frame on the built-in test pattern, in turn
-// (vision_fw/vision.cpp). PB1 rises after a region frame and falls after a
-// grid frame; PB2 is high while the firmware works and low while it waits
-// for VSYNC or HREF, so its high time within a frame is the frame's cost on
-// the ATmega8 @16 MHz (docs/vision_fw.md).
+// simulated camera on its pins (host/simavr/camera_part.hpp): region frames
+// from the camera (vision_fw/vision.cpp; its bus: vision_fw_bus_simavr_test).
+// PB1 rises after a region frame; PB2 is high while the firmware works and
+// low while it waits for VSYNC or HREF, so its high time within a frame is
+// the frame's cost on the ATmega8 @16 MHz (docs/vision_fw.md). The grid's
+// frame runs in tests/avr/vision_grid_bench (regions and grid in turn, PB1
+// falling after a grid frame).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -48,20 +49,34 @@ TEST(SimavrVision, CameraFramesGiveTheHostBuildsRegions) {
   EXPECT_EQ(run.late_lines, 0) << "the default camera timing leaves every line time to be processed";
   const host::vision::SimavrRegionFrame& f = run.frames[2];
   std::printf("vision_fw simavr: busy scene, %zu regions: region frame %llu busy cycles (READ Line and region "
-              "growing), longest line %llu; grid frame (test pattern) %llu; static RAM %u B, stack high-water "
-              "%u B, margin %d B\n",
+              "growing), longest line %llu; static RAM %u B, stack high-water %u B, margin %d B\n",
               host_results.size(), static_cast<unsigned long long>(f.busy_cycles),
-              static_cast<unsigned long long>(f.worst_line_cycles), static_cast<unsigned long long>(f.grid_cycles),
-              run.static_ram, run.stack_high_water, run.stack_margin);
+              static_cast<unsigned long long>(f.worst_line_cycles), run.static_ram, run.stack_high_water,
+              run.stack_margin);
   RecordProperty("regions_cycles_per_frame", static_cast<int>(f.busy_cycles));
-  RecordProperty("grid_cycles_per_frame", static_cast<int>(f.grid_cycles));
   // READ Line alone is 120 x 320 x 9 = 345,600 cycles a frame; every line
   // (READ Line and its growing) within the camera's line period.
   EXPECT_GT(f.busy_cycles, 345600u);
   EXPECT_LT(f.worst_line_cycles, host::simavr::CameraTiming{}.line_cycles);
+  // RAM: the stack never reaches the static data (the bus's share: the
+  // bus test).
+  EXPECT_GE(run.stack_margin, 20);
+}
+
+TEST(SimavrVision, GridBenchImageGivesTheSameRegionsAndTimesTheGrid) {
+  host::world::CameraFrame frame = host::vision::busy_field_frame(1);
+  auto run = host::vision::run_vision_simavr(host::vision::vision_grid_bench_elf(), frame.stream, 2);
+  ASSERT_EQ(run.frames.size(), 2u);
+  auto expected = sorted(host::vision::frame_regions(frame, vision_fw::kDefaultLut, 4));
+  auto got = sorted(run.frames[1].results);
+  ASSERT_EQ(got.size(), expected.size());
+  for (size_t i = 0; i < got.size(); ++i) EXPECT_EQ(key(got[i]), key(expected[i])) << "result " << i;
+  const host::vision::SimavrRegionFrame& f = run.frames[1];
+  std::printf("vision_grid_bench simavr: grid frame (test pattern) %llu busy cycles; static RAM %u B, margin %d B\n",
+              static_cast<unsigned long long>(f.grid_cycles), run.static_ram, run.stack_margin);
+  RecordProperty("grid_cycles_per_frame", static_cast<int>(f.grid_cycles));
   EXPECT_GT(f.grid_cycles, 100000u);
   EXPECT_LE(f.grid_cycles, 533000u);
-  // RAM: the stack never reaches the static data.
   EXPECT_GE(run.stack_margin, 40);
 }
 

@@ -195,11 +195,13 @@ void expect_consistent(const RegionState& s) {
   ASSERT_LE(s.run_count[0], kMaxRunsPerLine);
   ASSERT_LE(s.run_count[1], kMaxRunsPerLine);
   std::set<int> free_ones;
-  for (int i = 0; i < s.free_count; ++i) {
-    ASSERT_LT(s.free_stack[i], kMaxRegions);
-    ASSERT_FALSE(s.regions[s.free_stack[i]].flags & kRegionInUse) << "a free region in use";
-    free_ones.insert(s.free_stack[i]);
+  int listed = 0;
+  for (uint8_t i = s.free_head; i != kNoRegion && listed <= kMaxRegions; i = s.regions[i].father, ++listed) {
+    ASSERT_LT(i, kMaxRegions);
+    ASSERT_FALSE(s.regions[i].flags & kRegionInUse) << "a free region in use";
+    free_ones.insert(i);
   }
+  ASSERT_EQ(listed, s.free_count) << "the free list and its count disagree";
   ASSERT_EQ(free_ones.size(), s.free_count) << "a region twice in the FILO";
   int in_use = 0;
   for (const Region& r : s.regions) in_use += (r.flags & kRegionInUse) != 0;
@@ -258,17 +260,27 @@ TEST(VisionRegions, RandomNoiseLinesNeverOverflowAnything) {
 }
 
 TEST(VisionRegions, TooManyRunsAndRegionsAreDroppedAndCounted) {
-  // 40 stripes a line: 24 runs kept, of which 20 get regions.
+  // 40 stripes a line: 20 runs kept, each with its region.
+  static_assert(kMaxRunsPerLine == kMaxRegions, "the stripes fill both buffers at once");
   auto scene = [](int x, int) { return x % 4 < 2 ? kOrange : kUnknown; };
   RegionState s = run_regions(scene);
   ASSERT_EQ(s.result_count, kMaxResults);
   for (int i = 0; i < s.result_count; ++i) {
     EXPECT_EQ(s.results[i].pixels, 2 * kImageHeight);
-    EXPECT_LT(s.results[i].x_max, 4 * kMaxRegions);  // the first 20 stripes
+    EXPECT_LT(s.results[i].x_max, 4 * kMaxRunsPerLine);  // the first 20 stripes
   }
-  EXPECT_EQ(s.dropped_runs, 255);     // 16 a line, saturated
-  EXPECT_EQ(s.dropped_regions, 255);  // 4 a line, saturated
+  EXPECT_EQ(s.dropped_runs, 255);  // 20 a line, saturated
+  EXPECT_EQ(s.dropped_regions, 0);
   EXPECT_EQ(s.free_count, kMaxRegions);
+  // The stripes shifted by two pixels every other line: no run touches the
+  // line before's, whose 20 regions are only finished after the line, so
+  // every other line finds none free.
+  auto shifted = [](int x, int y) { return (x + 2 * (y % 2)) % 4 < 2 ? kOrange : kUnknown; };
+  RegionState t = run_regions(shifted);
+  EXPECT_EQ(t.dropped_regions, 255);
+  ASSERT_EQ(t.result_count, kMaxResults);
+  for (int i = 0; i < t.result_count; ++i) EXPECT_EQ(t.results[i].pixels, 2);
+  EXPECT_EQ(t.free_count, kMaxRegions);
 }
 
 }  // namespace
@@ -300,7 +312,7 @@ namespace {
 
 TEST(VisionRegions, RunsOfALineAreItsPlainRunLengthCode) {
   // The AVR-shaped encoder (pointer walk, down counter) against the plain
-  // definition: the first 24 runs of known classes, start and length.
+  // definition: the first kMaxRunsPerLine runs of known classes, start and length.
   std::mt19937 random(5);
   for (int trial = 0; trial < 300; ++trial) {
     uint8_t line[kImageWidth];

@@ -1,0 +1,31 @@
+// The master's side of the vision module's results (vision_fw/control_table.def):
+// frame_counter and result_count, then the regions three at a time through
+// the window (result_index, results), and both again, so the list is one
+// frame's (result_count is kGrowing from a frame's first line to its end). For the tests, tools and the CM5's part on the PC.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "host/bus/bus_master.hpp"
+#include "vision_fw/regions.hpp"
+
+namespace host {
+namespace vision {
+
+struct BusRegions {
+  dxl::Result result = dxl::Result::kTimeout;  // kOk: `regions` are frame `frame`'s
+  bool torn = false;                           // a frame under way, or one ended meanwhile: read again
+  uint8_t frame = 0;
+  std::vector<vision_fw::RegionResult> regions;
+};
+
+// One attempt; the module answers between camera lines (docs/vision_fw.md:
+// set the master's timeout and retries to cover a line or a frame).
+BusRegions read_bus_regions(Master& master, uint8_t id);
+
+// A region from its 9 window bytes (object, pixels low and high, centroid
+// x and y, x_min, x_max, y_min, y_max).
+vision_fw::RegionResult region_of_window(const uint8_t* bytes);
+
+}  // namespace vision
+}  // namespace host

@@ -1,0 +1,138 @@
+// vision_fw on a host Mcu on the virtual bus with a master, its camera a
+// rendered view (host/vision/frame_feed.hpp): Protocol 1.0 answers byte for
+// byte, its settings written and refused by range, the region list of the
+// frame through the results window, and corrupt or cut packets that change
+// nothing. The host build runs a frame at each pass of its main loop.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <memory>
+#include <tuple>
+#include <vector>
+
+#include "host/vision/bus_regions.hpp"
+#include "host/vision/frame_feed.hpp"
+#include "host/vision/frame_regions.hpp"
+#include "mcu/host/mcu.hpp"
+#include "support/device_on_bus.hpp"
+#include "support/packets.hpp"
+#include "vision_fw/colour_lut.hpp"
+#include "vision_fw/control_table.hpp"
+
+extern const mcu::host::Firmware vision_fw_firmware;
+
+namespace test {
+namespace {
+
+using mcu::host::kMs;
+namespace reg = vision_fw::reg;
+constexpr uint8_t kId = 120;
+
+auto key(const vision_fw::RegionResult& r) {
+  return std::make_tuple(r.object, r.pixels, r.centroid_x, r.centroid_y, r.x_min, r.x_max, r.y_min, r.y_max);
+}
+std::vector<vision_fw::RegionResult> sorted(std::vector<vision_fw::RegionResult> v) {
+  std::sort(v.begin(), v.end(), [](const vision_fw::RegionResult& a, const vision_fw::RegionResult& b) { return key(a) < key(b); });
+  return v;
+}
+
+class VisionModule : public DeviceOnBus {
+ protected:
+  VisionModule() : frame(host::vision::busy_field_frame(1)), feed(frame.stream), scoped(feed) {}
+  void SetUp() override {
+    module = std::make_unique<mcu::host::Mcu>(scheduler, vision_fw_firmware, "vision", 512);
+    module->attach(bus);
+    module->power_on();
+    run_for(5 * kMs);
+  }
+  uint8_t read_byte(uint8_t address) {
+    uint8_t v = 0xEE;
+    EXPECT_EQ(master.read(kId, address, 1, &v), dxl::Result::kOk) << "address " << int(address);
+    return v;
+  }
+  void expect_regions(uint16_t min_pixels) {
+    auto expected = sorted(host::vision::frame_regions(frame, vision_fw::kDefaultLut, min_pixels));
+    host::vision::BusRegions got = host::vision::read_bus_regions(master, kId);
+    ASSERT_EQ(got.result, dxl::Result::kOk);
+    EXPECT_FALSE(got.torn);
+    auto regions = sorted(got.regions);
+    ASSERT_EQ(regions.size(), expected.size()) << "min_pixels " << min_pixels;
+    for (size_t i = 0; i < regions.size(); ++i) EXPECT_EQ(key(regions[i]), key(expected[i])) << "region " << i;
+  }
+
+  host::world::CameraFrame frame;
+  host::vision::FrameFeed feed;
+  host::vision::ScopedFeed scoped;
+  std::unique_ptr<mcu::host::Mcu> module;
+};
+
+TEST_F(VisionModule, AnswersPingAndReadsItsModelNumberByteForByte) {
+  // FF FF 78 02 01 CHK = ~(0x78 + 2 + 1) = 0x84.
+  EXPECT_EQ(exchange({0xFF, 0xFF, 0x78, 0x02, 0x01, 0x84}), Bytes({0xFF, 0xFF, 0x78, 0x02, 0x00, 0x85}));
+  // Model 0x5201 low byte first, then the version.
+  EXPECT_EQ(exchange(instruction(kId, dxl::kRead, {0, 3})), status(kId, 0, {0x01, 0x52, vision_fw::kFirmwareVersion}));
+  EXPECT_EQ(exchange(instruction(kId + 1, dxl::kPing)), Bytes());
+  EXPECT_EQ(exchange(instruction(dxl::kBroadcastId, dxl::kPing)), Bytes());  // broadcast: never answered
+}
+
+TEST_F(VisionModule, WritesItsSettingsAndRefusesWhatItCannotRun) {
+  EXPECT_EQ(exchange(instruction(kId, dxl::kWrite, {reg::min_pixels, 10, 5})), status(kId, 0));
+  EXPECT_EQ(read_byte(reg::min_pixels), 10);
+  EXPECT_EQ(read_byte(reg::grid_threshold), 5);
+  // Only region growing in this image; thresholds and indices by range;
+  // the figures are read-only; past the window is past the table.
+  EXPECT_EQ(exchange(instruction(kId, dxl::kWrite, {reg::algorithm, vision_fw::kGrid})), status(kId, dxl::kRangeError));
+  EXPECT_EQ(exchange(instruction(kId, dxl::kWrite, {reg::grid_threshold, 0})), status(kId, dxl::kRangeError));
+  EXPECT_EQ(exchange(instruction(kId, dxl::kWrite, {reg::result_index, 16})), status(kId, dxl::kRangeError));
+  EXPECT_EQ(exchange(instruction(kId, dxl::kWrite, {reg::frame_counter, 0})), status(kId, dxl::kRangeError));
+  EXPECT_EQ(exchange(instruction(kId, dxl::kWrite, {reg::results, 0})), status(kId, dxl::kRangeError));
+  EXPECT_EQ(exchange(instruction(kId, dxl::kRead, {reg::results, vision_fw::kWindowSize + 1})), status(kId, dxl::kRangeError));
+  EXPECT_EQ(read_byte(reg::algorithm), vision_fw::kRegions);
+  EXPECT_EQ(read_byte(reg::grid_threshold), 5);
+  EXPECT_EQ(read_byte(reg::result_index), 0);
+  // Longer than the module's 8-parameter receive buffer: refused whole.
+  EXPECT_EQ(exchange(instruction(kId, dxl::kWrite, {reg::algorithm, 0, 20, 3, 0, 0, 0, 0, 0})), status(kId, dxl::kRangeError));
+  EXPECT_EQ(read_byte(reg::min_pixels), 10);
+}
+
+TEST_F(VisionModule, ReadsTheRegionsOfARenderedFrameThroughTheWindow) {
+  EXPECT_GT(read_byte(reg::frame_counter), 0);
+  ASSERT_GE(read_byte(reg::result_count), 10);
+  expect_regions(4);
+  // A new threshold from the next frame on.
+  ASSERT_EQ(master.write_byte(kId, reg::min_pixels, 60), dxl::Result::kOk);
+  run_for(2 * kMs);
+  expect_regions(60);
+  // The window past the last region reads zeros.
+  uint8_t count = read_byte(reg::result_count);
+  ASSERT_LT(count, vision_fw::kMaxResults);
+  ASSERT_EQ(master.write_byte(kId, reg::result_index, count), dxl::Result::kOk);
+  uint8_t window[vision_fw::kWindowSize];
+  ASSERT_EQ(master.read(kId, reg::results, sizeof window, window), dxl::Result::kOk);
+  EXPECT_EQ(std::count(window, window + sizeof window, 0), static_cast<long>(sizeof window));
+}
+
+TEST_F(VisionModule, CorruptOrCutPacketsChangeNothing) {
+  Bytes write = instruction(kId, dxl::kWrite, {reg::min_pixels, 99});
+  Bytes corrupt = write;
+  corrupt[6] = 98;  // the data byte, the checksum left as it was
+  EXPECT_EQ(exchange(corrupt), status(kId, dxl::kChecksumError));
+  // Cut after the address: the rest never comes; the parser drops it after
+  // 100 ms, and the next packet is read from its own header.
+  EXPECT_EQ(exchange(Bytes(write.begin(), write.begin() + 6), 150 * kMs), Bytes());
+  EXPECT_EQ(exchange(instruction(kId, dxl::kPing)), status(kId, 0));
+  // A byte lost in the middle: the next packet's bytes fill the gap and the
+  // checksum fails.
+  Bytes lost = write;
+  lost.erase(lost.begin() + 5);
+  Bytes both = lost;
+  Bytes ping = instruction(kId, dxl::kPing);
+  both.insert(both.end(), ping.begin(), ping.end());
+  exchange(both);
+  EXPECT_EQ(read_byte(reg::min_pixels), 4);
+  EXPECT_EQ(exchange(write), status(kId, 0));
+  EXPECT_EQ(read_byte(reg::min_pixels), 99);
+}
+
+}  // namespace
+}  // namespace test

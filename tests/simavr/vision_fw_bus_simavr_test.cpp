@@ -1,0 +1,161 @@
+// The real vision_fw image (build/avr/vision_fw.elf) in simavr on the
+// virtual bus, the simulated camera on its pins: PING, READ and WRITE of its
+// control table, the region list of a rendered frame through the window,
+// equal to the host build's, and packets cut by the camera lines' reads
+// (interrupts off) dropped, never executed (docs/vision_fw.md: the bus and
+// the camera).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <memory>
+#include <tuple>
+#include <vector>
+
+#include "host/bus/bus.hpp"
+#include "host/bus/bus_master.hpp"
+#include "host/simavr/avr_chip.hpp"
+#include "host/simavr/camera_part.hpp"
+#include "host/vision/bus_regions.hpp"
+#include "host/vision/frame_regions.hpp"
+#include "host/vision/simavr_frames.hpp"
+#include "support/packets.hpp"
+#include "vision_fw/colour_lut.hpp"
+#include "vision_fw/control_table.hpp"
+
+namespace {
+
+using mcu::host::kMs;
+namespace reg = vision_fw::reg;
+constexpr uint8_t kId = 120;
+
+auto key(const vision_fw::RegionResult& r) {
+  return std::make_tuple(r.object, r.pixels, r.centroid_x, r.centroid_y, r.x_min, r.x_max, r.y_min, r.y_max);
+}
+std::vector<vision_fw::RegionResult> sorted(std::vector<vision_fw::RegionResult> v) {
+  std::sort(v.begin(), v.end(), [](const vision_fw::RegionResult& a, const vision_fw::RegionResult& b) { return key(a) < key(b); });
+  return v;
+}
+
+class SimavrVisionBus : public ::testing::Test {
+ protected:
+  SimavrVisionBus() : bus(scheduler), master_port(scheduler, bus), master(master_port), frame(host::vision::busy_field_frame(1)) {
+    chip = std::make_unique<host::simavr::AvrChip>(scheduler, host::vision::vision_fw_elf(), "vision");
+    // Lines of 16,000 cycles, not the default 14,000 the busy view's worst
+    // line needs alone: the master's packets during the frame cost the
+    // module cycles (docs/vision_fw.md), and no line may be lost to them.
+    host::simavr::CameraTiming timing;
+    timing.line_cycles = 16000;
+    camera = std::make_unique<host::simavr::CameraPart>(*chip, timing);
+    camera->set_frame(frame.stream);
+    chip->attach(bus);
+    chip->power_on();
+    // The module hears the bus between camera lines and in the vertical
+    // blanking: a try that finds it reading lines gets no answer, so the
+    // master retries for longer than a frame (140 ms).
+    master.timeout_us = 2000;
+    master.retries = 80;
+    run_for(5 * kMs);
+  }
+  void run_for(mcu::host::Time t) { scheduler.run_until(scheduler.now() + t); }
+  uint8_t read_byte(uint8_t address) {
+    uint8_t v = 0xEE;
+    EXPECT_EQ(master.read(kId, address, 1, &v), dxl::Result::kOk) << "address " << int(address);
+    return v;
+  }
+
+  mcu::host::Scheduler scheduler;
+  host::Bus bus;
+  host::BusMaster master_port;
+  host::Master master;
+  host::world::CameraFrame frame;
+  std::unique_ptr<host::simavr::AvrChip> chip;
+  std::unique_ptr<host::simavr::CameraPart> camera;
+};
+
+TEST_F(SimavrVisionBus, AnswersPingAndItsModelNumber) {
+  EXPECT_EQ(master.ping(kId), dxl::Result::kOk);
+  uint16_t model = 0;
+  ASSERT_EQ(master.read_word(kId, reg::model_number, model), dxl::Result::kOk);
+  EXPECT_EQ(model, vision_fw::kModelNumber);
+  EXPECT_EQ(read_byte(reg::firmware_version), vision_fw::kFirmwareVersion);
+  EXPECT_EQ(read_byte(reg::id), kId);
+  master.retries = 2;
+  EXPECT_EQ(master.ping(kId + 1), dxl::Result::kTimeout);  // nobody else
+}
+
+TEST_F(SimavrVisionBus, WritesItsSettingsAndRefusesWhatItCannotRun) {
+  ASSERT_EQ(master.write_byte(kId, reg::min_pixels, 10), dxl::Result::kOk);
+  EXPECT_EQ(master.last_error(), 0);
+  EXPECT_EQ(read_byte(reg::min_pixels), 10);
+  // The grid is not in this image; result_index past the 16 regions.
+  ASSERT_EQ(master.write_byte(kId, reg::algorithm, vision_fw::kGrid), dxl::Result::kOk);
+  EXPECT_EQ(master.last_error(), dxl::kRangeError);
+  ASSERT_EQ(master.write_byte(kId, reg::result_index, 16), dxl::Result::kOk);
+  EXPECT_EQ(master.last_error(), dxl::kRangeError);
+  ASSERT_EQ(master.write_byte(kId, reg::frame_counter, 0), dxl::Result::kOk);
+  EXPECT_EQ(master.last_error(), dxl::kRangeError);
+  EXPECT_EQ(read_byte(reg::algorithm), vision_fw::kRegions);
+  EXPECT_EQ(read_byte(reg::result_index), 0);
+}
+
+TEST_F(SimavrVisionBus, ReadsTheRegionsOfTheCamerasFrameAsTheHostBuildFindsThem) {
+  auto expected = sorted(host::vision::frame_regions(frame, vision_fw::kDefaultLut, 4));
+  ASSERT_GE(expected.size(), 10u);
+  // As a master does (docs/vision_fw.md): a short read every few
+  // milliseconds until a frame ends, then the list at once, in the
+  // vertical blanking that follows.
+  uint8_t start = read_byte(reg::frame_counter);
+  host::vision::BusRegions got;
+  int attempts = 0;
+  for (; attempts < 5; ++attempts) {
+    uint8_t frame_now = start;
+    while (frame_now == start) {
+      run_for(5 * kMs);
+      frame_now = read_byte(reg::frame_counter);
+    }
+    got = host::vision::read_bus_regions(master, kId);
+    ASSERT_EQ(got.result, dxl::Result::kOk);
+    if (!got.torn) break;
+    start = frame_now;
+  }
+  ASSERT_FALSE(got.torn) << "no read in a blanking interval";
+  auto regions = sorted(got.regions);
+  ASSERT_EQ(regions.size(), expected.size());
+  for (size_t i = 0; i < regions.size(); ++i) EXPECT_EQ(key(regions[i]), key(expected[i])) << "region " << i;
+  EXPECT_EQ(read_byte(reg::late_lines), 0) << "the bus's interrupts between lines cost no camera line";
+  std::printf("vision_fw on the bus in simavr: %zu regions of frame %u read (%d tries); static RAM %u B, stack high-water %u B, "
+              "margin %d B; %llu bytes lost to line reads\n",
+              regions.size(), got.frame, attempts + 1, chip->static_ram(), chip->stack_high_water(), chip->stack_margin(),
+              static_cast<unsigned long long>(chip->overruns()));
+  EXPECT_GE(chip->stack_margin(), 16) << "the stack, the bus's interrupt on top of a line's growing, stays clear";
+}
+
+TEST_F(SimavrVisionBus, PacketsCutByLineReadsAreDroppedNeverExecuted) {
+  // Back to back for two frames: a bad-checksum WRITE of min_pixels 99 and
+  // a good one of 7. Bytes that come while a line is read overrun the
+  // USART; the packets they cut are dropped whole, so min_pixels only ever
+  // takes 7, and the module answers afterwards. WRITEs go unanswered
+  // (status_return_level 1), so the module never talks over the flood.
+  ASSERT_EQ(master.write_byte(kId, reg::status_return_level, 1), dxl::Result::kOk);
+  test::Bytes good = test::instruction(kId, dxl::kWrite, {reg::min_pixels, 7});
+  test::Bytes bad = test::instruction(kId, dxl::kWrite, {reg::min_pixels, 99});
+  bad.back() = static_cast<uint8_t>(bad.back() ^ 0x5A);
+  test::Bytes burst;
+  for (int i = 0; i < 4; ++i) burst.insert(burst.end(), bad.begin(), bad.end());
+  burst.insert(burst.end(), good.begin(), good.end());
+  const mcu::host::Time end = scheduler.now() + 250 * kMs;
+  while (scheduler.now() < end) {
+    master_port.send(burst.data(), static_cast<uint8_t>(burst.size()));
+    run_for(burst.size() * 10 * mcu::host::kUs + 20 * mcu::host::kUs);
+    master_port.discard_input();
+  }
+  EXPECT_GT(chip->overruns(), 10u) << "the flood should have met line reads";
+  run_for(5 * kMs);
+  EXPECT_EQ(read_byte(reg::min_pixels), 7);
+  EXPECT_EQ(master.ping(kId), dxl::Result::kOk);
+  std::printf("flood: %llu bytes lost to line reads; stack high-water %u B, margin %d B\n",
+              static_cast<unsigned long long>(chip->overruns()), chip->stack_high_water(), chip->stack_margin());
+  EXPECT_GE(chip->stack_margin(), 16);
+}
+
+}  // namespace
