@@ -33,6 +33,7 @@ bench: deps
 docs: $(BUILD)/host/regmap
 	$(BUILD)/host/regmap > docs/servo_fw_registers.md
 	$(BUILD)/host/regmap io_fw > docs/io_fw_registers.md
+	$(BUILD)/host/regmap vision_fw > docs/vision_fw_registers.md
 .PHONY: docs
 # Header dependencies of the programs' own objects.
 -include $(patsubst host/bench/%.cpp,$(BUILD)/host/obj/host/bench/%.d,$(BENCH_SRC)) $(BUILD)/host/obj/host/robot_sim.d

@@ -1,6 +1,6 @@
 // The family's control tables on the PC, from the one declaration of each
 // (servo_fw/control_table.def with the three boards' headers,
-// io_fw/control_table.def): tools/regmap prints them as docs, tools/dxl
+// io_fw/control_table.def, vision_fw/control_table.def): tools/regmap prints them as docs, tools/dxl
 // reads and writes registers by name with them. Included by tools only
 // (they build with servo_fw's board include path, the AX-12's as ::board).
 #pragma once
@@ -8,9 +8,11 @@
 #include <cstdint>
 #include <cstring>
 
+#include "mcu/dxl/protocol.hpp"
 #include "mcu/hal/gpio.hpp"
 #include "servo_fw/control_table.hpp"  // the AX-12 board (the build's -I) as ::board
 #include "io_fw/control_table.hpp"     // io_fw's one board, as io_fw::board
+#include "vision_fw/control_table.hpp"
 
 // The other boards' constants, each in its own namespace (their includes are
 // already in, so only their constants land there).
@@ -61,6 +63,17 @@ const Row kRows[] = {
 #undef DXL_REGISTER
 };
 }  // namespace io
+namespace vision {
+using namespace dxl::def;
+using vision_fw::kFirmwareVersion;
+using vision_fw::kModelNumber;
+using vision_fw::kRegions;
+const Row kRows[] = {
+#define DXL_REGISTER REGMAP_ROW
+#include "vision_fw/control_table.def"
+#undef DXL_REGISTER
+};
+}  // namespace vision
 #undef REGMAP_ROW
 
 static_assert(sizeof rx28::kRows == sizeof ax12::kRows && sizeof rx64::kRows == sizeof ax12::kRows, "one table");
@@ -72,6 +85,7 @@ struct Device {
   const Row* rows;
   size_t count;
   unsigned table_size;  // bytes, the whole control table
+  unsigned max_read;    // data bytes one READ may ask for
 };
 
 template <size_t N>
@@ -80,12 +94,16 @@ constexpr size_t count_of(const Row (&)[N]) {
 }
 
 const Device kDevices[] = {
-    {"AX-12 (servo_fw)", ::board::kModelNumber, ax12::kRows, count_of(ax12::kRows), servo_fw::ControlTable::kSize},
+    {"AX-12 (servo_fw)", ::board::kModelNumber, ax12::kRows, count_of(ax12::kRows), servo_fw::ControlTable::kSize,
+     dxl::kMaxReadLength},
     {"RX-28 (servo_fw)", regmap_rx28::board::kModelNumber, rx28::kRows, count_of(rx28::kRows),
-     servo_fw::ControlTable::kSize},
+     servo_fw::ControlTable::kSize, dxl::kMaxReadLength},
     {"RX-64 (servo_fw)", regmap_rx64::board::kModelNumber, rx64::kRows, count_of(rx64::kRows),
-     servo_fw::ControlTable::kSize},
-    {"FUmanoid IO board (io_fw)", io_fw::kModelNumber, io::kRows, count_of(io::kRows), io_fw::ControlTable::kSize},
+     servo_fw::ControlTable::kSize, dxl::kMaxReadLength},
+    {"FUmanoid IO board (io_fw)", io_fw::kModelNumber, io::kRows, count_of(io::kRows), io_fw::ControlTable::kSize,
+     dxl::kMaxReadLength},
+    {"FUmanoid vision module (vision_fw)", vision_fw::kModelNumber, vision::kRows, count_of(vision::kRows),
+     vision_fw::ControlTable::kSize, vision_fw::ControlTable::kMaxReadLength},
 };
 
 // The device of a model number, or null.

@@ -178,11 +178,12 @@ long value_of(const uint8_t* bytes, const devtab::Row& r) {
   return v;
 }
 
-// Reads a device's whole table in reads of at most kMaxReadLength bytes.
-int read_table(host::PortMaster& master, uint8_t id, unsigned size, std::vector<uint8_t>& table) {
+// Reads a device's whole table in reads of at most `max_read` bytes (its
+// answer buffer: kMaxReadLength, less on the vision module).
+int read_table(host::PortMaster& master, uint8_t id, unsigned size, unsigned max_read, std::vector<uint8_t>& table) {
   table.assign(size, 0);
-  for (unsigned at = 0; at < size; at += dxl::kMaxReadLength) {
-    unsigned len = size - at < dxl::kMaxReadLength ? size - at : dxl::kMaxReadLength;
+  for (unsigned at = 0; at < size; at += max_read) {
+    unsigned len = size - at < max_read ? size - at : max_read;
     int status = report(master, master.read(id, static_cast<uint8_t>(at), static_cast<uint8_t>(len), &table[at]), id);
     if (status != kExitOk) return status;
   }
@@ -233,9 +234,16 @@ int cmd_read(host::PortMaster& master, const Command& c) {
       std::fprintf(stderr, "dxl: %s has no register '%s' (dump lists them)\n", d->name, c.name.c_str());
       return kExitUsage;
     }
-    uint8_t b[2] = {};
+    uint8_t b[dxl::kMaxReadLength] = {};
     status = report(master, master.read(id, static_cast<uint8_t>(r->address), static_cast<uint8_t>(r->size), b), id);
-    if (status == kExitOk) std::printf("id %u %s %ld\n", id, r->name, value_of(b, *r));
+    if (status != kExitOk) return status;
+    if (r->size > 2) {  // a window (vision_fw's results): its bytes
+      std::printf("id %u %s:", id, r->name);
+      for (unsigned k = 0; k < r->size; ++k) std::printf(" %02X", b[k]);
+      std::printf("\n");
+    } else {
+      std::printf("id %u %s %ld\n", id, r->name, value_of(b, *r));
+    }
     return status;
   }
   uint8_t out[dxl::kMaxReadLength] = {};
@@ -288,11 +296,17 @@ int cmd_dump(host::PortMaster& master, uint8_t id) {
   const devtab::Device* d = identify(master, id, status);
   if (!d) return status;
   std::vector<uint8_t> table;
-  status = read_table(master, id, d->table_size, table);
+  status = read_table(master, id, d->table_size, d->max_read, table);
   if (status != kExitOk) return status;
   std::printf("id %u: %s, %u bytes\n", id, d->name, d->table_size);
   for (std::size_t i = 0; i < d->count; ++i) {
     const devtab::Row& r = d->rows[i];
+    if (r.size > 2) {  // a window: its bytes
+      std::printf("%3u %-28s", r.address, r.name);
+      for (unsigned k = 0; k < r.size; ++k) std::printf(" %02X", table[r.address + k]);
+      std::printf(" R\n");
+      continue;
+    }
     std::printf("%3u %-28s %6ld %s\n", r.address, r.name, value_of(&table[r.address], r),
                 (r.flags & dxl::kWritable) ? "RW" : "R");
   }

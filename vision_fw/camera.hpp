@@ -27,6 +27,11 @@ const uint8_t* module_lut();
 // The class of a colour code through module_lut().
 uint8_t module_class(uint16_t code);
 
+// Whether wait_frame() has a frame to wait for: on the AVR always (it
+// waits for the camera's VSYNC); on the host the feed says, at its rate
+// (the host build cannot wait: its main loop runs between events).
+bool frame_ready();
+
 // Waits for the start of the next frame (VSYNC high, then low).
 void wait_frame();
 

@@ -1,6 +1,7 @@
 #include "vision.hpp"
 
 #include "boards/camera/board.hpp"
+#include "camera.hpp"
 #include "mcu/hal/clock.hpp"
 #include "mcu/hal/system.hpp"
 #include "mcu/hal/uart.hpp"
@@ -85,6 +86,7 @@ void App::poll() {
   State& s = state();
   Slave& bus = slave();
   bus.service();  // a new baud rate, once the answer that set it is out
+  if (!camera::frame_ready()) return;  // the host build: the next tick asks again
   uint8_t late = bus.byte(reg::late_lines);
   board::FrameDone::clear();
   run_regions_frame(s.regions, bus.byte(reg::min_pixels), late, check_bus_after_line);

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "host/world/camera.hpp"
+#include "mcu/host/scheduler.hpp"
 #include "vision_fw/host/camera_feed.hpp"
 
 namespace host {
@@ -23,6 +24,28 @@ class FrameFeed final : public vision_fw::camera::Feed {
  private:
   std::vector<uint8_t> stream_;
   uint64_t frames_ = 0;
+};
+
+// The same at a camera's rate on a simulation's clock: a frame is due
+// `period` after the last one began (the vision module's host build on the
+// bus, as the simulated camera of simavr paces the chip).
+class PacedFeed final : public vision_fw::camera::Feed {
+ public:
+  PacedFeed(std::vector<uint8_t> stream, const mcu::host::Scheduler& scheduler, mcu::host::Time period)
+      : frames_(std::move(stream)), scheduler_(scheduler), period_(period) {}
+  void next_frame() override {
+    frames_.next_frame();
+    next_at_ = scheduler_.now() + period_;
+  }
+  bool frame_ready() override { return scheduler_.now() >= next_at_; }
+  const uint8_t* line(uint8_t index) override { return frames_.line(index); }
+  uint64_t frames() const { return frames_.frames(); }
+
+ private:
+  FrameFeed frames_;
+  const mcu::host::Scheduler& scheduler_;
+  mcu::host::Time period_;
+  mcu::host::Time next_at_ = 0;
 };
 
 // Installs a feed for a scope (the host build's camera has one for the process).

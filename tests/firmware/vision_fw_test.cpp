@@ -2,7 +2,8 @@
 // rendered view (host/vision/frame_feed.hpp): Protocol 1.0 answers byte for
 // byte, its settings written and refused by range, the region list of the
 // frame through the results window, and corrupt or cut packets that change
-// nothing. The host build runs a frame at each pass of its main loop.
+// nothing. The host build's frames take no simulated time; the feed paces
+// them at the simulated camera's rate.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -38,7 +39,9 @@ std::vector<vision_fw::RegionResult> sorted(std::vector<vision_fw::RegionResult>
 
 class VisionModule : public DeviceOnBus {
  protected:
-  VisionModule() : frame(host::vision::busy_field_frame(1)), feed(frame.stream), scoped(feed) {}
+  // Frames at the simulated camera's rate (8.2 a second): the list is read
+  // between two.
+  VisionModule() : frame(host::vision::busy_field_frame(1)), feed(frame.stream, scheduler, 122 * kMs), scoped(feed) {}
   void SetUp() override {
     module = std::make_unique<mcu::host::Mcu>(scheduler, vision_fw_firmware, "vision", 512);
     module->attach(bus);
@@ -52,6 +55,7 @@ class VisionModule : public DeviceOnBus {
   }
   void expect_regions(uint16_t min_pixels) {
     auto expected = sorted(host::vision::frame_regions(frame, vision_fw::kDefaultLut, min_pixels));
+    vision_fw::camera::set_feed(&feed);  // frame_regions used the process's one camera feed
     host::vision::BusRegions got = host::vision::read_bus_regions(master, kId);
     ASSERT_EQ(got.result, dxl::Result::kOk);
     EXPECT_FALSE(got.torn);
@@ -61,7 +65,7 @@ class VisionModule : public DeviceOnBus {
   }
 
   host::world::CameraFrame frame;
-  host::vision::FrameFeed feed;
+  host::vision::PacedFeed feed;
   host::vision::ScopedFeed scoped;
   std::unique_ptr<mcu::host::Mcu> module;
 };
@@ -101,7 +105,8 @@ TEST_F(VisionModule, ReadsTheRegionsOfARenderedFrameThroughTheWindow) {
   expect_regions(4);
   // A new threshold from the next frame on.
   ASSERT_EQ(master.write_byte(kId, reg::min_pixels, 60), dxl::Result::kOk);
-  run_for(2 * kMs);
+  uint8_t frame_before = read_byte(reg::frame_counter);
+  while (read_byte(reg::frame_counter) == frame_before) run_for(10 * kMs);
   expect_regions(60);
   // The window past the last region reads zeros.
   uint8_t count = read_byte(reg::result_count);

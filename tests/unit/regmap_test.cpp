@@ -70,4 +70,26 @@ TEST(Regmap, IoFwListsEveryRegisterOfTheTableWithItsRange) {
   EXPECT_EQ(regmap::io::kRowCount, io_fw::ControlTable::kRegisterCount);
 }
 
+TEST(Regmap, VisionFwTheCommittedDocsAreTheGeneratorsOutput) {
+  std::string out, error;
+  ASSERT_TRUE(regmap::vision_markdown(out, error)) << error;
+  EXPECT_EQ(read_docs("docs/vision_fw_registers.md"), out)
+      << "regenerate: build/host/regmap vision_fw > docs/vision_fw_registers.md";
+}
+
+TEST(Regmap, VisionFwListsItsRegistersAndTheWindow) {
+  std::string out, error;
+  regmap::vision_markdown(out, error);
+  EXPECT_NE(out.find("| 0-1 | `model_number` | 2 | R | EEPROM | 0x5201 |"), std::string::npos);
+  EXPECT_NE(out.find("| 3 | `id` | 1 | RW | EEPROM | 120 | 0 | 253 |"), std::string::npos);
+  EXPECT_NE(out.find("| 17 | `algorithm` | 1 | RW | RAM | 0 | 0 | 0 |"), std::string::npos);
+  EXPECT_NE(out.find("| 24-50 | `results` | 27 | R | RAM |"), std::string::npos);
+  EXPECT_NE(out.find("Reserved (read as 0, writes are range errors): 6-15."), std::string::npos);
+  EXPECT_EQ(regmap::vision::kRowCount, vision_fw::ControlTable::kRegisterCount);
+  const devtab::Device* d = devtab::find_device(vision_fw::kModelNumber);
+  ASSERT_NE(d, nullptr);
+  EXPECT_EQ(d->max_read, vision_fw::kWindowSize);
+  EXPECT_NE(devtab::find_register(*d, "result_count"), nullptr);
+}
+
 }  // namespace

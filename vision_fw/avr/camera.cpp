@@ -16,6 +16,8 @@ static_assert(&board::Busy::Port::port == &mcu::gpio::PortB::port, "the loop set
 const uint8_t* module_lut() { return kDefaultFlashLut.entry; }
 uint8_t module_class(uint16_t code) { return flash_lut_class(kDefaultFlashLut.entry, code); }
 
+bool frame_ready() { return true; }
+
 void wait_frame() {
   board::Busy::clear();
   while (!board::CameraVsync::read()) {

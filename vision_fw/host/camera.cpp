@@ -21,6 +21,8 @@ void set_feed(Feed* feed) {
   g_next_line = 0;
 }
 
+bool frame_ready() { return g_feed == nullptr || g_feed->frame_ready(); }
+
 void wait_frame() {
   if (g_feed) g_feed->next_frame();
   g_next_line = 0;

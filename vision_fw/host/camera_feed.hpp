@@ -15,6 +15,9 @@ class Feed {
   virtual ~Feed() = default;
   // The next frame begins (wait_frame).
   virtual void next_frame() = 0;
+  // Whether a frame is due (frame_ready): the firmware's main loop on the
+  // host asks at every pass; by default every pass gets one.
+  virtual bool frame_ready() { return true; }
   // Line `index` (0..119) of the current frame: 320 nibbles, or nullptr for
   // a line of zeros.
   virtual const uint8_t* line(uint8_t index) = 0;

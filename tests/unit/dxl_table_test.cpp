@@ -1,0 +1,44 @@
+// mcu/dxl/table.hpp's compile-time checks of a control table: a read-only
+// RAM block (a window, vision_fw's results) is one row, any other row is 1
+// or 2 bytes; and the table-chosen sizes of dxl::Slave.
+#include <gtest/gtest.h>
+
+#include "mcu/dxl/slave.hpp"
+#include "mcu/dxl/table.hpp"
+#include "vision_fw/control_table.hpp"
+
+namespace {
+
+using namespace dxl::def;
+
+constexpr dxl::Register kWithWindow[] = {
+    {0, 2, R | EEPROM, 0, 0, 0xFFFF}, {3, 1, RW | EEPROM, 1, 0, 253}, {8, 1, RW | RAM, 0, 0, 9}, {9, 20, R | RAM, 0, 0, 0}};
+constexpr dxl::Register kWritableBlock[] = {{0, 2, R | EEPROM, 0, 0, 0xFFFF}, {8, 4, RW | RAM, 0, 0, 0}};
+constexpr dxl::Register kEepromBlock[] = {{0, 4, R | EEPROM, 0, 0, 0}};
+constexpr dxl::Register kBlockWithARange[] = {{0, 2, R | EEPROM, 0, 0, 0xFFFF}, {8, 4, R | RAM, 0, 0, 7}};
+constexpr dxl::Register kPastTheEnd[] = {{0, 2, R | EEPROM, 0, 0, 0xFFFF}, {8, 24, R | RAM, 0, 0, 0}};
+
+TEST(DxlTable, AReadOnlyRamBlockIsOneRowAndNothingElseIsLongerThanAWord) {
+  static_assert(dxl::table_is_well_formed(kWithWindow, 29, 8), "a window");
+  static_assert(!dxl::table_is_well_formed(kWritableBlock, 29, 8), "a writable block has no value to check");
+  static_assert(!dxl::table_is_well_formed(kEepromBlock, 29, 8), "nor a stored one");
+  static_assert(!dxl::table_is_well_formed(kBlockWithARange, 29, 8), "a block has no range");
+  static_assert(!dxl::table_is_well_formed(kPastTheEnd, 29, 8), "it fits the table");
+  constexpr auto map = dxl::make_byte_map<29>(kWithWindow);
+  EXPECT_EQ(map.index[9], 3);
+  EXPECT_EQ(map.index[28], 3);
+  EXPECT_EQ(map.index[2], dxl::kNoRegister);
+}
+
+TEST(DxlTable, TheVisionModulesSlaveIsTheSmallOne) {
+  using Slave = dxl::Slave<vision_fw::ControlTable>;
+  static_assert(Slave::kMaxParams == 6 && Slave::kMaxReadLength == vision_fw::kWindowSize, "its table's sizes");
+  static_assert(!Slave::kArmedAnswers, "answered once a packet is in");
+  static_assert(Slave::kStorageSize == vision_fw::reg::results, "the window is not stored");
+  static_assert(Slave::Packet::kCapacity == 6, "the parser's buffer");
+  // The family's defaults for a table that names none.
+  static_assert(dxl::max_params_of<int>(0) == dxl::kMaxParams, "default");
+  EXPECT_LT(sizeof(Slave), 100u);
+}
+
+}  // namespace
