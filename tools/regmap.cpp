@@ -264,7 +264,7 @@ bool io_markdown(std::string& out, std::string& error) {
 // vision_fw's meanings, as above.
 const std::map<std::string, std::string>& vision_meanings() {
   static const std::map<std::string, std::string> m = {
-      {"model_number", "Module model: 0x5201, ours (not a ROBOTIS number), the FUmanoid vision module."},
+      {"model_number", "Module model: 0x5102, ours (not a ROBOTIS number), the FUmanoid vision module."},
       {"firmware_version", "Version of this firmware."},
       {"id", "Bus ID, 0-253 (254 is broadcast)."},
       {"baud_rate", "Baud rate = 2000000 / (value + 1); 1 = 1 Mbps. Applied after the answer to its write."},

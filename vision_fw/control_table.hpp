@@ -7,8 +7,9 @@
 namespace vision_fw {
 
 constexpr uint8_t kFirmwareVersion = 1;
-// Ours, not a ROBOTIS number: 0x52 "vision module", variant 01 (docs/vision_fw.md).
-constexpr uint16_t kModelNumber = 0x5201;
+// Ours, not a ROBOTIS number: the family's sensor boards are 0x51nn, the IO
+// board 0x5101 and this module 0x5102 (cm5_os/bus/master.hpp's kModelVision).
+constexpr uint16_t kModelNumber = 0x5102;
 
 // algorithm values (thesis 10.2.1-10.2.3). This image runs region growing
 // only: its table's range for algorithm is 0..kRegions, a write of another

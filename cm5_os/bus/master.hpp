@@ -16,7 +16,7 @@ enum class Kind : uint8_t { kServo, kIoBoard, kVision, kOther };
 // Model numbers (control table address 0).
 constexpr uint16_t kModelAx12 = 12, kModelRx28 = 28, kModelRx64 = 64;
 constexpr uint16_t kModelIoBoard = 0x5101;  // io_fw/control_table.hpp
-constexpr uint16_t kModelVision = 0x5102;   // vision_fw, once it is a slave on the bus
+constexpr uint16_t kModelVision = 0x5102;   // vision_fw (vision_fw/control_table.hpp)
 constexpr uint8_t kIoBoardFactoryId = 100;  // io_fw's default id
 constexpr uint8_t kVisionFactoryId = 200;   // the vision module's, by the same rule
 Kind kind_of(uint16_t model);

@@ -27,7 +27,7 @@ namespace {
 
 using mcu::host::kMs;
 namespace reg = vision_fw::reg;
-constexpr uint8_t kId = 120;
+constexpr uint8_t kId = 200;  // the factory id cm5_os looks for
 
 auto key(const vision_fw::RegionResult& r) {
   return std::make_tuple(r.object, r.pixels, r.centroid_x, r.centroid_y, r.x_min, r.x_max, r.y_min, r.y_max);
@@ -71,10 +71,10 @@ class VisionModule : public DeviceOnBus {
 };
 
 TEST_F(VisionModule, AnswersPingAndReadsItsModelNumberByteForByte) {
-  // FF FF 78 02 01 CHK = ~(0x78 + 2 + 1) = 0x84.
-  EXPECT_EQ(exchange({0xFF, 0xFF, 0x78, 0x02, 0x01, 0x84}), Bytes({0xFF, 0xFF, 0x78, 0x02, 0x00, 0x85}));
-  // Model 0x5201 low byte first, then the version.
-  EXPECT_EQ(exchange(instruction(kId, dxl::kRead, {0, 3})), status(kId, 0, {0x01, 0x52, vision_fw::kFirmwareVersion}));
+  // FF FF C8 02 01 CHK = ~(0xC8 + 2 + 1) = 0x34.
+  EXPECT_EQ(exchange({0xFF, 0xFF, 0xC8, 0x02, 0x01, 0x34}), Bytes({0xFF, 0xFF, 0xC8, 0x02, 0x00, 0x35}));
+  // Model 0x5102 low byte first, then the version.
+  EXPECT_EQ(exchange(instruction(kId, dxl::kRead, {0, 3})), status(kId, 0, {0x02, 0x51, vision_fw::kFirmwareVersion}));
   EXPECT_EQ(exchange(instruction(kId + 1, dxl::kPing)), Bytes());
   EXPECT_EQ(exchange(instruction(dxl::kBroadcastId, dxl::kPing)), Bytes());  // broadcast: never answered
 }

@@ -26,7 +26,7 @@ namespace {
 
 using mcu::host::kMs;
 namespace reg = vision_fw::reg;
-constexpr uint8_t kId = 120;
+constexpr uint8_t kId = 200;
 
 auto key(const vision_fw::RegionResult& r) {
   return std::make_tuple(r.object, r.pixels, r.centroid_x, r.centroid_y, r.x_min, r.x_max, r.y_min, r.y_max);
