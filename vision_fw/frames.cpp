@@ -1,6 +1,5 @@
 #include "frames.hpp"
 
-#include "boards/camera/board.hpp"
 #include "camera.hpp"
 #include "mcu/hal/system.hpp"
 
@@ -8,6 +7,7 @@ namespace vision_fw {
 
 void run_regions_frame(RegionsWork& w, uint8_t min_pixels, uint8_t& late_lines, LineRead line_read) {
   camera::wait_frame();
+  if (line_read) line_read(kFrameStart);
   regions_begin_frame(w.regions, RegionSettings{min_pixels});
   for (uint8_t y = 0; y < kImageHeight; ++y) {
     bool on_time;

@@ -23,7 +23,10 @@ struct GridWork {
 };
 
 // Called after camera line `y` is read, interrupts still off (the bus
-// slave checks what the USART lost meanwhile); may be null.
+// slave checks what the USART lost meanwhile), and with kFrameStart once
+// the frame has started, before the last one's results are cleared; may
+// be null.
+constexpr uint8_t kFrameStart = 0xFF;
 using LineRead = void (*)(uint8_t y);
 
 // Waits for the frame (VSYNC), then grows the regions of its 120 lines. A

@@ -14,13 +14,12 @@ Slave& slave() { return mcu::instance<Slave>(); }
 
 // After each camera line, interrupts still off: bus bytes that came while
 // it was read and overran the USART cut a packet, which is dropped whole.
-// The frame's first line: the last frame's results are gone (the window
-// reads the new frame's as they grow), so result_count says so until the
-// frame ends (kGrowing).
+// At the frame's start the last one's results go (the window shows the new
+// ones as they grow): result_count says so until the frame ends.
 void check_bus_after_line(uint8_t y) {
   Slave& bus = slave();
-  if (mcu::uart::take_overrun()) bus.resync();
-  if (y == 0) bus.set_byte(reg::result_count, kGrowing);
+  if (y == kFrameStart) bus.set_byte(reg::result_count, kGrowing);
+  else if (mcu::uart::take_overrun()) bus.resync();
 }
 
 // Byte `at` (0..8) of region `index` in the window: object, pixels (low
@@ -46,7 +45,7 @@ uint8_t region_byte(const RegionState& s, uint8_t index, uint8_t at) {
 }  // namespace
 
 // In the receive interrupt, as the slave answers a READ. The window shows
-// the last region frame's results until the next frame's first line (the
+// the last region frame's results until the next frame starts (through the
 // vertical blanking); frame_counter says which frame they are.
 void ControlTable::read_into(const uint8_t* regs, uint8_t address, uint8_t count, uint8_t* out) {
   uint8_t i = 0;
@@ -80,8 +79,9 @@ void App::init() {
 }
 
 // One region frame. The bus is heard all along but for the line reads
-// (docs/vision_fw.md: the bus and the camera); the test point PB1 is high
-// from a frame's end to the next frame's first line, so simavr can time it.
+// (docs/vision_fw.md: the bus and the camera). From the frame's start the
+// last one's results are gone (check_bus_after_line). The test point PB1
+// is high from a frame's end to the next one's poll, so simavr can time it.
 void App::poll() {
   State& s = state();
   Slave& bus = slave();
