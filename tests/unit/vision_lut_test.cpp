@@ -31,6 +31,20 @@ TEST(VisionLut, DefaultTableIsItsRuleAndHoldsEveryClass) {
   EXPECT_EQ(classes.size(), static_cast<size_t>(kColourCount));  // unknown and the 8 objects
 }
 
+// The module's flash holds the table folded (Y's lowest bit dropped): the
+// default one folds without a change, so the chip classifies as the host.
+TEST(VisionLut, TheModulesFoldedTableClassifiesAsTheFullOne) {
+  ASSERT_TRUE(lut_is_foldable(kDefaultLut));
+  for (unsigned code = 0; code < kLutSize; ++code)
+    ASSERT_EQ(flash_lut_class(kDefaultFlashLut.entry, static_cast<uint16_t>(code)), kDefaultLut.entry[code]) << code;
+  EXPECT_EQ(flash_lut_index(0xFFF), kFlashLutSize - 1);
+  EXPECT_EQ(flash_lut_index(0x2AB), flash_lut_index(0x3AB));  // Y 2 and 3: one entry
+  EXPECT_NE(flash_lut_index(0x3AB), flash_lut_index(0x4AB));
+  Lut split = kDefaultLut;
+  split.entry[colour_code(5, 7, 7)] = kCyan;  // Y 5 differs from Y 4
+  EXPECT_FALSE(lut_is_foldable(split));
+}
+
 TEST(VisionLut, DefaultTableClassifiesPureColoursThroughBt601) {
   struct Case {
     uint8_t r, g, b, expected;
