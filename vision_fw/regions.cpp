@@ -77,11 +77,11 @@ void absorb(Region& into, const Region& from) {
 }
 
 // sum / count for a quotient below 256 (a centroid: x < 160, y < 120):
-// eight steps of restoring division. On the AVR some 150 cycles where
+// eight steps of restoring division, in 24 bits. On the AVR some 150 cycles where
 // libgcc's 32-bit division takes about 600, twice a region finished; a
 // line where a few noise specks end took 9,000 cycles with it.
-uint8_t small_quotient(uint32_t sum, uint16_t count) {
-  uint32_t step = static_cast<uint32_t>(count) << 8;
+uint8_t small_quotient(mcu::uint24 sum, uint16_t count) {
+  mcu::uint24 step = static_cast<mcu::uint24>(count) << 8;  // count < 19,200: below 2^24
   uint8_t quotient = 0;
   for (uint8_t bit = 0x80; bit != 0; bit = static_cast<uint8_t>(bit >> 1)) {
     step >>= 1;

@@ -4,11 +4,12 @@
 // they form are grown, merged and, once no run of a new line touches them,
 // moved to the frame's result list. No frame buffer: two lines of runs.
 //
-// RAM (AVR, no padding): runs 2 x 20 x 4 = 160 B, regions 20 x 17 = 340 B,
-// results 16 x 9 = 144 B, the free list's head and counters 8 B: 652 B.
+// RAM (AVR, no padding): runs 2 x 20 x 4 = 160 B, regions 20 x 15 = 300 B,
+// results 16 x 9 = 144 B, the free list's head and counters 8 B: 612 B.
 #pragma once
 #include <stdint.h>
 #include "image_format.hpp"
+#include "mcu/hal/system.hpp"
 
 namespace vision_fw {
 
@@ -34,8 +35,8 @@ struct Region {
   uint8_t father;  // itself when a root; while free, the next free region (kNoRegion: the last)
   uint8_t object;
   uint16_t pixels;
-  uint32_t sum_x;
-  uint32_t sum_y;
+  mcu::uint24 sum_x;  // at most 19,200 pixels x 159 < 2^24
+  mcu::uint24 sum_y;
   uint8_t x_min, x_max, y_min, y_max;
   uint8_t flags;   // kRegionInUse, kRegionTouched
 };

@@ -16,10 +16,10 @@ namespace {
 // late_lines, frame_counter, result_count; in vision_fw the counters are
 // the slave's registers, its regs_ first in dxl::Slave); the region results
 // in RegionsWork after the 160-byte line and the RegionState fields before
-// them (regions.hpp: runs 4 B, two counts, previous, line, regions 17 B,
+// them (regions.hpp: runs 4 B, two counts, previous, line, regions 15 B,
 // free head, free count). A wrong offset reads results that do not match
 // the host build's, which the simavr tests compare.
-constexpr uint16_t kAvrRegionStateResults = 2 * vision_fw::kMaxRunsPerLine * 4 + 4 + vision_fw::kMaxRegions * 17 + 2;
+constexpr uint16_t kAvrRegionStateResults = 2 * vision_fw::kMaxRunsPerLine * 4 + 4 + vision_fw::kMaxRegions * 15 + 2;
 constexpr uint16_t kAvrResultsOffset = vision_fw::kImageWidth + kAvrRegionStateResults;
 constexpr uint16_t kAvrResultBytes = 9;
 

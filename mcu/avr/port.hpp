@@ -14,6 +14,9 @@
 namespace mcu {
 namespace port {
 
+// avr-gcc's 3-byte integer (mcu/hal/system.hpp).
+using uint24 = __uint24;
+
 class CriticalSection {
  public:
   // Always inline: -Os would otherwise call it, 10 cycles a byte in the receive path.

@@ -24,6 +24,11 @@ void idle();
 // packet left events).
 void wake();
 
+// An unsigned integer of at least 24 bits: 3 bytes on the AVR (avr-gcc's
+// __uint24), 4 on the host. For sums that outgrow 16 bits and never 24,
+// where RAM counts (vision_fw's region sums: 20 regions, 40 B).
+using port::uint24;
+
 // MCU_FLASH puts a constant object in flash (PROGMEM on the AVR);
 // flash_read(&object) reads it back (a plain copy on the host).
 using port::flash_read;

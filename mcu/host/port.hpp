@@ -25,6 +25,8 @@ void* allocate_state(int slot);
 
 namespace port {
 
+using uint24 = uint32_t;  // the host has no 3-byte integer (mcu/hal/system.hpp)
+
 struct CriticalSection {
   CriticalSection() {}
   CriticalSection(const CriticalSection&) = delete;

@@ -158,4 +158,23 @@ TEST_F(SimavrVisionBus, PacketsCutByLineReadsAreDroppedNeverExecuted) {
   EXPECT_GE(chip->stack_margin(), 16);
 }
 
+TEST_F(SimavrVisionBus, AnsweredWritesAndReadsThroughFramesKeepTheStackClear) {
+  // The deepest the interrupts go: a WRITE answered at once (return delay
+  // 0), its status leaving while the write path runs, on top of a line's
+  // growing; and window READs. For two frames, back to back.
+  ASSERT_EQ(master.write_byte(kId, reg::return_delay_time, 0), dxl::Result::kOk);
+  const mcu::host::Time end = scheduler.now() + 250 * kMs;
+  int answered = 0;
+  uint8_t window[vision_fw::kWindowSize];
+  while (scheduler.now() < end) {
+    answered += master.write_byte(kId, reg::min_pixels, 4) == dxl::Result::kOk;
+    answered += master.read(kId, reg::results, sizeof window, window) == dxl::Result::kOk;
+  }
+  EXPECT_GT(answered, 100);
+  std::printf("answered traffic: %d transactions; stack high-water %u B, margin %d B\n", answered,
+              chip->stack_high_water(), chip->stack_margin());
+  EXPECT_GE(chip->stack_margin(), 8);
+  EXPECT_EQ(read_byte(reg::min_pixels), 4);
+}
+
 }  // namespace
