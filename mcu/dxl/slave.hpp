@@ -111,6 +111,14 @@ constexpr bool read_into_of(const uint8_t*, uint8_t, uint8_t, uint8_t*, long) {
   return false;  // the answer copies from regs
 }
 template <class T>
+constexpr auto has_read_into(int) -> decltype(T::read_into(nullptr, 0, 0, nullptr), bool()) {
+  return true;
+}
+template <class T>
+constexpr bool has_read_into(long) {
+  return false;
+}
+template <class T>
 constexpr auto storage_size_of(int) -> decltype(uint8_t(T::kStorageSize)) {
   return T::kStorageSize;
 }
@@ -130,6 +138,7 @@ class Slave {
   static_assert(kMaxReadLength >= 2 && kMaxReadLength <= ::dxl::kMaxReadLength, "a READ of a word must fit");
   static constexpr uint8_t kStorageSize = storage_size_of<Table>(0);
   static_assert(kStorageSize <= kSize && kStorageSize > kStatusReturnLevelAddress, "the common part is stored");
+  static_assert(kStorageSize == kSize || has_read_into<Table>(0), "what is not stored is read by read_into");
   using Parser = BasicParser<kMaxParams>;
   using Packet = typename Parser::Packet;
 
@@ -351,8 +360,8 @@ class Slave {
     }
     if (!bad_checksum) errors |= run(p);
     if (answer) {
-      const uint8_t* data = length == 0 ? nullptr : &regs_[p.params[0]];
-      if (length != 0 && read_into_of<Table>(regs_, p.params[0], length, &tx_[5], 0)) data = &tx_[5];
+      const uint8_t* data = nullptr;
+      if (length != 0) data = read_into_of<Table>(regs_, p.params[0], length, &tx_[5], 0) ? &tx_[5] : &regs_[p.params[0]];
       build_status(errors, data, length);
       mcu::uart::transmit_ready(static_cast<uint8_t>(length + 6));
     }

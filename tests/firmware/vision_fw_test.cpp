@@ -115,6 +115,15 @@ TEST_F(VisionModule, ReadsTheRegionsOfARenderedFrameThroughTheWindow) {
   uint8_t window[vision_fw::kWindowSize];
   ASSERT_EQ(master.read(kId, reg::results, sizeof window, window), dxl::Result::kOk);
   EXPECT_EQ(std::count(window, window + sizeof window, 0), static_cast<long>(sizeof window));
+  // Reads that start inside the window or cross into it: the same bytes.
+  ASSERT_EQ(master.write_byte(kId, reg::result_index, 0), dxl::Result::kOk);
+  uint8_t whole[vision_fw::kWindowSize], part[10], across[12];
+  ASSERT_EQ(master.read(kId, reg::results, sizeof whole, whole), dxl::Result::kOk);
+  ASSERT_EQ(master.read(kId, reg::results + 11, sizeof part, part), dxl::Result::kOk);
+  EXPECT_TRUE(std::equal(part, part + sizeof part, whole + 11));
+  ASSERT_EQ(master.read(kId, reg::results - 4, sizeof across, across), dxl::Result::kOk);
+  EXPECT_EQ(across[3], read_byte(reg::late_lines));
+  EXPECT_TRUE(std::equal(across + 4, across + sizeof across, whole));
 }
 
 TEST_F(VisionModule, CorruptOrCutPacketsChangeNothing) {
