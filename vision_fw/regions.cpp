@@ -22,15 +22,22 @@ uint8_t root_of(const RegionState& s, uint8_t index) {
   return index;
 }
 
+// The free regions are a FILO linked through their father field (free
+// ones have no father), so the list costs no RAM of its own.
 void free_region(RegionState& s, uint8_t index) {
-  s.regions[index].flags = 0;
-  if (s.free_count < kMaxRegions) s.free_stack[s.free_count++] = index;
+  Region& r = s.regions[index];
+  r.flags = 0;
+  r.father = s.free_head;
+  s.free_head = index;
+  ++s.free_count;
 }
 
 uint8_t new_region(RegionState& s, uint8_t object) {
-  if (s.free_count == 0) return kNoRegion;
-  uint8_t index = s.free_stack[--s.free_count];
+  uint8_t index = s.free_head;
+  if (index >= kMaxRegions) return kNoRegion;
   Region& r = s.regions[index];
+  s.free_head = r.father;
+  --s.free_count;
   r.father = index;
   r.object = object;
   r.pixels = 0;
@@ -70,11 +77,11 @@ void absorb(Region& into, const Region& from) {
 }
 
 // sum / count for a quotient below 256 (a centroid: x < 160, y < 120):
-// eight steps of restoring division. On the AVR some 150 cycles where
+// eight steps of restoring division, in 24 bits. On the AVR some 150 cycles where
 // libgcc's 32-bit division takes about 600, twice a region finished; a
 // line where a few noise specks end took 9,000 cycles with it.
-uint8_t small_quotient(uint32_t sum, uint16_t count) {
-  uint32_t step = static_cast<uint32_t>(count) << 8;
+uint8_t small_quotient(mcu::uint24 sum, uint16_t count) {
+  mcu::uint24 step = static_cast<mcu::uint24>(count) << 8;  // count < 19,200: below 2^24
   uint8_t quotient = 0;
   for (uint8_t bit = 0x80; bit != 0; bit = static_cast<uint8_t>(bit >> 1)) {
     step >>= 1;
@@ -254,7 +261,8 @@ void regions_begin_frame(RegionState& s, const RegionSettings& settings) {
   memset(&s, 0, sizeof s);
   s.min_pixels = settings.min_pixels;
   // FILO: index 0 comes out first.
-  for (uint8_t i = 0; i < kMaxRegions; ++i) s.free_stack[i] = static_cast<uint8_t>(kMaxRegions - 1 - i);
+  for (uint8_t i = 0; i < kMaxRegions; ++i) s.regions[i].father = static_cast<uint8_t>(i + 1 < kMaxRegions ? i + 1 : kNoRegion);
+  s.free_head = 0;
   s.free_count = kMaxRegions;
 }
 
