@@ -96,12 +96,18 @@ TEST(Regmap, VisionFwListsItsRegistersAndTheWindow) {
 
 namespace display {
 
+// The register map's meanings of a device's own table.
+const std::map<std::string, std::string>& meanings_of(const devtab::Device& d) {
+  if (d.model == io_fw::kModelNumber) return regmap::io_meanings();
+  if (d.model == vision_fw::kModelNumber) return regmap::vision_meanings();
+  return regmap::meanings();
+}
+
 // The tools' display formats (devtab::Format) name registers of the device's
 // table and say what the register map's meaning says.
 TEST(DeviceTables, EveryDisplayFormatIsARegisterAndAgreesWithItsMeaning) {
   for (const devtab::Device& d : devtab::kDevices) {
-    const bool io = d.model == io_fw::kModelNumber;
-    const auto& meanings = io ? regmap::io_meanings() : regmap::meanings();
+    const auto& meanings = meanings_of(d);
     for (size_t i = 0; i < d.format_count; ++i) {
       const devtab::Format& f = d.formats[i];
       SCOPED_TRACE(std::string(d.name) + " " + f.name);
@@ -121,7 +127,7 @@ TEST(DeviceTables, EveryDisplayFormatIsARegisterAndAgreesWithItsMeaning) {
   }
   // Every int16 of the map has its format: none is shown unsigned.
   for (const devtab::Device& d : devtab::kDevices) {
-    const auto& meanings = d.model == io_fw::kModelNumber ? regmap::io_meanings() : regmap::meanings();
+    const auto& meanings = meanings_of(d);
     for (const auto& m : meanings) {
       if (m.second.find("int16") == std::string::npos && m.second.find("bit 10 = CW") == std::string::npos) continue;
       if (m.first == "moving_speed") continue;  // joint mode: a plain speed limit; bit 10 only in wheel mode
