@@ -28,3 +28,27 @@ TEST(SimavrRobot, SquatsAndLeansWithEveryDeviceInSimavr) {
 }
 
 }  // namespace
+
+// The attacker (docs/playing.md) with its 22 servos and both IO boards as
+// the real images: the ball 0.8 m before the yellow goal, the robot 0.6 m
+// behind it, as tests/firmware/play_robot_test.cpp on the host build. The
+// walk's reads and the SYNC_WRITE of every period meet the real firmware.
+TEST(SimavrRobot, TheAttackerScoresWithEveryDeviceInSimavr) {
+  host::Options o;
+  o.world = "field";
+  o.robot = "fumanoid2009";
+  o.controller = "attacker";
+  o.start[0] = 1.6, o.start[1] = 0.1, o.start[2] = 0;
+  o.start_given = true;
+  o.ball[0] = 2.2, o.ball[1] = 0.0;
+  o.ball_given = true;
+  o.duration_s = 20.0;
+  o.backend = host::Backend::kSimavr;
+  host::RobotRunResult r;
+  ASSERT_EQ(host::run_robot(o, &r), 0);
+  EXPECT_TRUE(r.scored) << "ball at " << r.ball_end[0] << "," << r.ball_end[1];
+  EXPECT_EQ(r.falls, 0u);
+  EXPECT_LT(r.time_to_score_s, 20.0);
+  EXPECT_EQ(r.failed_transactions, 0u);
+  EXPECT_EQ(r.bus_errors, 0u);
+}
