@@ -3,25 +3,9 @@
 #include <cmath>
 #include <cstdio>
 
+#include "report.hpp"
+
 namespace host {
-
-namespace {
-
-// A gnuplot single-quoted string.
-std::string quoted(const std::string& text) {
-  std::string out = "'";
-  for (char c : text) out += c == '\'' ? std::string("''") : std::string(1, c);
-  return out + "'";
-}
-
-// A POSIX shell single-quoted word.
-std::string shell_quoted(const std::string& text) {
-  std::string out = "'";
-  for (char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
-}  // namespace
 
 bool write_field_picture(const world::FieldGeometry& g, const std::vector<PathPoint>& path, const std::string& dir,
                          const std::string& title, std::string& error) {
@@ -43,8 +27,8 @@ bool write_field_picture(const world::FieldGeometry& g, const std::vector<PathPo
     return false;
   }
   const double hx = g.length / 2 + g.carpet_margin, hy = g.width / 2 + g.carpet_margin;
-  std::fprintf(f, "set terminal png noenhanced size 1000,740\nset output %s\nset title %s\n", quoted(png).c_str(),
-               quoted(title).c_str());
+  std::fprintf(f, "set terminal png noenhanced size 1000,740\nset output %s\nset title %s\n", gnuplot_quoted(png).c_str(),
+               gnuplot_quoted(title).c_str());
   std::fprintf(f, "set datafile separator ','\nset size ratio -1\nset xrange [%g:%g]\nset yrange [%g:%g]\n", -hx, hx,
                -hy, hy);
   std::fprintf(f, "set xlabel 'x [m] (towards the yellow goal)'\nset ylabel 'y [m]'\nset key outside below horizontal\n");
@@ -61,7 +45,7 @@ bool write_field_picture(const world::FieldGeometry& g, const std::vector<PathPo
   for (double s : {1.0, -1.0})
     std::fprintf(f, "set object %d circle at 0,%g size %g front fillcolor rgb '%s' fillstyle solid noborder\n", n++,
                  s * (g.width / 2 + g.pole_offset), g.pole_diameter / 2, s > 0 ? "#f0d000" : "#0050d0");
-  const std::string data = quoted(csv);
+  const std::string data = gnuplot_quoted(csv);
   std::fprintf(f,
                "plot %s using 2:3 with lines lw 2 lc rgb 'black' title 'robot (true trunk)', "
                "%s using 4:5 with lines lw 1 dt 2 lc rgb '#404040' title 'robot (world model)', "
@@ -70,20 +54,7 @@ bool write_field_picture(const world::FieldGeometry& g, const std::vector<PathPo
                "%s every ::0::0 using 6:7 with points pt 7 ps 1.5 lc rgb '#ff6e00' title 'ball start'\n",
                data.c_str(), data.c_str(), data.c_str(), data.c_str(), data.c_str());
   std::fclose(f);
-  std::string command = "gnuplot " + shell_quoted(script) + " 2>&1";
-  std::FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) {
-    error = "cannot run gnuplot";
-    return false;
-  }
-  std::string output;
-  char buf[256];
-  while (std::fgets(buf, sizeof buf, pipe) != nullptr) output += buf;
-  if (pclose(pipe) != 0) {
-    error = "gnuplot failed: " + output;
-    return false;
-  }
-  return true;
+  return run_gnuplot(script, error);
 }
 
 }  // namespace host

@@ -91,13 +91,13 @@ bool make_directories(const std::string& dir, std::string& error) {
   return true;
 }
 
-namespace {
-// A gnuplot single-quoted string: a quote inside is doubled.
 std::string gnuplot_quoted(const std::string& text) {
   std::string out = "'";
   for (char c : text) out += c == '\'' ? std::string("''") : std::string(1, c);
   return out + "'";
 }
+
+namespace {
 // A POSIX shell single-quoted word: a quote inside becomes '\''.
 std::string shell_quoted(const std::string& text) {
   std::string out = "'";
@@ -105,6 +105,23 @@ std::string shell_quoted(const std::string& text) {
   return out + "'";
 }
 }  // namespace
+
+bool run_gnuplot(const std::string& script, std::string& error) {
+  std::string command = "gnuplot " + shell_quoted(script) + " 2>&1";
+  std::FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) {
+    error = "cannot run gnuplot";
+    return false;
+  }
+  std::string output;
+  char buf[256];
+  while (std::fgets(buf, sizeof buf, pipe) != nullptr) output += buf;
+  if (pclose(pipe) != 0) {
+    error = "gnuplot failed: " + output;
+    return false;
+  }
+  return true;
+}
 
 bool plot_csv(const std::string& csv, const std::string& dir, const std::vector<Plot>& plots, std::string& error) {
   if (!make_directories(dir, error)) return false;
@@ -128,21 +145,7 @@ bool plot_csv(const std::string& csv, const std::string& dir, const std::vector<
     std::fprintf(f, "\n");
   }
   std::fclose(f);
-  std::string command = "gnuplot " + shell_quoted(script) + " 2>&1";
-  std::FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) {
-    error = "cannot run gnuplot";
-    return false;
-  }
-  std::string output;
-  char buf[256];
-  while (std::fgets(buf, sizeof buf, pipe) != nullptr) output += buf;
-  int status = pclose(pipe);
-  if (status != 0) {
-    error = "gnuplot failed: " + output;
-    return false;
-  }
-  return true;
+  return run_gnuplot(script, error);
 }
 
 }  // namespace host

@@ -45,6 +45,10 @@ struct Plot {
   std::string ylabel;
   std::vector<std::pair<int, std::string>> series;  // column, legend
 };
+// A gnuplot single-quoted string: a quote inside is doubled.
+std::string gnuplot_quoted(const std::string& text);
+// Runs gnuplot on a script; false with its output in `error` when it fails.
+bool run_gnuplot(const std::string& script, std::string& error);
 bool plot_csv(const std::string& csv, const std::string& dir, const std::vector<Plot>& plots, std::string& error);
 
 // Creates a directory and its parents; false with `error` if that fails.
