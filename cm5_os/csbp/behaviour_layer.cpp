@@ -223,10 +223,23 @@ Outcome go_to_position(BehaviourLayer& b) {
   SCENARIO_END(b.engine);
 }
 
-// Lying on the back, the back stand-up; on the front or a side, the front one.
+// Lying on a side, first the roll onto the belly (by the roll's sign: on
+// the right side the right arm pushes); then on the back the back
+// stand-up, else the front one (the roll ends on the belly; the IMU's
+// angles after it may still read a side). A stand-up that ends lying fails
+// kStillDown and the role tries again.
 Outcome stand_up(BehaviourLayer& b) {
   SCENARIO_BEGIN(b.engine);
   if (!fallen(b)) SCENARIO_SUCCEED(b.engine);
+  if (b.world->posture == world::Posture::kFallenSide) {
+    b.motion_ticket = switch_motion(*b.motion, b.world->roll > 0 ? kMotionRollOverRight : kMotionRollOverLeft);
+    while (!motion_done(b)) {
+      b.engine.status.progress = motion(b).ticket == b.motion_ticket ? motion(b).progress / 4 : 0;
+      SCENARIO_YIELD(b.engine);
+    }
+    if (motion(b).outcome == Outcome::kFailed) SCENARIO_FAIL(b.engine, motion(b).reason);
+    if (!fallen(b)) SCENARIO_SUCCEED(b.engine);
+  }
   b.motion_ticket = switch_motion(
       *b.motion, b.world->posture == world::Posture::kFallenBack ? kMotionStandUpBack : kMotionStandUpFront);
   while (!motion_done(b)) {

@@ -12,6 +12,8 @@ const char* motion_name(uint8_t id) {
     case kMotionStandUpBack: return "StandUpBack";
     case kMotionDiveLeft: return "DiveLeft";
     case kMotionDiveRight: return "DiveRight";
+    case kMotionRollOverLeft: return "RollOverLeft";
+    case kMotionRollOverRight: return "RollOverRight";
     default: return "?";
   }
 }

@@ -11,7 +11,13 @@ bool fallen(const MotionLayer& m) { return m.world->posture != world::Posture::k
 void set_walk(MotionLayer& m, const WalkVelocity& v) { m.walk.set_velocity(m.walk.context, v); }
 
 bool is_stand_up(uint8_t motion) { return motion == kMotionStandUpFront || motion == kMotionStandUpBack; }
-bool is_dive(uint8_t motion) { return motion == kMotionDiveLeft || motion == kMotionDiveRight; }
+// Started lying: the stand-ups and the roll from a side onto the belly.
+bool is_roll(uint8_t motion) { return motion == kMotionRollOverLeft || motion == kMotionRollOverRight; }
+bool from_the_ground(uint8_t motion) { return is_stand_up(motion) || is_roll(motion); }
+// Meant to end on the ground: the dives and the roll.
+bool onto_the_ground(uint8_t motion) {
+  return motion == kMotionDiveLeft || motion == kMotionDiveRight || is_roll(motion);
+}
 
 Outcome stand(MotionLayer& m) {
   SCENARIO_BEGIN(m.engine);
@@ -37,18 +43,19 @@ Outcome walk(MotionLayer& m) {
 
 // A static motion: stop walking, then the keyframes. A kick that ends on
 // the ground failed (kFell); a stand-up that does not end upright too
-// (kStillDown); a dive is meant to end on the ground.
+// (kStillDown); a dive and the roll onto the belly are meant to end on the
+// ground.
 Outcome play(MotionLayer& m) {
   SCENARIO_BEGIN(m.engine);
   set_walk(m, WalkVelocity{0, 0, 0});
-  SCENARIO_AWAIT(m.engine, m.walk.is_standing(m.walk.context) || is_stand_up(m.engine.status.scenario) || fallen(m));
-  if (fallen(m) && !is_stand_up(m.engine.status.scenario)) SCENARIO_FAIL(m.engine, Reason::kFell);
+  SCENARIO_AWAIT(m.engine, m.walk.is_standing(m.walk.context) || from_the_ground(m.engine.status.scenario) || fallen(m));
+  if (fallen(m) && !from_the_ground(m.engine.status.scenario)) SCENARIO_FAIL(m.engine, Reason::kFell);
   player_start(m.player, m.goals);
   m.playing = true;
   while (player_step(m.player, motion_clip(m.engine.status.scenario), m.cycle_ms, m.goals)) {
     m.joints.write_goals(m.joints.context, m.goals);
     m.engine.status.progress = player_progress(m.player, motion_clip(m.engine.status.scenario));
-    if (fallen(m) && !is_stand_up(m.engine.status.scenario) && !is_dive(m.engine.status.scenario))
+    if (fallen(m) && !from_the_ground(m.engine.status.scenario) && !onto_the_ground(m.engine.status.scenario))
       SCENARIO_FAIL(m.engine, Reason::kFell);
     SCENARIO_YIELD(m.engine);
   }

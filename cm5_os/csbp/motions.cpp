@@ -92,6 +92,24 @@ const Keyframe kStandUpBack[] MCU_FLASH = {
     pose(600, Leg{0, -90, 130, -50, 0}, Leg{0, -90, 130, -50, 0}, Arms{0, 0, 0, 0}),
     pose(700, kCrouch, kCrouch, kArmsDown),
 };
+// From lying on the right side onto the belly: the right arm, under the
+// body, swings out (roll) and pushes the ground behind the back while the
+// left reaches forward and the hips bend; the trunk tips over its front
+// edge. Then straight, lying prone (the front stand-up's start).
+const Keyframe kRollOverRight[] MCU_FLASH = {
+    pose(300, Leg{0, -30, 60, -30, 0}, Leg{0, -30, 60, -30, 0}, Arms{30, 0, -90, 0}),
+    pose(500, Leg{0, -60, 60, -30, 0}, Leg{0, -60, 60, -30, 0}, Arms{30, -90, -120, 0}),
+    pose(400, Leg{0, -60, 60, -30, 0}, Leg{0, -60, 60, -30, 0}, Arms{40, -90, -40, 0}),
+    pose(400, Leg{0, -20, 20, -10, 0}, Leg{0, -20, 20, -10, 0}, Arms{40, -90, 0, 0}),
+    pose(400, kStraight, kStraight, kArmsDown),
+};
+const Keyframe kRollOverLeft[] MCU_FLASH = {
+    pose(300, Leg{0, -30, 60, -30, 0}, Leg{0, -30, 60, -30, 0}, Arms{-90, 0, 30, 0}),
+    pose(500, Leg{0, -60, 60, -30, 0}, Leg{0, -60, 60, -30, 0}, Arms{-120, 0, 30, 90}),
+    pose(400, Leg{0, -60, 60, -30, 0}, Leg{0, -60, 60, -30, 0}, Arms{-40, 0, 40, 90}),
+    pose(400, Leg{0, -20, 20, -10, 0}, Leg{0, -20, 20, -10, 0}, Arms{0, 0, 40, 90}),
+    pose(400, kStraight, kStraight, kArmsDown),
+};
 // The keeper falls sideways with the arms out, to cover the goal.
 const Keyframe kDiveLeft[] MCU_FLASH = {
     pose(150, Leg{-20, -20, 40, -20, 20}, Leg{-20, -20, 40, -20, 20}, Arms{0, 0, 0, 80}),
@@ -119,6 +137,8 @@ Clip motion_clip(uint8_t motion) {
     case kMotionStandUpBack: return clip(kStandUpBack);
     case kMotionDiveLeft: return clip(kDiveLeft);
     case kMotionDiveRight: return clip(kDiveRight);
+    case kMotionRollOverLeft: return clip(kRollOverLeft);
+    case kMotionRollOverRight: return clip(kRollOverRight);
     default: return Clip{nullptr, 0};
   }
 }

@@ -88,11 +88,19 @@ void world_tick(WorldModel& world, uint32_t now_ms) {
     if (m.valid && now_ms - m.heard_ms > kTeamMateTimeoutMs) m.valid = false;
 }
 
+// The IMU's angles are two tilts of the world's up in the trunk's axes
+// (pitch = atan2(-up.x, up.z), roll = atan2(up.y, up.z)). Lying, up.z is
+// near 0 and the angle across the fall may read anything near +-90: on a
+// side the pitch, on the front or back the roll. So the side is taken when
+// the roll is past the fallen angle and up's sideways part (sin roll cos
+// pitch) is the larger; otherwise the pitch's sign says front or back.
 void world_on_attitude(WorldModel& world, float pitch, float roll) {
-  if (pitch > kFallenAngle) world.posture = Posture::kFallenFront;
-  else if (pitch < -kFallenAngle) world.posture = Posture::kFallenBack;
-  else if (fabsf(roll) > kFallenAngle) world.posture = Posture::kFallenSide;
-  else world.posture = Posture::kUpright;
+  world.roll = roll;
+  const bool pitched = fabsf(pitch) > kFallenAngle, rolled = fabsf(roll) > kFallenAngle;
+  if (!pitched && !rolled) world.posture = Posture::kUpright;
+  else if (rolled && (!pitched || fabsf(sinf(roll) * cosf(pitch)) > fabsf(sinf(pitch) * cosf(roll))))
+    world.posture = Posture::kFallenSide;
+  else world.posture = pitch > 0 ? Posture::kFallenFront : Posture::kFallenBack;
 }
 
 Point2 opponent_goal(const WorldModel& world) {

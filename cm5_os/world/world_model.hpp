@@ -59,6 +59,7 @@ struct WorldModel {
   TeamMate mates[kMaxTeamMates];
   GameState game;
   Posture posture;
+  float roll;  // rad, the IMU's last roll (+ to the right: lying on the right side)
 };
 
 void world_init(WorldModel& world, uint8_t own_id, const Pose2& start);
@@ -76,7 +77,8 @@ void world_on_lines(WorldModel& world, const Point2* feet, uint8_t count);
 bool world_on_team_mate(WorldModel& world, const TeamMate& mate, uint32_t now_ms);
 // Ages out the ball and the team mates.
 void world_tick(WorldModel& world, uint32_t now_ms);
-// The posture from the IMU's pitch and roll (rad; pitch positive forward).
+// The posture from the IMU's pitch and roll (rad; pitch positive forward,
+// roll to the right); the roll is kept (on which side the robot lies).
 void world_on_attitude(WorldModel& world, float pitch, float roll);
 
 // The goal we attack and the one we defend, in the field frame.

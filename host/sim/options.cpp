@@ -26,6 +26,7 @@ const char* usage() {
          "                            spot facing the yellow goal; with --controller walk 0,0,45;\n"
          "                            with attacker drawn from --seed)\n"
          "  --ball X,Y                the ball's start, m (default 0.5,0; with attacker from --seed)\n"
+         "  --lying SIDE              start lying on the back, front, left or right side (at --start)\n"
          "  --device servo:ID[:KIND]  a servo on the bench's bus; KIND ax12 (default), rx28, rx64; repeatable\n"
          "  --backend host|simavr     firmware compiled for the PC, or the real AVR images in simavr\n"
          "  --avr-dir DIR             where the simavr backend finds <fw>.elf (default build/avr)\n"
@@ -187,6 +188,12 @@ bool parse_options(int argc, const char* const* argv, Options& o, bool& help, st
         return false;
       }
       o.ball_given = true;
+    } else if (arg == "--lying") {
+      if (!value(o.lying)) return false;
+      if (o.lying != "back" && o.lying != "front" && o.lying != "left" && o.lying != "right") {
+        error = "--lying '" + o.lying + "': back, front, left or right";
+        return false;
+      }
     } else if (arg == "--walk-off") {
       if (!value(o.walk_off)) return false;
     } else if (arg == "--walk-set") {
@@ -288,8 +295,8 @@ bool parse_options(int argc, const char* const* argv, Options& o, bool& help, st
     error = "--controller, --start and --ball need a robot (--world field)";
     return false;
   }
-  if (!o.pushes.empty()) {
-    error = "--push needs a robot (--world field)";
+  if (!o.pushes.empty() || !o.lying.empty()) {
+    error = "--push and --lying need a robot (--world field)";
     return false;
   }
   if (!o.scene_path.empty()) {

@@ -36,6 +36,7 @@ struct Options {
   // crosses no ball, goal or pole however far the robot walks.
   double start[3] = {0, 0, 0};
   bool start_given = false;
+  std::string lying;  // --lying back|front|left|right: start lying there (the stand-ups)
   // --ball X,Y: m. Default (0.5, 0); with --controller attacker both the
   // start and the ball come from --seed (host/sim/play_start.hpp).
   double ball[2] = {0.5, 0.0};

@@ -106,6 +106,12 @@ void PlayerMotion::set_velocity(void* self, const csbp::WalkVelocity& v) {
 // exchange (the CM5 knows only what it commanded).
 void PlayerMotion::control_cycle(void* self, uint16_t dt_ms) {
   PlayerMotion& p = *static_cast<PlayerMotion*>(self);
+  if (p.keyframes_played_) {
+    // After a static motion (a stand-up) the engine's step is stale: it
+    // starts again from standing straight, as at the start of the game.
+    p.keyframes_played_ = false;
+    p.engine_ = walk::WalkEngine<double>(p.engine_.parameters());
+  }
   const RobotReading& last = *p.last_;
   walk::WalkInput<double> in;
   in.dt = dt_ms / 1000.0;
@@ -244,6 +250,7 @@ void PlayerMotion::goals(double t, const RobotReading& last, std::vector<double>
   angles = walk_angles_;
   if (keyframe_written_) {
     ++keyframe_cycles_;
+    keyframes_played_ = true;
     for (std::size_t i = 0; i < servos_; ++i) {
       const uint8_t slot = static_cast<uint8_t>(ids_[i] - 1);
       if (slot < csbp::kMotionJoints && keyframe_goals_[slot] != csbp::kKeepJoint)

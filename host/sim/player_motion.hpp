@@ -78,6 +78,7 @@ class PlayerMotion : public Motion {
   std::vector<double> walk_angles_;     // the engine's last goals, servo_ids() order
   uint16_t keyframe_goals_[csbp::kMotionJoints] = {};
   bool keyframe_written_ = false;       // this period
+  bool keyframes_played_ = false;       // since the walking engine last ran: it starts afresh
   double odometry_[3] = {0, 0, 0};      // since the last step report, robot frame at its start
   uint32_t reported_steps_ = 0;
   bool step_ready_ = false;

@@ -64,6 +64,12 @@ RobotRig::RobotRig(const Options& o) : bus_(scheduler_), port_(scheduler_, bus_,
   if (!world::robot_model(o.robot, model)) throw std::runtime_error("no robot '" + o.robot + "'");
   const double kDeg = 3.14159265358979323846 / 180.0;
   world::StartPose start{o.start[0], o.start[1], o.start[2] * kDeg};
+  // Lying: turned a quarter about the trunk's y (on the back: the chest up)
+  // or x (on the right side: the left one up).
+  if (o.lying == "back") start.pitch = -90 * kDeg;
+  if (o.lying == "front") start.pitch = 90 * kDeg;
+  if (o.lying == "right") start.roll = 90 * kDeg;
+  if (o.lying == "left") start.roll = -90 * kDeg;
   world_ = std::make_unique<world::RobotWorld>(scheduler_, model, o.seed, world::Physics::kDefaultStep,
                                                world::ContactSettings{}, start);
   for (const PushSpec& p : o.pushes) world_->add_push({p.time_s, {p.impulse[0], p.impulse[1], p.impulse[2]}});

@@ -8,28 +8,52 @@ namespace world {
 
 namespace {
 
-// World from model coordinates: a turn by `yaw` about z, then (x, y).
+// World from model coordinates: turned by R = Rz(yaw) Ry(pitch) Rx(roll),
+// then moved by (x, y, z).
 struct Placement {
-  double x, y, c, s;
-  void point(const Vec3& v, double out[3]) const {
-    out[0] = x + c * v.x - s * v.y;
-    out[1] = y + s * v.x + c * v.y;
-    out[2] = v.z;
+  double r[9];  // row-major
+  double x, y, z;
+  Placement(double x_, double y_, double yaw, double pitch, double roll) : x(x_), y(y_), z(0) {
+    const double cy = std::cos(yaw), sy = std::sin(yaw), cp = std::cos(pitch), sp = std::sin(pitch),
+                 cr = std::cos(roll), sr = std::sin(roll);
+    const double m[9] = {cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr,
+                         sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr,
+                         -sp,     cp * sr,                cp * cr};
+    for (int i = 0; i < 9; ++i) r[i] = m[i];
   }
   void vector(const Vec3& v, double out[3]) const {
-    out[0] = c * v.x - s * v.y;
-    out[1] = s * v.x + c * v.y;
-    out[2] = v.z;
+    for (int i = 0; i < 3; ++i) out[i] = r[3 * i] * v.x + r[3 * i + 1] * v.y + r[3 * i + 2] * v.z;
+  }
+  void point(const Vec3& v, double out[3]) const {
+    vector(v, out);
+    out[0] += x, out[1] += y, out[2] += z;
   }
 };
 
+// The lowest corner of the model's boxes so turned: what goes onto the carpet.
+double lowest_z(const RobotModel& model, const Placement& at) {
+  double low = 1e9;
+  for (const BodySpec& b : model.bodies)
+    for (int k = 0; k < 8; ++k) {
+      const Vec3 corner{b.centre.x + (k & 1 ? 0.5 : -0.5) * b.size.x, b.centre.y + (k & 2 ? 0.5 : -0.5) * b.size.y,
+                        b.centre.z + (k & 4 ? 0.5 : -0.5) * b.size.z};
+      double p[3];
+      at.vector(corner, p);
+      low = p[2] < low ? p[2] : low;
+    }
+  return low;
+}
+
 }  // namespace
 
-Robot::Robot(Physics& physics, const RobotModel& model, double x, double y, double yaw)
+Robot::Robot(Physics& physics, const RobotModel& model, double x, double y, double yaw, double pitch, double roll)
     : physics_(physics), model_(model) {
-  Placement at{x, y, std::cos(yaw), std::sin(yaw)};
+  Placement at(x, y, yaw, pitch, roll);
+  if (pitch != 0.0 || roll != 0.0) at.z = 0.002 - lowest_z(model_, at);  // lying, just above the carpet
   dMatrix3 rotation;
-  dRFromAxisAndAngle(rotation, 0, 0, 1, yaw);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) rotation[4 * i + j] = at.r[3 * i + j];
+  for (int i = 0; i < 3; ++i) rotation[4 * i + 3] = 0;
   dWorldID world = physics_.world();
   for (std::size_t i = 0; i < model_.bodies.size(); ++i) {
     const BodySpec& b = model_.bodies[i];

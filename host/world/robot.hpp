@@ -32,8 +32,11 @@ struct Pose {
 
 class Robot {
  public:
-  // Builds the model standing at (x, y) facing `yaw_rad`.
-  Robot(Physics& physics, const RobotModel& model, double x = 0.0, double y = 0.0, double yaw_rad = 0.0);
+  // Builds the model standing at (x, y) facing `yaw_rad`; with a pitch or a
+  // roll (rad, about the trunk's y, then x) turned over and put on the
+  // ground, lying.
+  Robot(Physics& physics, const RobotModel& model, double x = 0.0, double y = 0.0, double yaw_rad = 0.0,
+        double pitch_rad = 0.0, double roll_rad = 0.0);
   ~Robot();
   Robot(const Robot&) = delete;
   Robot& operator=(const Robot&) = delete;

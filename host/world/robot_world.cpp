@@ -11,7 +11,7 @@ RobotWorld::RobotWorld(mcu::host::Scheduler& scheduler, const RobotModel& model,
       physics_(seed, step_s, contact),
       // The robot at the centre spot facing the yellow goal, the ball 0.5 m ahead.
       field_(physics_),
-      robot_(physics_, model, start.x, start.y, start.yaw),
+      robot_(physics_, model, start.x, start.y, start.yaw, start.pitch, start.roll),
       alive_(std::make_shared<bool>(true)) {}
 
 RobotWorld::~RobotWorld() { *alive_ = false; }

@@ -21,9 +21,12 @@
 namespace host {
 namespace world {
 
-// Where the robot stands at the start (m, m, rad about +z).
+// Where the robot stands at the start (m, m, rad about +z); pitch and roll
+// (rad, turned about the trunk's y then x before the yaw) lay it down: the
+// model so turned is put on the carpet (robot_sim --lying).
 struct StartPose {
   double x = 0, y = 0, yaw = 0;
+  double pitch = 0, roll = 0;
 };
 
 struct Push {

@@ -209,7 +209,7 @@ TEST(CsbpMotion, KeyframesInterpolateAndEndOnTheLastFrame) {
   EXPECT_EQ(player_progress(player, clip), 100);
   // Every built-in clip is there, in range and about a second or two long.
   for (uint8_t m : {kMotionKickLeft, kMotionKickRight, kMotionStandUpFront, kMotionStandUpBack, kMotionDiveLeft,
-                    kMotionDiveRight}) {
+                    kMotionDiveRight, kMotionRollOverLeft, kMotionRollOverRight}) {
     const Clip c = motion_clip(m);
     ASSERT_GT(c.count, 2) << motion_name(m);
     EXPECT_GT(clip_duration_ms(c), 800u) << motion_name(m);
@@ -410,10 +410,13 @@ TEST(CsbpRole, TheKeeperDivesAtAFastBallAndGetsUpAgain) {
     return dived;
   }));
   EXPECT_EQ(motion_status(rig.planner.motion).scenario, kMotionDiveLeft) << "the ball comes on its left (+y)";
-  // It lands on its side; the role stands it up.
+  // It lands on its side (the right one: roll +); the role stands it up:
+  // the roll onto the belly with the right arm, then the front stand-up.
   ASSERT_TRUE(rig.run_until(3000, [&] { return motion_status(rig.planner.motion).outcome == Outcome::kSucceeded; }));
   world::world_on_attitude(rig.world, 0.0f, 1.4f);
   ASSERT_TRUE(rig.run_until(1000, [&] { return rig.planner.role.recovering; }));
+  EXPECT_EQ(motion_status(rig.planner.motion).scenario, kMotionRollOverRight);
+  ASSERT_TRUE(rig.run_until(4000, [&] { return motion_status(rig.planner.motion).scenario != kMotionRollOverRight; }));
   EXPECT_EQ(motion_status(rig.planner.motion).scenario, kMotionStandUpFront);
 }
 

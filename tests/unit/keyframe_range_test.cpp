@@ -31,7 +31,7 @@ TEST(BuiltInMotions, EveryGoalIsInsideItsJointsRange) {
         }
       }
   }
-  EXPECT_GT(checked, 6 * 3 * 20);  // six clips of several frames, 20 joints each
+  EXPECT_GT(checked, 8 * 3 * 20);  // eight clips of several frames, 20 joints each
 }
 
 // The crouch the clips start and end in is the walk's: hip pitch -a, knees

@@ -244,6 +244,19 @@ TEST(WorldModel, PostureFromTheImu) {
   EXPECT_EQ(w.posture, ::world::Posture::kFallenBack);
   ::world::world_on_attitude(w, 0.0f, 1.3f);
   EXPECT_EQ(w.posture, ::world::Posture::kFallenSide);
+  EXPECT_GT(w.roll, 0) << "on the right side";
+  // Lying, the angle across the fall reads anything near +-90 degrees (up.z
+  // is near 0): on the left side with the pitch at 1.3 rad it is still the
+  // side (the old rule took the pitch first: the front), on the belly with
+  // the roll at 1.2 rad still the front; an IMU that lost track after a
+  // roll, the pitch near -180 and the roll near 0, lies on its back.
+  ::world::world_on_attitude(w, 1.3f, -1.5f);
+  EXPECT_EQ(w.posture, ::world::Posture::kFallenSide);
+  EXPECT_LT(w.roll, 0);
+  ::world::world_on_attitude(w, 1.55f, 1.2f);
+  EXPECT_EQ(w.posture, ::world::Posture::kFallenFront);
+  ::world::world_on_attitude(w, -3.07f, 0.07f);
+  EXPECT_EQ(w.posture, ::world::Posture::kFallenBack);
 }
 
 // The comparison: the same runs for odometry alone, the EKF and the
