@@ -49,6 +49,25 @@ __attribute__((noinline)) int32_t div_q15(int32_t a, int32_t b) {  // b > 0
 // Initial uncertainty of the bias: (5 deg/s)^2.
 constexpr int32_t kInitialBiasVariance = 500L * 500L * 16;
 
+// Angles go round: a half turn either way, cdeg x 256. A robot that rolls
+// or somersaults past 180 degrees (a fall, a stand-up) would otherwise
+// leave the estimate to come back the long way, 360 degrees off the
+// accelerometer's angle, and the posture wrong for seconds.
+constexpr int32_t kHalfTurnQ8 = 18000L * 256;
+// The accelerometer this far off (cdeg x 256) for kLostSteps running: the
+// estimate lost track (the gyros' rates about the board's axes are not the
+// angles' rates once the trunk lies: up.z near 0, either angle means
+// little), and the filter starts afresh from the accelerometer. A
+// footfall's or a push's jolt is over in far less.
+constexpr int32_t kLostQ8 = 3000L * 256;
+constexpr uint8_t kLostSteps = kFilterHz / 4;
+constexpr int32_t kMaxBiasQ8 = 1000L * 256;  // 10 deg/s
+int32_t wrapped(int32_t angle_q8) {
+  if (angle_q8 > kHalfTurnQ8) return angle_q8 - 2 * kHalfTurnQ8;
+  if (angle_q8 < -kHalfTurnQ8) return angle_q8 + 2 * kHalfTurnQ8;
+  return angle_q8;
+}
+
 }  // namespace
 
 KalmanSettings kalman_settings(uint8_t accel_noise_decideg, uint8_t angle_noise, uint8_t bias_noise) {
@@ -69,6 +88,7 @@ int16_t kalman_step(KalmanState& k, const KalmanSettings& s, const KalmanInput& 
     k.p01 = 0;
     k.p11 = kInitialBiasVariance;
     k.started = true;
+    k.lost_steps = 0;
     return in.measured_angle;
   }
   // Predict: angle += (rate - bias) dt; P = F P F' + Q.
@@ -83,9 +103,19 @@ int16_t kalman_step(KalmanState& k, const KalmanSettings& s, const KalmanInput& 
   if (innovation_variance <= 0) innovation_variance = 1;
   int32_t k0 = div_q15(k.p00, innovation_variance);  // Q15
   int32_t k1 = div_q15(k.p01, innovation_variance);  // 1/s, Q15
-  int32_t y = z_q8 - k.angle_q8;
-  k.angle_q8 += mul_q15(k0, y);
+  int32_t y = wrapped(z_q8 - wrapped(k.angle_q8));
+  const bool far = y > kLostQ8 || y < -kLostQ8;
+  k.lost_steps = far ? static_cast<uint8_t>(k.lost_steps + 1) : 0;
+  if (k.lost_steps >= kLostSteps) {
+    k.started = false;  // the next step starts it again
+    return in.measured_angle;
+  }
+  k.angle_q8 = wrapped(k.angle_q8 + mul_q15(k0, y));
+  // A bias past a gyro's (the datasheets' zero-rate offsets are a few
+  // deg/s) is the saturated rates of a fall read as one.
   k.bias_q8 += mul_q15(k1, y);
+  if (k.bias_q8 > kMaxBiasQ8) k.bias_q8 = kMaxBiasQ8;
+  else if (k.bias_q8 < -kMaxBiasQ8) k.bias_q8 = -kMaxBiasQ8;
   int32_t p00 = k.p00;
   int32_t p01 = k.p01;
   k.p00 -= mul_q15(k0, p00);

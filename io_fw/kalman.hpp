@@ -31,6 +31,7 @@ struct KalmanState {
   int32_t bias_q8;   // cdeg/s x 256
   int32_t p00, p01, p11;
   bool started;
+  uint8_t lost_steps;  // steps running the accelerometer's angle was far off (kalman.cpp)
 };
 
 struct KalmanInput {

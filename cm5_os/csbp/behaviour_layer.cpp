@@ -223,11 +223,11 @@ Outcome go_to_position(BehaviourLayer& b) {
   SCENARIO_END(b.engine);
 }
 
-// Lying on a side, first the roll onto the belly (by the roll's sign: on
-// the right side the right arm pushes); then on the back the back
-// stand-up, else the front one (the roll ends on the belly; the IMU's
-// angles after it may still read a side). A stand-up that ends lying fails
-// kStillDown and the role tries again.
+// Lying on a side, first the roll onto the back (by the roll's sign: on the
+// right side the right arm pushes); then on the front the front stand-up,
+// else the back one (the roll ends on the back; the IMU's angles after it
+// may still read a side). The front one ends on the back (motions.cpp): a
+// stand-up that ends lying fails kStillDown and the role tries again.
 Outcome stand_up(BehaviourLayer& b) {
   SCENARIO_BEGIN(b.engine);
   if (!fallen(b)) SCENARIO_SUCCEED(b.engine);
@@ -241,7 +241,7 @@ Outcome stand_up(BehaviourLayer& b) {
     if (!fallen(b)) SCENARIO_SUCCEED(b.engine);
   }
   b.motion_ticket = switch_motion(
-      *b.motion, b.world->posture == world::Posture::kFallenBack ? kMotionStandUpBack : kMotionStandUpFront);
+      *b.motion, b.world->posture == world::Posture::kFallenFront ? kMotionStandUpFront : kMotionStandUpBack);
   while (!motion_done(b)) {
     b.engine.status.progress = motion(b).ticket == b.motion_ticket ? motion(b).progress : 0;
     SCENARIO_YIELD(b.engine);

@@ -14,7 +14,7 @@ enum MotionId : uint8_t {
   kMotionStandUpBack,
   kMotionDiveLeft,      // the goal keeper's
   kMotionDiveRight,
-  kMotionRollOverLeft,  // from lying on the left side onto the belly (StandUp's first part)
+  kMotionRollOverLeft,  // from lying on the left side onto the back (StandUp's first part)
   kMotionRollOverRight,
   kMotionCount,
 };

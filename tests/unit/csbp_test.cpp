@@ -411,13 +411,13 @@ TEST(CsbpRole, TheKeeperDivesAtAFastBallAndGetsUpAgain) {
   }));
   EXPECT_EQ(motion_status(rig.planner.motion).scenario, kMotionDiveLeft) << "the ball comes on its left (+y)";
   // It lands on its side (the right one: roll +); the role stands it up:
-  // the roll onto the belly with the right arm, then the front stand-up.
+  // the roll onto the back with the right arm, then the back stand-up.
   ASSERT_TRUE(rig.run_until(3000, [&] { return motion_status(rig.planner.motion).outcome == Outcome::kSucceeded; }));
   world::world_on_attitude(rig.world, 0.0f, 1.4f);
   ASSERT_TRUE(rig.run_until(1000, [&] { return rig.planner.role.recovering; }));
   EXPECT_EQ(motion_status(rig.planner.motion).scenario, kMotionRollOverRight);
   ASSERT_TRUE(rig.run_until(4000, [&] { return motion_status(rig.planner.motion).scenario != kMotionRollOverRight; }));
-  EXPECT_EQ(motion_status(rig.planner.motion).scenario, kMotionStandUpFront);
+  EXPECT_EQ(motion_status(rig.planner.motion).scenario, kMotionStandUpBack);
 }
 
 TEST(CsbpStrategy, TheArrangementAndTheNearestFieldPlayerAttacks) {
