@@ -56,6 +56,13 @@ TEST(Options, PushesAreTimesAndImpulses) {
   EXPECT_DOUBLE_EQ(p.options.pushes[1].impulse[2], 0.1);
 }
 
+TEST(Options, LyingStartsOnTheField) {
+  Parsed p = parse({"--world", "field", "--controller", "attacker", "--lying", "left"});
+  ASSERT_TRUE(p.ok) << p.error;
+  EXPECT_EQ(p.options.lying, "left");
+  EXPECT_TRUE(parse({"--world", "field"}).options.lying.empty());
+}
+
 TEST(Options, BadArgumentsGetAnErrorNamingThem) {
   const std::vector<std::vector<const char*>> bad = {
       {"--world", "moon"},
@@ -70,6 +77,8 @@ TEST(Options, BadArgumentsGetAnErrorNamingThem) {
       {"--world", "field", "--device", "servo:1"},
       {"--world", "bench", "--robot", "fumanoid2009"},
       {"--push", "1:0,0,0"},  // no robot on the bench
+      {"--lying", "back"},    // nor to lie down
+      {"--world", "field", "--lying", "belly"},
       {"--world", "bench", "--scene", "run.scene"},  // no robot on the bench
       {"--duration", "0"},
       {"--duration", "nan"},
