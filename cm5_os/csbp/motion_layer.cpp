@@ -11,7 +11,7 @@ bool fallen(const MotionLayer& m) { return m.world->posture != world::Posture::k
 void set_walk(MotionLayer& m, const WalkVelocity& v) { m.walk.set_velocity(m.walk.context, v); }
 
 bool is_stand_up(uint8_t motion) { return motion == kMotionStandUpFront || motion == kMotionStandUpBack; }
-// Started lying: the stand-ups and the roll from a side onto the belly.
+// Started lying: the stand-ups and the roll from a side onto the back.
 bool is_roll(uint8_t motion) { return motion == kMotionRollOverLeft || motion == kMotionRollOverRight; }
 bool from_the_ground(uint8_t motion) { return is_stand_up(motion) || is_roll(motion); }
 // Meant to end on the ground: the dives and the roll.
@@ -43,7 +43,7 @@ Outcome walk(MotionLayer& m) {
 
 // A static motion: stop walking, then the keyframes. A kick that ends on
 // the ground failed (kFell); a stand-up that does not end upright too
-// (kStillDown); a dive and the roll onto the belly are meant to end on the
+// (kStillDown); a dive and the roll onto the back are meant to end on the
 // ground.
 Outcome play(MotionLayer& m) {
   SCENARIO_BEGIN(m.engine);
