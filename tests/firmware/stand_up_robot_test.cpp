@@ -145,6 +145,36 @@ TEST(StandUpRobot, FromTheRightSideItRollsOntoTheBackAndStands) {
   expect_back_on_its_feet(log, stood);
 }
 
+// The mirror, the left arm pushing. Here (seed 1) it stands at 5.1 s but
+// falls again walking off and is up for good at 10.2 s; seeds 2-5 at
+// 5.1-5.2 s.
+TEST(StandUpRobot, FromTheLeftSideItRollsOntoTheBackAndStands) {
+  const std::vector<Sample> log = run_lying("left", 13.0);
+  ASSERT_GT(log.size(), 100u);
+  EXPECT_LT(log.front().right, -0.95) << "starts on the left side";
+  const double rolled = holds_from(log, 0.3, on_the_back);
+  EXPECT_GT(rolled, 0.5);
+  EXPECT_LT(rolled, 2.5);
+  EXPECT_GT(holds_from(log, 0.3, standing), 0) << "up after the roll and the back stand-up";
+  const double stood = holds_from(log, 2.0, standing);
+  EXPECT_LT(stood, 11.0);
+  expect_back_on_its_feet(log, stood);
+}
+
+// On the belly: over the head onto the back (the arms cannot push the chest
+// up), then the back stand-up: on its feet within 9 s (7.2 s).
+TEST(StandUpRobot, FromTheFrontItGoesOverOntoItsBackAndStands) {
+  const std::vector<Sample> log = run_lying("front", 11.0);
+  ASSERT_GT(log.size(), 100u);
+  EXPECT_GT(log.front().front, 0.95) << "starts on the front";
+  const double over = holds_from(log, 0.3, on_the_back);
+  EXPECT_GT(over, 2.0);
+  EXPECT_LT(over, 5.0);
+  const double stood = holds_from(log, 2.0, standing);
+  EXPECT_LT(stood, 9.0);
+  expect_back_on_its_feet(log, stood);
+}
+
 // Pushed while walking (robot_sim --controller attacker --seed 1 --push
 // 2:0,-8,0): it falls on its back and stands again within 6 s of the push.
 TEST(StandUpRobot, PushedOverWhileWalkingItGetsUpAgain) {
