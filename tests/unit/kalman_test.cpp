@@ -150,3 +150,50 @@ TEST(Kalman, BeatsTheAccelerometerAloneUnderLinearAcceleration) {
 }
 
 }  // namespace
+
+namespace {
+
+// The filter fed directly (deg, deg/s), no ADC: the falls' cases.
+struct Direct {
+  io_fw::KalmanState state{};
+  io_fw::KalmanSettings settings = io_fw::kalman_settings(30, 16, 1);
+  double step(double measured_deg, double rate_deg_s) {
+    io_fw::KalmanInput in;
+    in.rate_q8 = static_cast<int32_t>(std::lround(rate_deg_s * 100 * 256));
+    double m = std::remainder(measured_deg, 360.0);
+    in.measured_angle = static_cast<int16_t>(std::lround(m * 100));
+    return io_fw::kalman_step(state, settings, in) / 100.0;
+  }
+};
+
+double angle_between(double a, double b) { return std::fabs(std::remainder(a - b, 360.0)); }
+
+// A roll on past 180 degrees (lying on the back and on over): the estimate
+// goes the short way round with the accelerometer, never 360 off.
+TEST(Kalman, WrapsAtAHalfTurn) {
+  Direct k;
+  for (int n = 0; n < 2 * io_fw::kFilterHz; ++n) k.step(170, 0);
+  double worst = 0;
+  for (int n = 0; n < io_fw::kFilterHz; ++n) {  // 170 -> 190 (-170) in 1 s
+    const double truth = 170 + 20.0 * n / io_fw::kFilterHz;
+    worst = std::max(worst, angle_between(k.step(truth, 20), truth));
+  }
+  for (int n = 0; n < io_fw::kFilterHz; ++n) worst = std::max(worst, angle_between(k.step(190, 0), 190));
+  EXPECT_LT(worst, 3.0);
+}
+
+// The gyro missed a turn (saturated in a fall, or its axes no longer the
+// angles' once lying): the accelerometer 90 degrees off for 0.25 s starts
+// the filter afresh there; a footfall's 0.1 s jolt of 60 degrees does not.
+TEST(Kalman, StartsAfreshWhenItLostTrackButNotOnAJolt) {
+  Direct k;
+  for (int n = 0; n < 2 * io_fw::kFilterHz; ++n) k.step(0, 0);
+  for (int n = 0; n < io_fw::kFilterHz / 10; ++n) k.step(60, 0);
+  EXPECT_LT(std::fabs(k.step(0, 0)), 15.0) << "a jolt moves it a little";
+  for (int n = 0; n < io_fw::kFilterHz; ++n) k.step(0, 0);
+  double at = 0;
+  for (int n = 0; n < io_fw::kFilterHz * 3 / 10; ++n) at = k.step(90, 0);
+  EXPECT_NEAR(at, 90.0, 2.0) << "after 0.3 s";
+}
+
+}  // namespace
