@@ -60,8 +60,8 @@ bool same(const char* a, mcu::FlashString b, uint8_t length) {
 const char kRoleNames[][11] MCU_FLASH = {"None", "Attacker", "Defender", "GoalKeeper"};
 const char kBehaviourNames[][14] MCU_FLASH = {"Stand", "SearchBall", "GoToBall", "Dribble",
                                               "Kick", "BlockOpponent", "GoToPosition", "StandUp"};
-const char kMotionNames[][13] MCU_FLASH = {"Stand",        "Walk",        "KickLeft", "KickRight",
-                                           "StandUpFront", "StandUpBack", "DiveLeft", "DiveRight"};
+const char kMotionNames[][14] MCU_FLASH = {"Stand",       "Walk",        "KickLeft",     "KickRight",    "StandUpFront",
+                                           "StandUpBack", "DiveLeft",    "DiveRight",    "RollOverLeft", "RollOverRight"};
 // The words `role` takes: csbp::RoleId order.
 const char kRoleWords[][11] MCU_FLASH = {"none", "attacker", "defender", "goalkeeper"};
 // start, stop, ready and the phase each sets.
