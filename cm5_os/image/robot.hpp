@@ -23,8 +23,8 @@ constexpr uint8_t kConsolePollMs = 5;         // the console thread drains USART
 constexpr uint8_t kPanelPeriodMs = 5;         // the panel's sampling (debounce 20 ms: 4 samples)
 // The threads' stacks, from the simavr high-water marks with the
 // preemption reserve and an interrupt's frames on top (docs/cm5_os.md).
-constexpr uint16_t kPlannerStackBytes = 384;
-constexpr uint16_t kConsoleStackBytes = 512;  // robot_init at its start; then the terminal's reply (128) and frames
+constexpr uint16_t kPlannerStackBytes = 416;
+constexpr uint16_t kConsoleStackBytes = 480;  // robot_init at its start; then the terminal's reply (128) and frames
 constexpr uint16_t kPanelStackBytes = 128;
 
 struct Robot {
