@@ -38,6 +38,26 @@ inline std::string host_dir() { return env_or("FUMANOID_HOST_DIR", "build/host")
 inline std::string avr_dir() { return env_or("FUMANOID_AVR_DIR", "build/avr"); }
 inline std::string robot_sim_path() { return host_dir() + "/robot_sim"; }
 
+// A host tool run to its end through the shell: `name args` (args as one
+// shell string), its stdout, stderr dropped, and its exit code (-1 when it
+// did not exit).
+struct ToolRun {
+  int status;
+  std::string out;
+};
+inline ToolRun run_tool(const std::string& name, const std::string& args) {
+  const std::string command = host_dir() + "/" + name + " " + args + " 2>/dev/null";
+  ToolRun r{-1, ""};
+  std::FILE* p = popen(command.c_str(), "r");
+  if (!p) return r;
+  char buf[4096];
+  size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
+  int st = pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
 inline std::string describe_status(int status) {
   if (WIFEXITED(status)) return "exit code " + std::to_string(WEXITSTATUS(status));
   if (WIFSIGNALED(status)) return std::string("killed by signal ") + strsignal(WTERMSIG(status));

@@ -16,6 +16,7 @@
 #include "host/vision/frame_regions.hpp"
 #include "host/vision/image_file.hpp"
 #include "vision_fw/colour_lut.hpp"
+#include "support/child_process.hpp"
 
 namespace {
 
@@ -156,23 +157,8 @@ TEST(VisionImageFile, LutFilesAreExactly4096Bytes) {
 }
 
 // tools/vision_run in a process: its exit status and stdout.
-struct ToolRun {
-  int status;
-  std::string out;
-};
-ToolRun vision_run(const std::string& args) {
-  const char* dir = std::getenv("FUMANOID_HOST_DIR");
-  std::string cmd = std::string(dir && *dir ? dir : "build/host") + "/vision_run " + args + " 2>/dev/null";
-  ToolRun r{-1, ""};
-  std::FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
+using child::ToolRun;
+ToolRun vision_run(const std::string& args) { return child::run_tool("vision_run", args); }
 
 std::string regions_part(const std::string& json) {
   size_t at = json.find("\"regions\": [");

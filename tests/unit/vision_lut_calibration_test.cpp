@@ -14,6 +14,7 @@
 #include "host/vision/lut_calibration.hpp"
 #include "host/world/camera.hpp"
 #include "vision_fw/colour_lut.hpp"
+#include "support/child_process.hpp"
 
 namespace {
 
@@ -90,23 +91,8 @@ TEST(VisionLutCalibration, PickedColoursAndVoteThresholds) {
   EXPECT_THROW(one.add_labels(std::vector<uint8_t>(10), classes), host::vision::ImageError);
 }
 
-struct ToolRun {
-  int status;
-  std::string out;
-};
-ToolRun tool(const std::string& name, const std::string& args) {
-  const char* dir = std::getenv("FUMANOID_HOST_DIR");
-  std::string cmd = std::string(dir && *dir ? dir : "build/host") + "/" + name + " " + args + " 2>/dev/null";
-  ToolRun r{-1, ""};
-  std::FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
+using child::ToolRun;
+ToolRun tool(const std::string& name, const std::string& args) { return child::run_tool(name, args); }
 
 // An image (PPM) of a view and its truth as a mask (the class in red).
 void write_example(const host::world::CameraFrame& f, const std::string& image, const std::string& mask) {
