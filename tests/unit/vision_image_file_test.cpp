@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 #include <png.h>
 
-#include <sys/wait.h>
 
 #include <cmath>
 #include <cstring>

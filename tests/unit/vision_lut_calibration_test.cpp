@@ -2,7 +2,6 @@
 // labelled frames classifies another view of the field, picked colours
 // land in their codes, and bad input is refused.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cmath>
 #include <cstdio>
