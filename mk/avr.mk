@@ -81,9 +81,9 @@ $(eval $(call atmega128_image,cm5_os,cm5_os/main.cpp $(CM5_OS_SRC) $(CM5_BUS_SRC
 WALK_KIN_SRC := $(addprefix cm5_os/walk/,dh.cpp pieper.cpp pik.cpp fixed.cpp)
 $(eval $(call atmega128_image,walk_kin_test,$(wildcard tests/avr/walk_kin_test/*.cpp) $(WALK_KIN_SRC),-Icm5_os -Itests/avr/cm5_board -Itests/avr/walk_kin_test))
 FIRMWARES += walk_kin_test
-# walk_engine_bench: the walking engine's control cycle in float on the
-# ATmega128 for simavr (tests/avr/walk_engine_bench, docs/walking.md).
-$(eval $(call atmega128_image,walk_engine_bench,tests/avr/walk_engine_bench/main.cpp $(WALK_KIN_SRC) cm5_os/walk/walk_engine.cpp cm5_os/walk/stance_angle.cpp,-Icm5_os -Itests/avr/cm5_board -Itests/avr/walk_engine_bench))
+# walk_engine_bench: the walking engine's control cycle in Fix16 (Q15.16) on
+# the ATmega128 for simavr (tests/avr/walk_engine_bench, docs/walking.md).
+$(eval $(call atmega128_image,walk_engine_bench,tests/avr/walk_engine_bench/main.cpp $(WALK_KIN_SRC) cm5_os/walk/fix16.cpp cm5_os/walk/walk_engine.cpp cm5_os/walk/stance_angle.cpp,-Icm5_os -Itests/avr/cm5_board -Itests/avr/walk_engine_bench))
 FIRMWARES += walk_engine_bench
 $(eval $(call atmega128_image,cm5_os_test,$(wildcard tests/avr/cm5_os_test/*.cpp) $(CM5_OS_SRC),$(CM5_OS_INC) -Itests/avr/cm5_os_test))
 # cm5_csbp: the world model, team station and CSBP engines on the OS's

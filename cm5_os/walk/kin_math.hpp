@@ -1,12 +1,14 @@
 // The few math functions the kinematics needs, overloaded for float and
 // double so one template serves both: float on the ATmega128 (avr-libc's
 // double is 32 bit anyway), double on the host where the tests compare with
-// Eigen at 1e-9 m, and walk::Fixed (fixed.hpp, Q3.28) for the ATmega128
-// without float. Freestanding: <math.h> only, no <cmath>.
+// Eigen at 1e-9 m, walk::Fixed (fixed.hpp, Q3.28) for the ATmega128
+// without float, and walk::Fix16 (fix16.hpp, Q15.16) for the walking
+// engine's cycle there. Freestanding: <math.h> only, no <cmath>.
 #pragma once
 #include <math.h>
 
-#include "fixed.hpp"  // km:: for Fixed, declared before the templates use it
+#include "fix16.hpp"  // km:: for Fix16, declared before the templates use it
+#include "fixed.hpp"  // km:: for Fixed, likewise
 
 namespace walk {
 namespace km {

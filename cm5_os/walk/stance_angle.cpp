@@ -145,5 +145,9 @@ StanceAngles<Real> stance_angles_pik_upright(const Real servos[kLegServos], Real
   template StanceAngles<Real> stance_angles_pik_upright<Real>(const Real*, Real, Real, const StanceKinematics<Real>&);
 WALK_STANCE_INSTANTIATE(float)
 WALK_STANCE_INSTANTIATE(double)
+// The engine in Fix16 (fix16.hpp) takes its constants in Q3.28.
+template StanceKinematics<Fixed> stance_kinematics<Fixed>(Fixed, const LegGeometry&);
+template StanceAngles<Fix16> stance_angles_pik<Fix16>(const Fix16*, const StanceKinematics<Fix16>&);
+template StanceAngles<Fix16> stance_angles_pik_upright<Fix16>(const Fix16*, Fix16, Fix16, const StanceKinematics<Fix16>&);
 
 }  // namespace walk

@@ -5,6 +5,8 @@
 #include <math.h>
 #include <stdint.h>
 
+#include "fix16.hpp"  // sigmoid(Fix16): the table
+
 namespace walk {
 
 namespace detail {
@@ -12,7 +14,7 @@ inline float exp_of(float x) { return ::expf(x); }
 inline double exp_of(double x) { return ::exp(x); }
 }  // namespace detail
 
-// Eq. 7.30.
+// Eq. 7.30 (for Fix16 by a table: fix16.hpp).
 template <typename Real>
 Real sigmoid(Real t) {
   return Real(1) / (Real(1) + detail::exp_of(-t));

@@ -42,6 +42,39 @@ Real atan_small(Real x) {
   return x * (Real(1) + x2 * (Real(-1.0 / 3) + x2 * (Real(1.0 / 5) + x2 * (Real(-1.0 / 7) + x2 * Real(1.0 / 9)))));
 }
 
+// The engine's constants at the crouch (the leg length, its slope, the
+// stance angle's expansion) are taken once, in the kinematics' type: Real
+// itself, or for Fix16 Q3.28 (its sines and atan2 integer like it; the
+// slopes' differences over 0.02 rad keep their digits).
+template <typename Real>
+struct Kin {
+  using Type = Real;
+  static Real in(Real x) { return x; }
+  static Real out(Real x) { return x; }
+};
+template <>
+struct Kin<Fix16> {
+  using Type = Fixed;
+  static Fixed in(Fix16 x) { return to_fixed(x); }
+  static Fix16 out(Fixed x) { return to_fix16(x); }
+};
+
+template <typename Real>
+StanceKinematics<Real> converted(const StanceKinematics<typename Kin<Real>::Type>& k) {
+  StanceKinematics<Real> r;
+  r.shortening = Kin<Real>::out(k.shortening);
+  r.line_offset = Kin<Real>::out(k.line_offset);
+  r.line_slope = Kin<Real>::out(k.line_slope);
+  r.knee_split = Kin<Real>::out(k.knee_split);
+  r.sole_share = Kin<Real>::out(k.sole_share);
+  r.sole_cubic = Kin<Real>::out(k.sole_cubic);
+  r.line_share = Kin<Real>::out(k.line_share);
+  r.u0 = Kin<Real>::out(k.u0);
+  r.upper_knee = Kin<Real>::out(k.upper_knee);
+  r.lower_knee = Kin<Real>::out(k.lower_knee);
+  return r;
+}
+
 inline Side other(Side s) { return s == Side::kLeft ? Side::kRight : Side::kLeft; }
 inline uint8_t index(Side s) { return s == Side::kLeft ? 0 : 1; }
 
@@ -50,18 +83,21 @@ inline uint8_t index(Side s) { return s == Side::kLeft ? 0 : 1; }
 template <typename Real>
 WalkEngine<Real>::WalkEngine(const WalkParameters<Real>& p)
     : p_(p), v_{0, 0, 0}, gate_(0), crouched_(0), waited_(0), last_corners_(0), tilt_{0, 0}, rate_{0, 0}, theta_rate_(0),
-      ref_rate_(0), phase_for_{-1, -1, -1}, per_dt_(0), per_period_(0), per_swing_end_(1), phase_step_(0), from_{}, last_{} {
+      ref_rate_(0), phase_for_{-1, -1, -1, -1, -1}, per_dt_(0), per_period_(0), per_swing_end_(1), phase_step_(0),
+      crouch_step_(0), gate_step_(0), from_{}, last_{} {
   bump_.start();
   lift_.start();
   take_rates(WalkInput<Real>().dt);
   state_ = WalkState<Real>{};
   state_.stance = Side::kLeft;
-  leg_length_ = pik_leg_length(p_.crouch, p_.geometry);
-  const Real h = Real(0.01);
-  length_slope_ = (pik_leg_length(p_.crouch + h, p_.geometry) - pik_leg_length(p_.crouch - h, p_.geometry)) / (2 * h);
+  using K = Kin<Real>;
+  using KReal = typename K::Type;
+  const KReal crouch = K::in(p_.crouch), h = KReal(0.01);
+  leg_length_ = K::out(pik_leg_length(crouch, p_.geometry));
+  length_slope_ = K::out((pik_leg_length(crouch + h, p_.geometry) - pik_leg_length(crouch - h, p_.geometry)) / (2 * h));
   shortening_per_m_ = 1 / length_slope_;
   inverse_length_ = 1 / leg_length_;
-  stance_kin_ = stance_kinematics(p_.crouch, p_.geometry);
+  stance_kin_ = converted<Real>(stance_kinematics(crouch, p_.geometry));
   angle_for_[0] = angle_for_[1] = angle_for_[2] = -1;  // no speed yet: taken at the first step
   a_ = b_ = 0;
 }
@@ -86,10 +122,10 @@ void WalkEngine<Real>::ramp_command(Real dt) {
   if (v_[0] != vx) v_[0] = toward(v_[0], vx, p_.accel_x * dt);
   if (v_[1] != vy) v_[1] = toward(v_[1], vy, p_.accel_y * dt);
   if (v_[2] != vyaw) v_[2] = toward(v_[2], vyaw, p_.accel_yaw * dt);
-  if (crouched_ != 1) crouched_ = toward(crouched_, Real(1), dt / p_.crouch_time);
+  if (crouched_ != 1) crouched_ = toward(crouched_, Real(1), crouch_step_);
   const bool step = crouched_ >= 1 && (asked || moving);
   const Real gate_target = step ? Real(1) : Real(0);
-  if (gate_ != gate_target) gate_ = toward(gate_, gate_target, dt / p_.start_time);
+  if (gate_ != gate_target) gate_ = toward(gate_, gate_target, gate_step_);
 }
 
 template <typename Real>
@@ -260,13 +296,17 @@ void WalkEngine<Real>::leg_pattern(Side side, const PhaseTerms& t, LegPik<Real>&
   pik = q;
 }
 
-// Divisions and sines only when dt, T or swing_end change (the constructor
-// takes them for WalkInput's 10 ms).
+// Divisions and sines only when dt, T, swing_end or the ramps' times
+// change (the constructor takes them for WalkInput's 10 ms).
 template <typename Real>
 void WalkEngine<Real>::take_rates(Real dt) {
   phase_for_[0] = dt;
   phase_for_[1] = p_.step_period;
   phase_for_[2] = p_.swing_end;
+  phase_for_[3] = p_.crouch_time;
+  phase_for_[4] = p_.start_time;
+  crouch_step_ = dt / p_.crouch_time;
+  gate_step_ = dt / p_.start_time;
   per_dt_ = dt > 0 ? Real(1) / dt : Real(0);
   per_period_ = Real(1) / p_.step_period;
   per_swing_end_ = Real(1) / p_.swing_end;
@@ -277,7 +317,9 @@ void WalkEngine<Real>::take_rates(Real dt) {
 
 template <typename Real>
 void WalkEngine<Real>::step(const WalkInput<Real>& in, WalkOutput<Real>& out) {
-  if (in.dt != phase_for_[0] || p_.step_period != phase_for_[1] || p_.swing_end != phase_for_[2]) take_rates(in.dt);
+  if (in.dt != phase_for_[0] || p_.step_period != phase_for_[1] || p_.swing_end != phase_for_[2] ||
+      p_.crouch_time != phase_for_[3] || p_.start_time != phase_for_[4])
+    take_rates(in.dt);
   ramp_command(in.dt);
   walk_part_done(WalkPart::kCommand);
   measure(in);
@@ -334,5 +376,6 @@ void WalkEngine<Real>::step(const WalkInput<Real>& in, WalkOutput<Real>& out) {
 
 template class WalkEngine<float>;
 template class WalkEngine<double>;
+template class WalkEngine<Fix16>;
 
 }  // namespace walk

@@ -22,8 +22,9 @@
 // the acceleration limits; stepping starts (the shift and the lift ramp in)
 // before the robot moves off and stops after it has come to rest.
 //
-// Target code: no heap, no STL; Real is float on the ATmega128, double on
-// the host.
+// Target code: no heap, no STL; Real is double on the host, Fix16 (Q15.16,
+// fix16.hpp) on the ATmega128 (issue 6's cycle: docs/walking.md), float
+// also builds.
 #pragma once
 #include "pik.hpp"
 #include "stance_angle.hpp"
@@ -171,9 +172,10 @@ class WalkEngine {
   // The step's half angle A and sideways angle b (atan2) for the ramped
   // speeds they were last taken for: taken again only when these change.
   Real angle_for_[3], a_, b_;
-  // 1 / dt, 1 / T, 1 / swing_end and the phase's step dt / T, taken again
-  // only when dt, T or swing_end change.
-  Real phase_for_[3], per_dt_, per_period_, per_swing_end_, phase_step_;
+  // 1 / dt, 1 / T, 1 / swing_end, the phase's step dt / T and the crouch's
+  // and the gate's ramp steps, taken again only when dt, T, swing_end,
+  // crouch_time or start_time change.
+  Real phase_for_[5], per_dt_, per_period_, per_swing_end_, phase_step_, crouch_step_, gate_step_;
   // sin(pi phase) and sin(pi phase / swing_end), the pattern's bumps, turned
   // on by a fixed angle a cycle rather than taken anew (a sine is 1,700
   // cycles on the ATmega128, a turn 4 multiplies).

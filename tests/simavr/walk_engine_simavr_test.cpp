@@ -1,7 +1,8 @@
 // The walking engine on the ATmega128: the real image
 // build/avr/walk_engine_bench.elf (tests/avr/walk_engine_bench) in simavr
-// walks the same closed loop as the host build of the same code (float on
-// both): the same steps, the same goals to a few mrad.
+// walks the same closed loop as the host build of the same code: in Fix16
+// (Q15.16, the AVR's type) the same goals to the mrad, and within 5 mrad of
+// the host's double engine with the same steps.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,21 +13,34 @@
 
 namespace {
 
+template <typename Real>
+walk_engine_bench::ClosedLoop<Real> walked() {
+  walk_engine_bench::ClosedLoop<Real> loop;
+  for (uint16_t n = 0; n < walk_engine_bench::kSteps; ++n) {
+    loop.sense();
+    loop.step();
+    loop.act();
+  }
+  return loop;
+}
+
 TEST(WalkEngineSimavr, TheAvrWalksTheSameStepsAsTheHostBuild) {
   tests::WalkEngineImage avr = tests::run_walk_engine_image();
   ASSERT_TRUE(avr.done) << avr.error;
-  walk_engine_bench::ClosedLoop<float> host;
-  for (uint16_t n = 0; n < walk_engine_bench::kSteps; ++n) {
-    host.sense();
-    host.step();
-    host.act();
-  }
-  EXPECT_GE(host.engine.state().steps, 4u) << "the loop walks: steps are taken in 3 s";
+  const walk_engine_bench::ClosedLoop<walk_engine_bench::AvrReal> host = walked<walk_engine_bench::AvrReal>();
+  const walk_engine_bench::ClosedLoop<double> exact = walked<double>();
+  EXPECT_GE(exact.engine.state().steps, 4u) << "the loop walks: steps are taken in 3 s";
   EXPECT_EQ(avr.report.steps_taken, host.engine.state().steps);
-  // avr-libc's float functions against glibc's: the same to a few mrad.
+  EXPECT_EQ(host.engine.state().steps, exact.engine.state().steps);
   for (int s = 0; s < 2; ++s)
-    for (int j = 0; j < walk::kLegServos; ++j)
-      EXPECT_NEAR(avr.report.last_goal_mrad[s][j], host.out.joints[s][j] * 1000.0f, 5.0) << "side " << s << " servo " << j;
+    for (int j = 0; j < walk::kLegServos; ++j) {
+      // Fix16 is integer arithmetic: the AVR's and the host's bits agree.
+      EXPECT_EQ(avr.report.last_goal_mrad[s][j], walk_engine_bench::mrad(host.out.joints[s][j]))
+          << "side " << s << " servo " << j;
+      // Q15.16 against double: 2^-16 rad steps, the sigmoid's table
+      // (docs/walking.md), within 5 mrad after 300 closed-loop cycles.
+      EXPECT_NEAR(avr.report.last_goal_mrad[s][j], exact.out.joints[s][j] * 1000.0, 5.0) << "side " << s << " servo " << j;
+    }
   // The cycles are make bench's figure (walk.control_cycle_cycles); here
   // only that they were measured at all.
   EXPECT_GT(avr.report.max_cycles, 1000u) << "a step that took no time measured nothing";

@@ -10,6 +10,14 @@
 
 namespace walk_engine_bench {
 
+// The engine's type on the ATmega128 (walk_engine.hpp): the image runs it,
+// the simavr test runs the same on the host.
+using AvrReal = walk::Fix16;
+
+// An angle in whole mrad, rounded half up.
+inline int16_t mrad(walk::Fix16 x) { return static_cast<int16_t>((x.raw * int32_t(1000) + 32768) >> 16); }
+inline int16_t mrad(float x) { return static_cast<int16_t>(x * 1000.0f + (x < 0 ? -0.5f : 0.5f)); }
+
 template <typename Real>
 struct ClosedLoop {
   walk::WalkEngine<Real> engine;

@@ -1,5 +1,5 @@
 // The walking engine's bench image for simavr (ATmega128, no OS): the
-// cm5_os walking engine in float, as the CM5 runs it, for 3 s of 10 ms
+// cm5_os walking engine in Fix16 (Q15.16), as the CM5 runs it, for 3 s of 10 ms
 // control cycles walking forward at 0.4 m/s in closed_loop.hpp's loop, each
 // step timed by Timer1 at the CPU clock. The figure is one
 // control cycle's engine work (issue 6: at most 1 ms = 16,000 cycles of the
@@ -23,7 +23,7 @@ namespace {
 
 using cycle_timer::now;
 
-walk_engine_bench::ClosedLoop<float> g_loop;
+walk_engine_bench::ClosedLoop<walk_engine_bench::AvrReal> g_loop;
 uint32_t g_overhead;   // cycles of one now()
 uint32_t g_part_start;  // when the part now ending began
 uint32_t g_part_cycles[walk::kWalkParts];  // this step's, per part
@@ -71,7 +71,7 @@ int main() {
   walk_engine_bench_report.steps_taken = g_loop.engine.state().steps;
   for (uint8_t s = 0; s < 2; ++s)
     for (uint8_t j = 0; j < walk::kLegServos; ++j)
-      walk_engine_bench_report.last_goal_mrad[s][j] = static_cast<int16_t>(g_loop.out.joints[s][j] * 1000.0f);
+      walk_engine_bench_report.last_goal_mrad[s][j] = walk_engine_bench::mrad(g_loop.out.joints[s][j]);
   walk_engine_bench_report.done = 1;
   cli();
   for (;;) sleep_cpu();
