@@ -33,7 +33,9 @@ struct Fix16 {
 
   int32_t raw;
 
-  constexpr Fix16() : raw(0) {}
+  // Uninitialised like a float (value-initialised, Fix16(), it is 0): the
+  // engine's scratch structs are not cleared a cycle.
+  Fix16() = default;
   constexpr Fix16(int value) : raw(static_cast<int32_t>(value) * kOne) {}
   constexpr Fix16(double value)
       : raw(static_cast<int32_t>(value * double(kOne) + (value < 0 ? -0.5 : 0.5))) {}
@@ -46,7 +48,7 @@ struct Fix16 {
 
 // raw(a) raw(b) 2^-16, rounded half up (floor(a b / 2^16 + 1/2)), modulo
 // 2^32 like the additions.
-inline int32_t fix16_multiply(int32_t a, int32_t b) {
+__attribute__((always_inline)) inline int32_t fix16_multiply(int32_t a, int32_t b) {
 #if defined(__AVR__)
   // The unsigned 48-bit product's bytes 1-5 by columns (each column's byte
   // products into a 3-byte window), 2^15 added for the rounding; then the
@@ -105,6 +107,9 @@ inline constexpr Fix16 operator-(Fix16 a) { return Fix16::from_raw(-a.raw); }
 __attribute__((always_inline)) inline Fix16 operator*(Fix16 a, Fix16 b) {
   return Fix16::from_raw(fix16_multiply(a.raw, b.raw));
 }
+// By a small integer: exact, a shift or two for a constant (2 a, a 2).
+inline constexpr Fix16 operator*(int k, Fix16 a) { return Fix16::from_raw(static_cast<int32_t>(k) * a.raw); }
+inline constexpr Fix16 operator*(Fix16 a, int k) { return Fix16::from_raw(a.raw * static_cast<int32_t>(k)); }
 inline Fix16 operator/(Fix16 a, Fix16 b) { return fix16_divide(a, b); }
 inline Fix16& operator+=(Fix16& a, Fix16 b) { return a = a + b; }
 inline Fix16& operator-=(Fix16& a, Fix16 b) { return a = a - b; }

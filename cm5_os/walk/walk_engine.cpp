@@ -12,7 +12,7 @@ namespace {
 
 template <typename Real>
 Real smooth_unit(Real u) {  // 0 -> 1 with zero slope at both ends, u in [0, 1]
-  return u * u * (Real(3) - Real(2) * u);
+  return u * u * (3 - 2 * u);
 }
 
 template <typename Real>
@@ -137,14 +137,8 @@ void WalkEngine<Real>::measure(const WalkInput<Real>& in) {
     rate_[1] = in.roll_rate;
   }
   if (!in.joints_valid) return;
-  const bool upright = p_.stance_from_imu && in.imu_valid;
-  for (uint8_t s = 0; s < 2; ++s) {
-    const StanceAngles<Real> a = upright ? stance_angles_pik_upright(in.joints[s], in.trunk_pitch, in.trunk_roll, stance_kin_)
-                                         : stance_angles_pik(in.joints[s], stance_kin_);
-    sagittal_[s].add(a.sagittal, in.dt);
-    frontal_[s].add(a.frontal, in.dt);
-  }
   const uint8_t st = index(state_.stance);
+  sample_leg(st, in);
   const Real ahead = in.joints_age * per_dt_;  // in sample intervals
   theta_rate_ = sagittal_[st].samples < 2 ? Real(0) : (sagittal_[st].last - sagittal_[st].previous) * per_dt_;
   state_.theta_s = sagittal_[st].extrapolate(ahead);
@@ -152,8 +146,30 @@ void WalkEngine<Real>::measure(const WalkInput<Real>& in) {
   frontal_limiter_.sample(state_.beta);
 }
 
+// One leg's stance angles into its predictors. The stance leg's every
+// cycle; the swing leg's only in the cycle its step ends (exchange_legs):
+// its predictors' two samples as the new stance leg's are that one and the
+// next cycle's, so the ones before never count.
 template <typename Real>
-void WalkEngine<Real>::exchange_legs() {
+void WalkEngine<Real>::sample_leg(uint8_t s, const WalkInput<Real>& in) {
+  const bool upright = p_.stance_from_imu && in.imu_valid;
+  const StanceAngles<Real> a = upright ? stance_angles_pik_upright(in.joints[s], in.trunk_pitch, in.trunk_roll, stance_kin_)
+                                       : stance_angles_pik(in.joints[s], stance_kin_);
+  sagittal_[s].add(a.sagittal, in.dt);
+  frontal_[s].add(a.frontal, in.dt);
+}
+
+template <typename Real>
+void WalkEngine<Real>::exchange_legs(const WalkInput<Real>& in) {
+  // The swing leg's sample of this cycle (measure() took the stance
+  // leg's); no reading, no line to extrapolate along.
+  const uint8_t swing = index(other(state_.stance));
+  if (in.joints_valid) {
+    sample_leg(swing, in);
+  } else {
+    sagittal_[swing].reset();
+    frontal_[swing].reset();
+  }
   for (uint8_t s = 0; s < 2; ++s) from_[s] = last_[s];
   state_.stance = other(state_.stance);
   state_.phase = 0;
@@ -260,7 +276,7 @@ void WalkEngine<Real>::control(PhaseTerms& t) {
 // One leg's PIK values at this phase (see the header): from `from_` to this
 // step's targets, the bumps on top, the controllers' terms ramped in.
 template <typename Real>
-void WalkEngine<Real>::leg_pattern(Side side, const PhaseTerms& t, LegPik<Real>& pik) {
+void WalkEngine<Real>::leg_pattern(Side side, const PhaseTerms& t) {
   const Real phi = state_.phase;
   const bool stance = side == state_.stance;
   const LegPik<Real>& f = from_[index(side)];
@@ -268,8 +284,8 @@ void WalkEngine<Real>::leg_pattern(Side side, const PhaseTerms& t, LegPik<Real>&
 
   // Pattern space: leg angles from the vertical; the lean is taken off in
   // step() (pelvis frame = world frame turned by the lean). A value
-  // going to 0 is f (1 - u).
-  LegPik<Real> q;
+  // going to 0 is f (1 - u). Into last_, the next step's `from_`.
+  LegPik<Real>& q = last_[index(side)];
   if (stance) {
     q.leg_pitch = mix(f.leg_pitch, a_, phi);
     q.shortening = mix(f.shortening, t.crouch, s) + t.stance_shortening;
@@ -292,8 +308,6 @@ void WalkEngine<Real>::leg_pattern(Side side, const PhaseTerms& t, LegPik<Real>&
     q.leg_roll = mix(f.leg_roll, t.roll_step + t.side_step, swing_s) + t.shift;
     q.hip_yaw = t.yaw_step != 0 ? mix(f.hip_yaw, t.yaw_step, swing_s) : f.hip_yaw * t.rest_swing_s;
   }
-  last_[index(side)] = q;
-  pik = q;
 }
 
 // Divisions and sines only when dt, T, swing_end or the ramps' times
@@ -342,21 +356,20 @@ void WalkEngine<Real>::step(const WalkInput<Real>& in, WalkOutput<Real>& out) {
     bump_.stop();
     waited_ += in.dt;
   }
-  if (step_ends(p_.contact_sync && gate_ > 0, p_.sync, state_.phase, waited_, swing_contact)) exchange_legs();
+  if (step_ends(p_.contact_sync && gate_ > 0, p_.sync, state_.phase, waited_, swing_contact)) exchange_legs(in);
   walk_part_done(WalkPart::kControllers);  // 7.5.1
   PhaseTerms terms;
   phase_terms(terms);
   walk_part_done(WalkPart::kPattern);
   control(terms);
   walk_part_done(WalkPart::kControllers);
-  LegPik<Real> pik[2];
-  for (uint8_t s = 0; s < 2; ++s) leg_pattern(s == 0 ? Side::kLeft : Side::kRight, terms, pik[s]);
+  for (uint8_t s = 0; s < 2; ++s) leg_pattern(s == 0 ? Side::kLeft : Side::kRight, terms);
   walk_part_done(WalkPart::kPattern);
   for (uint8_t s = 0; s < 2; ++s) {
     // PIK to the seven servos (pik_to_joints, leg_servo_angles): the two
     // knee servos take the shortening each; the lean turns the hip pitch
     // and cancels in the ankle's (foot pitch - leg pitch).
-    const LegPik<Real>& p = pik[s];
+    const LegPik<Real>& p = last_[s];
     Real* servo = out.joints[s];
     servo[0] = p.hip_yaw;
     servo[1] = p.leg_roll;

@@ -139,7 +139,8 @@ class WalkEngine {
   void take_rates(Real dt);
   void ramp_command(Real dt);
   void measure(const WalkInput<Real>& in);
-  void exchange_legs();
+  void sample_leg(uint8_t s, const WalkInput<Real>& in);
+  void exchange_legs(const WalkInput<Real>& in);
   // What both legs' patterns share at this phase: computed once a cycle.
   struct PhaseTerms {
     Real s, rest_s, bump, swing_s, rest_swing_s, lift, ramp_in;  // the phase's courses (leg_pattern); rest = 1 - it
@@ -150,7 +151,7 @@ class WalkEngine {
   };
   void phase_terms(PhaseTerms& t);
   void control(PhaseTerms& t);
-  void leg_pattern(Side side, const PhaseTerms& t, LegPik<Real>& pik);
+  void leg_pattern(Side side, const PhaseTerms& t);
 
   WalkParameters<Real> p_;
   WalkCommand<Real> command_;

@@ -5,7 +5,7 @@
 // control cycle's engine work (issue 6: at most 1 ms = 16,000 cycles of the
 // 10 ms cycle), in walk_engine_bench_report, then `done`; and per part of
 // the cycle (walk_probe.hpp), this image's walk_part_done marking each
-// part's end.
+// part's end (its own time between its timer reads not in the cycle's).
 #include <avr/interrupt.h>
 #include <avr/io.h>
 #include <avr/sleep.h>
@@ -27,6 +27,7 @@ walk_engine_bench::ClosedLoop<walk_engine_bench::AvrReal> g_loop;
 uint32_t g_overhead;   // cycles of one now()
 uint32_t g_part_start;  // when the part now ending began
 uint32_t g_part_cycles[walk::kWalkParts];  // this step's, per part
+uint32_t g_probe_cycles;  // this step's in the probe between its timer reads (not the engine's)
 
 }  // namespace
 
@@ -36,6 +37,7 @@ void walk::walk_part_done(walk::WalkPart part) {
   const uint32_t t = now();
   g_part_cycles[static_cast<uint8_t>(part)] += t - g_part_start - g_overhead;
   g_part_start = now();
+  g_probe_cycles += g_part_start - t;
 }
 
 int main() {
@@ -52,11 +54,14 @@ int main() {
     g_loop.sense();
     const uint32_t start = now();
     g_part_start = start;
+    g_probe_cycles = 0;
     for (uint8_t p = 0; p < walk::kWalkParts; ++p) g_part_cycles[p] = 0;
     asm volatile("" ::: "memory");
     g_loop.step();
     asm volatile("" ::: "memory");
-    uint32_t took = now() - start - overhead;
+    // The engine's work: the probes' own between their timer reads taken
+    // off (their calls and returns stay in).
+    uint32_t took = now() - start - overhead - g_probe_cycles;
     if (took > max) max = took;
     total += took;
     for (uint8_t p = 0; p < walk::kWalkParts; ++p) {
