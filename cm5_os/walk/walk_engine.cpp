@@ -27,6 +27,17 @@ Real toward(Real x, Real target, Real step) {
   return target;
 }
 
+// A ramp's step a cycle. In Fix16 one step of 2^-16 more: dt = 10 ms is
+// 655 steps there (0.0099945 s), so a ramp of a whole number of cycles in
+// double (the crouch's 100, the gate's, 0.4 m/s at 0.4 m/s^2) would take
+// one cycle more, and the walk would start a cycle late (5 mrad on the
+// ankles against the double engine, tests/unit/walk_fix16_test.cpp).
+template <typename Real>
+Real ramp_step(Real step) {
+  return step;
+}
+inline Fix16 ramp_step(Fix16 step) { return Fix16::from_raw(step.raw + 1); }
+
 template <typename Real>
 Real mix(Real from, Real to, Real u) {
   return from + (to - from) * u;
@@ -119,9 +130,9 @@ void WalkEngine<Real>::ramp_command(Real dt) {
   const bool ready = crouched_ >= 1 && gate_ >= 1;
   const Real vx = ready ? command_.vx : Real(0), vy = ready ? command_.vy : Real(0);
   const Real vyaw = ready ? command_.vyaw : Real(0);
-  if (v_[0] != vx) v_[0] = toward(v_[0], vx, p_.accel_x * dt);
-  if (v_[1] != vy) v_[1] = toward(v_[1], vy, p_.accel_y * dt);
-  if (v_[2] != vyaw) v_[2] = toward(v_[2], vyaw, p_.accel_yaw * dt);
+  if (v_[0] != vx) v_[0] = toward(v_[0], vx, ramp_step(p_.accel_x * dt));
+  if (v_[1] != vy) v_[1] = toward(v_[1], vy, ramp_step(p_.accel_y * dt));
+  if (v_[2] != vyaw) v_[2] = toward(v_[2], vyaw, ramp_step(p_.accel_yaw * dt));
   if (crouched_ != 1) crouched_ = toward(crouched_, Real(1), crouch_step_);
   const bool step = crouched_ >= 1 && (asked || moving);
   const Real gate_target = step ? Real(1) : Real(0);
@@ -319,8 +330,8 @@ void WalkEngine<Real>::take_rates(Real dt) {
   phase_for_[2] = p_.swing_end;
   phase_for_[3] = p_.crouch_time;
   phase_for_[4] = p_.start_time;
-  crouch_step_ = dt / p_.crouch_time;
-  gate_step_ = dt / p_.start_time;
+  crouch_step_ = ramp_step(dt / p_.crouch_time);
+  gate_step_ = ramp_step(dt / p_.start_time);
   per_dt_ = dt > 0 ? Real(1) / dt : Real(0);
   per_period_ = Real(1) / p_.step_period;
   per_swing_end_ = Real(1) / p_.swing_end;

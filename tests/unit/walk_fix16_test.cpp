@@ -1,0 +1,139 @@
+// cm5_os/walk/fix16.hpp: Q15.16 arithmetic against int64 and <cmath>, the
+// sigmoid's table against eq. 7.30, and the walking engine in Fix16 (the
+// ATmega128's build) against the double engine in a closed loop: forward,
+// sideways, turning, with the IMU's tilt and rates. (The AVR's inline
+// multiply is the host's to the bit: tests/simavr/walk_engine_simavr_test.)
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <random>
+
+#include "cm5_os/walk/fix16.hpp"
+#include "cm5_os/walk/walk_controllers.hpp"
+#include "cm5_os/walk/walk_engine.hpp"
+
+namespace {
+
+using walk::Fix16;
+
+double d(Fix16 x) { return x.to_double(); }
+
+TEST(WalkFix16, ConstantsRoundToTheNearestStep) {
+  EXPECT_EQ(Fix16(1).raw, 65536);
+  EXPECT_EQ(Fix16(-3).raw, -3 * 65536);
+  EXPECT_EQ(Fix16(0.5).raw, 32768);
+  EXPECT_EQ(Fix16(-0.271).raw, -17760);  // -17760.256
+  EXPECT_EQ(Fix16(1.0 / 3).raw, 21845);  // 21845.33
+  EXPECT_EQ(Fix16().raw, 0) << "value-initialised";
+}
+
+TEST(WalkFix16, ProductsAreRoundedHalfUpAndSumsWrapLikeInt32) {
+  std::mt19937 rng(6);
+  std::uniform_int_distribution<int32_t> any(-(1 << 24), 1 << 24);
+  for (int i = 0; i < 20000; ++i) {
+    const int32_t a = any(rng), b = any(rng) / 64;
+    const int64_t exact = int64_t(a) * b;
+    const Fix16 p = Fix16::from_raw(a) * Fix16::from_raw(b);
+    // floor(a b / 2^16 + 1/2)
+    const double want = std::floor(double(exact) / 65536.0 + 0.5);
+    ASSERT_EQ(p.raw, int32_t(want)) << a << " x " << b;
+  }
+  EXPECT_EQ((Fix16(0.5) * Fix16(-0.5)).raw, -16384);
+  EXPECT_EQ((Fix16(-1) * Fix16::from_raw(1)).raw, -1);
+  EXPECT_EQ((Fix16::from_raw(1) * Fix16(0.5)).raw, 1) << "half a step rounds up";
+  EXPECT_EQ((Fix16::from_raw(-1) * Fix16(0.5)).raw, 0) << "-half a step rounds up too";
+  EXPECT_EQ((2 * Fix16(0.75)).raw, Fix16(1.5).raw);
+  EXPECT_EQ((Fix16(-0.75) * 3).raw, Fix16(-2.25).raw);
+  EXPECT_EQ((1 - Fix16(0.25)).raw, Fix16(0.75).raw);
+}
+
+TEST(WalkFix16, DivisionIsWithinAStepAndByZeroSaturates) {
+  // Against the quotient of the operands as they are (0.01 is 655 steps).
+  for (double a : {1.0, 0.01, -1.0, 0.4, -25.0})  // (all within range)
+    for (double b : {0.01, 0.271, -0.1, 7.0, -0.003})
+      EXPECT_NEAR(d(Fix16(a) / Fix16(b)), d(Fix16(a)) / d(Fix16(b)), 1.6e-5) << a << " / " << b;
+  EXPECT_EQ((Fix16(1) / Fix16(0)).raw, INT32_MAX);
+  EXPECT_EQ((Fix16(-1) / Fix16(0)).raw, INT32_MIN);
+}
+
+TEST(WalkFix16, FunctionsMatchCmath) {
+  for (double x = -7; x <= 7; x += 0.013) {
+    EXPECT_NEAR(d(walk::km::sin(Fix16(x))), std::sin(x), 3e-5) << x;
+    EXPECT_NEAR(d(walk::km::cos(Fix16(x))), std::cos(x), 3e-5) << x;
+  }
+  for (double y = -30; y <= 30; y += 0.37)
+    for (double x : {-20.0, -1.0, -0.01, 0.02, 0.5, 3.0, 25.0})
+      EXPECT_NEAR(d(walk::km::atan2(Fix16(y), Fix16(x))), std::atan2(y, x), 1e-3 * std::max(1.0, std::fabs(x))) << y << " " << x;
+  for (double x : {0.0, 1e-4, 0.25, 2.0, 3.99, 4.0, 100.0, 3000.0})
+    EXPECT_NEAR(d(walk::km::sqrt(Fix16(x))), std::sqrt(d(Fix16(x))), 3e-5 * std::max(1.0, std::sqrt(x))) << x;
+}
+
+TEST(WalkFix16, SigmoidTableIsWithin8e4OfEq730) {
+  double worst = 0;
+  for (double t = -12; t <= 12; t += 0.001) {
+    const double want = 1 / (1 + std::exp(-t));
+    worst = std::max(worst, std::fabs(d(walk::sigmoid(Fix16(t))) - want));
+  }
+  EXPECT_LT(worst, 8e-4);
+  EXPECT_GT(worst, 1e-5) << "a table, not the function";
+  EXPECT_EQ(walk::sigmoid(Fix16(0)).raw, 32768);
+  EXPECT_EQ(walk::sigmoid(Fix16(2)).raw + walk::sigmoid(Fix16(-2)).raw, 65536) << "symmetric";
+}
+
+// The engine in a closed loop (the goals back as the present positions, a
+// trunk rocking with the steps, contact at 90 % of a step): Fix16 and
+// double side by side, every goal of every cycle compared.
+template <typename Real>
+struct Loop {
+  walk::WalkEngine<Real> engine;
+  walk::WalkInput<Real> in;
+  walk::WalkOutput<Real> out{};
+
+  void step(int k, double vx, double vy, double vyaw) {
+    walk::WalkCommand<Real> c;
+    c.vx = Real(vx);
+    c.vy = Real(vy);
+    c.vyaw = Real(vyaw);
+    engine.set_command(c);
+    const double t = k * 0.01;
+    in.dt = Real(0.01);
+    in.imu_valid = true;
+    in.trunk_pitch = Real(0.03 * std::sin(7 * t));
+    in.trunk_roll = Real(0.05 * std::sin(11.6 * t));
+    in.pitch_rate = Real(0.21 * std::cos(7 * t));
+    in.roll_rate = Real(0.58 * std::cos(11.6 * t));
+    const uint8_t stance = engine.state().stance == walk::Side::kLeft ? 0 : 1;
+    in.contacts = static_cast<uint8_t>(0x0F << (4 * stance));
+    if (engine.state().phase >= Real(0.9)) in.contacts = 0xFF;
+    engine.step(in, out);
+    for (int s = 0; s < 2; ++s)
+      for (int j = 0; j < walk::kLegServos; ++j) in.joints[s][j] = out.joints[s][j];
+    in.joints_valid = true;
+    in.joints_age = Real(0.01);
+  }
+};
+
+
+
+TEST(WalkFix16, TheEngineInFix16FollowsTheDoubleEngineWithin2Mrad) {
+  Loop<Fix16> fixed;
+  Loop<double> exact;
+  double worst = 0;
+  for (int k = 0; k < 1500; ++k) {  // 15 s: the crouch, stepping in place, then each command
+    const double vx = k < 500 ? 0.45 : 0.2, vy = k >= 700 && k < 1000 ? 0.15 : 0, vyaw = k >= 1100 ? 0.6 : 0;
+    fixed.step(k, vx, vy, vyaw);
+    exact.step(k, vx, vy, vyaw);
+    ASSERT_EQ(fixed.engine.state().steps, exact.engine.state().steps) << "cycle " << k;
+    for (int s = 0; s < 2; ++s)
+      for (int j = 0; j < walk::kLegServos; ++j)
+        worst = std::max(worst, std::fabs(d(fixed.out.joints[s][j]) - exact.out.joints[s][j]));
+  }
+  EXPECT_GE(exact.engine.state().steps, 40u) << "it walked";
+  // Measured 1.25 mrad (a sideways step's end); without ramp_step's extra
+  // step the walk starts a cycle late and it is 5.0.
+  EXPECT_LT(worst, 2e-3) << "rad, the largest difference of any goal in any cycle";
+}
+
+}  // namespace
