@@ -6,12 +6,21 @@ namespace walk {
 
 namespace {
 
-// sig(k / 4) for k = 0..32, in 2^-16 steps (eq. 7.30).
+// sig(k / 4) for k = 0..32, in 2^-16 steps (eq. 7.30). 16-bit entries:
+// a word from flash is one LPM pair, a 32-bit one a memcpy_P (90 cycles).
 constexpr uint8_t kSigmoidSteps = 32;
-const int32_t kSigmoid[kSigmoidSteps + 1] MCU_FLASH = {
+const uint16_t kSigmoid[kSigmoidSteps + 1] MCU_FLASH = {
     32768, 36843, 40793, 44511, 47911, 50941, 53581, 55834, 57724, 59287, 60565,
     61598, 62428, 63090, 63615, 64030, 64357, 64614, 64816, 64974, 65097, 65194,
     65269, 65328, 65374, 65410, 65438, 65459, 65476, 65489, 65500, 65508, 65514};
+
+// sin(pi k / 64) for k = 0..33 (33: the mirror of 31, for the step past
+// 1/2), in 2^-16 steps; the peak, 1, as 65535 to fit 16 bits.
+constexpr uint8_t kSineSteps = 32;
+const uint16_t kSinePi[kSineSteps + 2] MCU_FLASH = {
+    0,     3216,  6424,  9616,  12785, 15924, 19024, 22078, 25080, 28020, 30893, 33692,
+    36410, 39040, 41576, 44011, 46341, 48559, 50660, 52639, 54491, 56212, 57798, 59244,
+    60547, 61705, 62714, 63572, 64277, 64827, 65220, 65457, 65535, 65457};
 
 constexpr int32_t kPi16 = 205887;  // pi 2^16
 
@@ -36,6 +45,18 @@ Fix16 sigmoid(Fix16 t) {
     v = lo + static_cast<int32_t>((static_cast<uint32_t>(static_cast<uint16_t>(hi - lo)) * fraction + 0x2000) >> 14);
   }
   return Fix16::from_raw(negative ? Fix16::kOne - v : v);
+}
+
+Fix16 sin_pi_unit(Fix16 u) {
+  int32_t r = u.raw;
+  if (r <= 0 || r >= Fix16::kOne) return Fix16(0);
+  if (r > Fix16::kOne / 2) r = Fix16::kOne - r;  // sin(pi (1 - u)) = sin(pi u)
+  const uint8_t index = static_cast<uint8_t>(r >> 10);  // 64ths, 0..32
+  const uint16_t fraction = static_cast<uint16_t>(r & 0x3FF);
+  const int32_t lo = mcu::flash_read(&kSinePi[index]), hi = mcu::flash_read(&kSinePi[index + 1]);
+  // |hi - lo| < 2^12, the fraction < 2^10: a 16 x 16 product.
+  const int16_t rise = static_cast<int16_t>(hi - lo);
+  return Fix16::from_raw(lo + ((static_cast<int32_t>(rise) * fraction + 0x200) >> 10));
 }
 
 namespace km {

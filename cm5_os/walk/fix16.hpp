@@ -132,6 +132,12 @@ inline Fix16 to_fix16(Fix16 x) { return x; }
 // expf and a division (some 900 cycles).
 Fix16 sigmoid(Fix16 t);
 
+// sin(pi u) for u in [0, 1] (the walk pattern's bumps, walk_engine.hpp) by
+// a table in flash: steps of 1/64 over [0, 1/2], linear between, mirrored,
+// 0 outside [0, 1]; within 3.2e-4 (tests/unit/walk_fix16_test.cpp), against 4 multiplies a
+// cycle to turn the double engine's recurrence on.
+Fix16 sin_pi_unit(Fix16 u);
+
 namespace km {
 
 // Through Q3.28 (fixed.hpp): for the engine's constants, not its cycle.

@@ -11,7 +11,7 @@ __attribute__((weak)) void walk_part_done(WalkPart) {}
 namespace {
 
 template <typename Real>
-Real smooth_unit(Real u) {  // 0 -> 1 with zero slope at both ends, u in [0, 1]
+__attribute__((always_inline)) inline Real smooth_unit(Real u) {  // 0 -> 1 with zero slope at both ends, u in [0, 1]
   return u * u * (3 - 2 * u);
 }
 
@@ -21,7 +21,7 @@ Real smooth(Real u) {
 }
 
 template <typename Real>
-Real toward(Real x, Real target, Real step) {
+__attribute__((always_inline)) inline Real toward(Real x, Real target, Real step) {
   if (x < target - step) return x + step;
   if (x > target + step) return x - step;
   return target;
@@ -39,7 +39,7 @@ Real ramp_step(Real step) {
 inline Fix16 ramp_step(Fix16 step) { return Fix16::from_raw(step.raw + 1); }
 
 template <typename Real>
-Real mix(Real from, Real to, Real u) {
+__attribute__((always_inline)) inline Real mix(Real from, Real to, Real u) {
   return from + (to - from) * u;
 }
 
@@ -85,6 +85,21 @@ StanceKinematics<Real> converted(const StanceKinematics<typename Kin<Real>::Type
   r.lower_knee = Kin<Real>::out(k.lower_knee);
   return r;
 }
+
+// The pattern's bumps, sin(pi phase) and sin(pi phase / swing_end): in
+// double (and float) turned on by a fixed angle a cycle (walk_engine.hpp's
+// Turning), in Fix16 by a table (fix16.hpp: one 16 x 16 multiply, not the
+// turn's four of 32 x 32).
+template <typename Real>
+struct BumpTable {
+  static constexpr bool kOn = false;
+  static Real sine(Real) { return Real(0); }
+};
+template <>
+struct BumpTable<Fix16> {
+  static constexpr bool kOn = true;
+  static Fix16 sine(Fix16 u) { return sin_pi_unit(u); }
+};
 
 inline Side other(Side s) { return s == Side::kLeft ? Side::kRight : Side::kLeft; }
 inline uint8_t index(Side s) { return s == Side::kLeft ? 0 : 1; }
@@ -197,12 +212,12 @@ void WalkEngine<Real>::phase_terms(PhaseTerms& t) {
   const Real phi = state_.phase, T = p_.step_period;
   t.s = smooth_unit(phi);  // the phase is in [0, 1]
   t.rest_s = 1 - t.s;
-  t.bump = bump_.sin;
+  t.bump = BumpTable<Real>::kOn ? BumpTable<Real>::sine(phi) : bump_.sin;
   Real swing_u = phi * per_swing_end_;
   if (swing_u > 1) swing_u = 1;  // (the phase is never negative)
   t.swing_s = smooth_unit(swing_u);
   t.rest_swing_s = 1 - t.swing_s;
-  t.lift = lift_.sin;
+  t.lift = BumpTable<Real>::kOn ? BumpTable<Real>::sine(swing_u) : lift_.sin;
   t.ramp_in = phi < Real(0.15) ? smooth_unit(phi * Real(1 / 0.15)) : Real(1);
   // A = atan(vx T / 2 / l), b = atan(vy T / l): only when the speeds move.
   if (v_[0] != angle_for_[0] || v_[1] != angle_for_[1] || T != angle_for_[2]) {
@@ -358,10 +373,12 @@ void WalkEngine<Real>::step(const WalkInput<Real>& in, WalkOutput<Real>& out) {
   const bool swing_contact = corners >= 3 || (corners >= 2 && last_corners_ >= 2);
   last_corners_ = corners;
   state_.phase += phase_step_;
-  bump_.advance();
-  const bool swung = state_.phase * per_swing_end_ >= 1;
-  if (swung) lift_.stop();
-  else lift_.advance();
+  if (!BumpTable<Real>::kOn) {
+    bump_.advance();
+    const bool swung = state_.phase * per_swing_end_ >= 1;
+    if (swung) lift_.stop();
+    else lift_.advance();
+  }
   if (state_.phase >= 1) {
     state_.phase = 1;
     bump_.stop();

@@ -82,6 +82,20 @@ TEST(WalkFix16, SigmoidTableIsWithin8e4OfEq730) {
   EXPECT_EQ(walk::sigmoid(Fix16(2)).raw + walk::sigmoid(Fix16(-2)).raw, 65536) << "symmetric";
 }
 
+TEST(WalkFix16, SineTableIsWithin32e5OfSinPiU) {
+  double worst = 0;
+  for (double u = 0; u <= 1; u += 1e-4) {
+    worst = std::max(worst, std::fabs(d(walk::sin_pi_unit(Fix16(u))) - std::sin(M_PI * u)));
+    EXPECT_GE(walk::sin_pi_unit(Fix16(u)).raw, 0) << u;
+  }
+  EXPECT_LT(worst, 3.2e-4);  // (pi / 64)^2 / 8 = 3.0e-4, and the steps
+  EXPECT_GT(worst, 1e-5) << "a table, not the function";
+  EXPECT_EQ(walk::sin_pi_unit(Fix16(0)).raw, 0);
+  EXPECT_EQ(walk::sin_pi_unit(Fix16(1)).raw, 0);
+  EXPECT_EQ(walk::sin_pi_unit(Fix16(1.5)).raw, 0) << "outside [0, 1]: 0, as the phase's bumps stop";
+  EXPECT_EQ(walk::sin_pi_unit(Fix16(0.3)).raw, walk::sin_pi_unit(Fix16(0.7)).raw) << "mirrored";
+}
+
 // The engine in a closed loop (the goals back as the present positions, a
 // trunk rocking with the steps, contact at 90 % of a step): Fix16 and
 // double side by side, every goal of every cycle compared.
