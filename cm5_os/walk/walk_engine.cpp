@@ -38,9 +38,18 @@ Real ramp_step(Real step) {
 }
 inline Fix16 ramp_step(Fix16 step) { return Fix16::from_raw(step.raw + 1); }
 
+// x g, with the multiply left out where g is 1 or 0: the gate and the
+// stance terms' ramp are 1 through most of a walk and 0 at a step's start,
+// and u = 0 at a step's start. The same values as the product (x 1 = x,
+// x 0 = 0 but for the sign of a zero).
+template <typename Real>
+__attribute__((always_inline)) inline Real scaled(Real x, Real g) {
+  return g == 1 ? x : (g == 0 ? Real(0) : x * g);
+}
+
 template <typename Real>
 __attribute__((always_inline)) inline Real mix(Real from, Real to, Real u) {
-  return from + (to - from) * u;
+  return u == 0 ? from : from + (to - from) * u;
 }
 
 // atan(x) for the step angles, |x| < 0.4 (A = atan(vx T / 2 l) at 0.6 m/s
@@ -237,10 +246,10 @@ void WalkEngine<Real>::phase_terms(PhaseTerms& t) {
   t.roll_step = (swing_left == (b_ > 0)) ? b_ : Real(0);
   t.yaw_step = (swing_left == (c > 0)) ? c : Real(0);
   const Real crouched = crouched_ >= 1 ? Real(1) : smooth(crouched_);
-  t.crouch = p_.crouch * crouched;
+  t.crouch = scaled(p_.crouch, crouched);
   t.lean = 0;
   if (p_.torso_lean != 0 || p_.lean_per_vx != 0) t.lean = p_.torso_lean * crouched + p_.lean_per_vx * v_[0];
-  t.shift = p_.sway * gate_ * t.bump;
+  t.shift = scaled(p_.sway, gate_) * t.bump;
   if (state_.stance == Side::kLeft) t.shift = -t.shift;
 }
 
@@ -252,23 +261,23 @@ void WalkEngine<Real>::control(PhaseTerms& t) {
   const Real a = a_, theta_s = state_.theta_s;
   state_.theta_ref = -a + 2 * a * state_.phase;
   const Real theta_ref = state_.theta_ref;
-  const Real in = t.ramp_in * gate_;  // the stance terms ramp in over the step's first 15 %
+  const Real in = scaled(t.ramp_in, gate_);  // the stance terms ramp in over the step's first 15 %
   t.stance_foot_pitch = t.stance_foot_roll = t.stance_shortening = 0;
   if (p_.ankle_control) {
-    state_.ankle_offset = -ankle_torque(p_.ankle_kp, theta_ref, theta_s) * in;
+    state_.ankle_offset = scaled(-ankle_torque(p_.ankle_kp, theta_ref, theta_s), in);
     t.stance_foot_pitch = state_.ankle_offset;
   }
   if (p_.stance_length_control) {
     const Real dl = stance_length_change(p_.stance_ke, p_.stance_ktheta, theta_s, theta_ref);
     state_.stance_change = dl;
-    t.stance_shortening = dl * shortening_per_m_ * in;
+    t.stance_shortening = scaled(dl * shortening_per_m_, in);
   }
   t.side_step = 0;
   if (p_.gyro_damping) {
     // Falling forward (pitch rate +): the toes down push the body back;
     // falling right (roll rate +): the sole's right edge down pushes it left.
-    t.stance_foot_pitch += p_.gyro_pitch * rate_[0] * in;
-    t.stance_foot_roll = p_.gyro_roll * rate_[1] * in;
+    t.stance_foot_pitch += scaled(p_.gyro_pitch * rate_[0], in);
+    t.stance_foot_roll = scaled(p_.gyro_roll * rate_[1], in);
     // Rolling right (rate +) the swing foot lands further right (roll -).
     t.side_step = -p_.gyro_step * rate_[1];
   }
@@ -282,20 +291,20 @@ void WalkEngine<Real>::control(PhaseTerms& t) {
   // The left swing leg (right stance) goes out with roll +, the right one
   // with roll -.
   if (state_.stance == Side::kRight)
-    t.side_step = km::clamp(t.side_step, -p_.gyro_step_max, outward) * gate_;
+    t.side_step = scaled(km::clamp(t.side_step, -p_.gyro_step_max, outward), gate_);
   else
-    t.side_step = km::clamp(t.side_step, -outward, p_.gyro_step_max) * gate_;
+    t.side_step = scaled(km::clamp(t.side_step, -outward, p_.gyro_step_max), gate_);
   t.landing = -a;
-  if (p_.step_length_control) t.landing = symmetric_swing_angle(p_.step_gain * gate_, -a, theta_s, theta_ref);
+  if (p_.step_length_control) t.landing = symmetric_swing_angle(scaled(p_.step_gain, gate_), -a, theta_s, theta_ref);
   if (p_.capture_step && p_.capture_pitch != 0) {
     // The capture point's offset, (theta_s rate) / omega_0, as an angle:
     // running faster than the reference, the foot lands further forward.
-    t.landing -= km::clamp(p_.capture_pitch * (theta_rate_ - ref_rate_), -p_.capture_max, p_.capture_max) * gate_;
+    t.landing -= scaled(km::clamp(p_.capture_pitch * (theta_rate_ - ref_rate_), -p_.capture_max, p_.capture_max), gate_);
   }
   state_.swing_landing = t.landing;
   Real clearance = p_.clearance;
   if (p_.frontal_limit) clearance = frontal_limiter_.clearance(p_.frontal_gain, p_.clearance_min, p_.clearance_max);
-  t.clearance = clearance * gate_;
+  t.clearance = scaled(clearance, gate_);
   state_.clearance = t.clearance;
 }
 
@@ -315,24 +324,24 @@ void WalkEngine<Real>::leg_pattern(Side side, const PhaseTerms& t) {
   if (stance) {
     q.leg_pitch = mix(f.leg_pitch, a_, phi);
     q.shortening = mix(f.shortening, t.crouch, s) + t.stance_shortening;
-    q.foot_pitch = f.foot_pitch * t.rest_s + t.stance_foot_pitch;
-    q.leg_roll = (t.roll_step != 0 ? mix(f.leg_roll, -t.roll_step, s) : f.leg_roll * t.rest_s) + t.shift;
-    q.hip_yaw = t.yaw_step != 0 ? mix(f.hip_yaw, -t.yaw_step, s) : f.hip_yaw * t.rest_s;
-    q.foot_roll = f.foot_roll * t.rest_s + t.stance_foot_roll;
+    q.foot_pitch = scaled(f.foot_pitch, t.rest_s) + t.stance_foot_pitch;
+    q.leg_roll = (t.roll_step != 0 ? mix(f.leg_roll, -t.roll_step, s) : scaled(f.leg_roll, t.rest_s)) + t.shift;
+    q.hip_yaw = t.yaw_step != 0 ? mix(f.hip_yaw, -t.yaw_step, s) : scaled(f.hip_yaw, t.rest_s);
+    q.foot_roll = scaled(f.foot_roll, t.rest_s) + t.stance_foot_roll;
   } else {
     q.leg_pitch = mix(f.leg_pitch, t.landing, swing_s);
-    q.shortening = mix(f.shortening, t.crouch, swing_s) + t.clearance * t.lift;
+    q.shortening = mix(f.shortening, t.crouch, swing_s) + scaled(t.clearance, t.lift);
     if (p_.swing_level != 0) {
       // Levelled: the pelvis is tilted by the trunk's pitch (about +y) and
       // roll (lean right = about +x); the sole turns back by as much.
       q.foot_pitch = mix(f.foot_pitch, -p_.swing_level * (tilt_[0] - t.lean), swing_s);
       q.foot_roll = mix(f.foot_roll, -p_.swing_level * tilt_[1], swing_s);
     } else {
-      q.foot_pitch = f.foot_pitch * t.rest_swing_s;
-      q.foot_roll = f.foot_roll * t.rest_swing_s;
+      q.foot_pitch = scaled(f.foot_pitch, t.rest_swing_s);
+      q.foot_roll = scaled(f.foot_roll, t.rest_swing_s);
     }
     q.leg_roll = mix(f.leg_roll, t.roll_step + t.side_step, swing_s) + t.shift;
-    q.hip_yaw = t.yaw_step != 0 ? mix(f.hip_yaw, t.yaw_step, swing_s) : f.hip_yaw * t.rest_swing_s;
+    q.hip_yaw = t.yaw_step != 0 ? mix(f.hip_yaw, t.yaw_step, swing_s) : scaled(f.hip_yaw, t.rest_swing_s);
   }
 }
 
