@@ -1,12 +1,15 @@
 // bench_walk_avr: the walking engine's control cycle on the ATmega128 in
 // simavr, the real image build/avr/walk_engine_bench.elf
-// (tests/avr/walk_engine_bench: 300 cycles walking at 0.4 m/s in float):
+// (tests/avr/walk_engine_bench: 300 cycles walking at 0.4 m/s in Fix16,
+// Q15.16; docs/walking.md):
 //   walk.control_cycle_cycles       the longest cycle's engine step (limit
-//                                   16000: 1 ms of the 10 ms cycle, issue 6)
+//                                   16000: 1 ms of the 10 ms cycle, issue 6;
+//                                   the probes' own cycles between their
+//                                   timer reads taken off, their calls not)
 //   walk.control_cycle_mean_cycles  the mean
-//   walk.part_<part>_cycles         each part's longest (walk_probe.hpp);
-//                                   the parts' sum includes the probes' own
-//                                   calls, so it is a little over the cycle
+//   walk.part_<part>_cycles         each part's longest (walk_probe.hpp),
+//                                   from different cycles: their sum is
+//                                   over the longest cycle
 //   RESULT <name> <value> <unit> <limit|null>
 #include <cstdio>
 #include "tests/avr/walk_engine_bench/host_run.hpp"
