@@ -9,6 +9,7 @@
 #include <cstdlib>
 
 #include "tests/avr/walk_engine_bench/closed_loop.hpp"
+#include "mcu/hal/multiply.hpp"
 #include "tests/avr/walk_engine_bench/host_run.hpp"
 
 namespace {
@@ -41,6 +42,14 @@ TEST(WalkEngineSimavr, TheAvrWalksTheSameStepsAsTheHostBuild) {
       // (docs/walking.md), within 5 mrad after 300 closed-loop cycles.
       EXPECT_NEAR(avr.report.last_goal_mrad[s][j], exact.out.joints[s][j] * 1000.0, 5.0) << "side " << s << " servo " << j;
     }
+  // The product itself at its edges: the AVR's MUL sequence against the
+  // host's int64, floor(a b / 2^16 + 1/2) modulo 2^32.
+  for (int i = 0; i < walk_engine_bench::kProducts; ++i) {
+    const int64_t a = walk_engine_bench::kProductCases[i][0], b = walk_engine_bench::kProductCases[i][1];
+    const int32_t want = static_cast<int32_t>(static_cast<uint32_t>(static_cast<uint64_t>((a * b + 0x8000) >> 16)));
+    EXPECT_EQ(avr.report.products[i], want) << a << " x " << b;
+    EXPECT_EQ(mcu::multiply_q16(static_cast<int32_t>(a), static_cast<int32_t>(b)), want) << a << " x " << b;
+  }
   // The cycles are make bench's figure (walk.control_cycle_cycles); here
   // only that they were measured at all.
   EXPECT_GT(avr.report.max_cycles, 1000u) << "a step that took no time measured nothing";

@@ -12,6 +12,7 @@
 #include <stdint.h>
 
 #include "closed_loop.hpp"
+#include "mcu/hal/multiply.hpp"
 #include "cycle_timer.hpp"
 #include "report.hpp"
 
@@ -77,6 +78,12 @@ int main() {
   for (uint8_t s = 0; s < 2; ++s)
     for (uint8_t j = 0; j < walk::kLegServos; ++j)
       walk_engine_bench_report.last_goal_mrad[s][j] = walk_engine_bench::mrad(g_loop.out.joints[s][j]);
+  for (uint8_t i = 0; i < walk_engine_bench::kProducts; ++i) {
+    // Through volatile: taken at run time, not folded.
+    volatile int32_t a = mcu::flash_read(&walk_engine_bench::kProductCases[i][0]);
+    volatile int32_t b = mcu::flash_read(&walk_engine_bench::kProductCases[i][1]);
+    walk_engine_bench_report.products[i] = mcu::multiply_q16(a, b);
+  }
   walk_engine_bench_report.done = 1;
   cli();
   for (;;) sleep_cpu();
