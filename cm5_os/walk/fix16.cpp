@@ -76,7 +76,8 @@ Fix16 cos(Fix16 x) { return to_fix16(km::cos(to_fixed(wrapped(x)))); }
 Fix16 atan2(Fix16 y, Fix16 x) {
   // Scale-free: both halved until they fit Q3.28's [-8, 8).
   int32_t yr = y.raw, xr = x.raw;
-  while (yr >= (int32_t(4) << 16) || yr <= -(int32_t(4) << 16) || xr >= (int32_t(4) << 16) || xr <= -(int32_t(4) << 16)) {
+  constexpr int32_t kFour = int32_t(4) << 16;
+  while (yr >= kFour || yr <= -kFour || xr >= kFour || xr <= -kFour) {
     yr /= 2;
     xr /= 2;
   }

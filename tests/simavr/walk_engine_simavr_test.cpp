@@ -40,7 +40,8 @@ TEST(WalkEngineSimavr, TheAvrWalksTheSameStepsAsTheHostBuild) {
           << "side " << s << " servo " << j;
       // Q15.16 against double: 2^-16 rad steps, the sigmoid's table
       // (docs/walking.md), within 5 mrad after 300 closed-loop cycles.
-      EXPECT_NEAR(avr.report.last_goal_mrad[s][j], exact.out.joints[s][j] * 1000.0, 5.0) << "side " << s << " servo " << j;
+      EXPECT_NEAR(avr.report.last_goal_mrad[s][j], exact.out.joints[s][j] * 1000.0, 5.0)
+          << "side " << s << " servo " << j;
     }
   // The product itself at its edges: the AVR's MUL sequence against the
   // host's int64, floor(a b / 2^16 + 1/2) modulo 2^32.

@@ -65,7 +65,7 @@ TEST(WalkFix16, FunctionsMatchCmath) {
   }
   for (double y = -30; y <= 30; y += 0.37)
     for (double x : {-20.0, -1.0, -0.01, 0.02, 0.5, 3.0, 25.0})
-      EXPECT_NEAR(d(walk::km::atan2(Fix16(y), Fix16(x))), std::atan2(y, x), 1e-3 * std::max(1.0, std::fabs(x))) << y << " " << x;
+      EXPECT_NEAR(d(walk::km::atan2(Fix16(y), Fix16(x))), std::atan2(d(Fix16(y)), d(Fix16(x))), 3e-5) << y << " " << x;
   for (double x : {0.0, 1e-4, 0.25, 2.0, 3.99, 4.0, 100.0, 3000.0})
     EXPECT_NEAR(d(walk::km::sqrt(Fix16(x))), std::sqrt(d(Fix16(x))), 3e-5 * std::max(1.0, std::sqrt(x))) << x;
 }
