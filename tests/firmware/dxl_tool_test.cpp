@@ -232,14 +232,15 @@ TEST(DxlToolOnTheRobot, TheImuBoardsPitchReadsSignedInDegrees) {
   Outcome r;
   for (int tries = 0; tries < 50 && pitch > -6000; ++tries) {
     std::this_thread::sleep_for(milliseconds(100));
-    r = run_dxl({"--port", port, "read", "100", "pitch"});
+    // A loaded machine can slip the pty's real time: generous waits, retries.
+    r = run_dxl({"--port", port, "--timeout", "60", "--retries", "3", "read", "100", "pitch"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     ASSERT_EQ(std::sscanf(r.out.c_str(), "id 100 pitch %ld (%lf deg)", &pitch, &degrees), 2) << r.out;
   }
   EXPECT_LT(pitch, -6000) << r.out;  // fallen backwards
   EXPECT_GT(pitch, -12000) << r.out;
   EXPECT_NEAR(degrees, pitch / 100.0, 0.006) << r.out;
-  r = run_dxl({"--port", port, "dump", "100"});
+  r = run_dxl({"--port", port, "--timeout", "60", "--retries", "3", "dump", "100"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(has(r.out, " R   -")) << r.out;  // the dump too
   if (HasFailure()) std::fprintf(stderr, "--- robot_sim's stderr:\n%s---\n", sim.stderr_text().c_str());
