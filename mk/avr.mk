@@ -26,6 +26,8 @@ ATMEGA8_FUSES := -U lfuse:w:0x3f:m -U hfuse:w:0xc7:m
 # $(call atmega8_image,name,sources,include flags)
 define atmega8_image
 $(1).mcu := atmega8
+$(1).asm :=
+$(1).ldflags :=
 $(1).flash := 8192
 $(1).ram := 1024
 $(1).src := $(2)
@@ -42,6 +44,8 @@ ATMEGA128_FUSES := -U lfuse:w:0x3f:m -U hfuse:w:0xc7:m -U efuse:w:0xff:m
 # $(call atmega128_image,name,sources,include flags)
 define atmega128_image
 $(1).mcu := atmega128
+$(1).asm :=
+$(1).ldflags :=
 $(1).flash := 131072
 $(1).ram := 4096
 $(1).src := $(2)
@@ -57,12 +61,28 @@ $(eval $(call atmega8_image,servo_fw,$(SERVO_SRC),-Iservo_fw -Iservo_fw/boards/a
 $(eval $(call atmega8_image,servo_fw_rx28,$(SERVO_SRC),-Iservo_fw -Iservo_fw/boards/rx28))
 $(eval $(call atmega8_image,servo_fw_rx64,$(SERVO_SRC),-Iservo_fw -Iservo_fw/boards/rx64))
 $(eval $(call atmega8_image,io_fw,$(IO_SRC),-Iio_fw -Iio_fw/boards/gpio))
+# The vision module's flash (docs/vision_fw.md, "Memory map"): the firmware
+# below 0x1700, the LUT block 0x1700-0x1EFF (32 pages, the section
+# .flash_block: what self-programming may rewrite) and the boot section
+# 0x1F00-0x1FFF (BOOTSZ 11, the section .boot: the SPM routine,
+# mcu/avr/boot_spm.S). The linker refuses an image whose firmware reaches
+# the block (overlapping sections).
+VISION_FLASH_BLOCK := -DMCU_FLASH_BLOCK_START=0x1700 -DMCU_FLASH_BLOCK_SIZE=0x800
+VISION_FLASH_LAYOUT := -Wl,--section-start=.flash_block=0x1700 -Wl,--section-start=.boot=0x1f00
 # The vision module takes short packets in: a 4-byte receive ring (RAM).
-$(eval $(call atmega8_image,vision_fw,$(VISION_SRC),-Ivision_fw -Ivision_fw/boards/camera -DMCU_RX_RING_SIZE=4))
+$(eval $(call atmega8_image,vision_fw,$(VISION_SRC),-Ivision_fw -Ivision_fw/boards/camera -DMCU_RX_RING_SIZE=4 $(VISION_FLASH_BLOCK)))
+vision_fw.asm := mcu/avr/boot_spm.S
+vision_fw.ldflags := $(VISION_FLASH_LAYOUT)
+# The vision module's boot section holds the SPM routine; BLB1 mode 2 (lock
+# byte 0xEF: BLB11 programmed) keeps SPM off the boot section itself. The
+# lock byte goes after the flash (a chip erase clears it; ISP is not
+# locked: LB1 and LB2 stay unprogrammed). docs/flashing.md.
+vision_fw.lock := -U lock:w:0xef:m
 # vision_grid_bench: vision_fw's region and grid frames in turn without the
 # bus slave, for the grid's cycles in simavr (tests/avr/vision_grid_bench).
 VISION_FRAMES_SRC := $(addprefix vision_fw/,frames.cpp regions.cpp grid.cpp colour_lut.cpp) $(wildcard vision_fw/avr/*.cpp)
-$(eval $(call atmega8_image,vision_grid_bench,tests/avr/vision_grid_bench/main.cpp $(VISION_FRAMES_SRC),-Ivision_fw -Ivision_fw/boards/camera))
+$(eval $(call atmega8_image,vision_grid_bench,tests/avr/vision_grid_bench/main.cpp $(VISION_FRAMES_SRC),-Ivision_fw -Ivision_fw/boards/camera $(VISION_FLASH_BLOCK)))
+vision_grid_bench.ldflags := $(VISION_FLASH_LAYOUT)
 # vision_edges_bench: vision_fw's edge clustering on the camera's stream in
 # simavr, an ATmega128 test image (tests/avr/vision_edges_bench/main.cpp).
 $(eval $(call atmega128_image,vision_edges_bench,tests/avr/vision_edges_bench/main.cpp vision_fw/edges.cpp,-Ivision_fw -Itests/avr/cm5_board))
@@ -92,13 +112,17 @@ CM5_CSBP_SRC := $(foreach d,world comm csbp,$(wildcard cm5_os/$(d)/*.cpp))
 $(eval $(call atmega128_image,cm5_csbp,$(wildcard tests/avr/cm5_csbp/*.cpp) $(CM5_OS_SRC) $(CM5_CSBP_SRC),$(CM5_OS_INC) -Itests/avr/cm5_csbp))
 
 define avr_image
-$(1).obj := $$(patsubst %.cpp,$(AVR_DIR)/$(1)/%.o,$$($(1).src) $(MCU_AVR_SRC))
+$(1).obj := $$(patsubst %.cpp,$(AVR_DIR)/$(1)/%.o,$$($(1).src) $(MCU_AVR_SRC)) $$(patsubst %.S,$(AVR_DIR)/$(1)/%.o,$$($(1).asm))
 $(AVR_DIR)/$(1)/%.o: %.cpp mk/avr.mk
 	@mkdir -p $$(@D)
 	@echo "  AVR  $(1) $$<"
 	@$(AVR_CXX) $(AVR_CXXFLAGS) -mmcu=$$($(1).mcu) -Imcu/avr $$($(1).inc) -MMD -MP -c $$< -o $$@
+$(AVR_DIR)/$(1)/%.o: %.S mk/avr.mk
+	@mkdir -p $$(@D)
+	@echo "  AVR  $(1) $$<"
+	@$(AVR_CXX) -mmcu=$$($(1).mcu) $$($(1).inc) -MMD -MP -c $$< -o $$@
 $(AVR_DIR)/$(1).elf: $$($(1).obj)
-	$(AVR_CXX) -mmcu=$$($(1).mcu) $(AVR_LDFLAGS) $$^ -o $$@
+	$(AVR_CXX) -mmcu=$$($(1).mcu) $(AVR_LDFLAGS) $$($(1).ldflags) $$^ -o $$@
 $(AVR_DIR)/$(1).hex: $(AVR_DIR)/$(1).elf
 	$(AVR_OBJCOPY) -O ihex -R .eeprom -R .mmcu -R .fuse -R .lock $$< $$@
 -include $$($(1).obj:.o=.d)
@@ -122,16 +146,17 @@ WALK_AVR_OBJ := $(patsubst %.cpp,$(AVR_DIR)/atmega128/%.o,$(wildcard cm5_os/walk
 -include $(WALK_AVR_OBJ:.o=.d)
 avr: $(AVR_IMAGES) $(M128_OBJ) $(WALK_AVR_OBJ)
 
-# make size: flash = .text + .data, RAM = .data + .bss + .noinit (static
+# make size: flash = .text + .data (+ vision_fw's LUT block and boot
+# section, shown apart too), RAM = .data + .bss + .noinit (static
 # RAM; the stack comes on top: see the simavr high-water mark in make bench).
 size: $(AVR_IMAGES)
 	@fail=0; \
 	for fw in $(FIRMWARES); do \
 	  case $$fw in $(foreach fw,$(FIRMWARES),$(fw)$(rparen) budget=$($(fw).flash):$($(fw).ram):$($(fw).mcu);;) esac; \
 	  IFS=: read flash_budget ram_budget mcu <<< "$$budget"; \
-	  read flash ram < <($(AVR_SIZE) -A $(AVR_DIR)/$$fw.elf | awk '$$1==".text"{t=$$2} $$1==".data"{d=$$2} $$1==".bss"{b=$$2} $$1==".noinit"{n=$$2} END{print t+d, d+b+n}'); \
-	  note=""; if [ $$flash -gt $$flash_budget ] || [ $$ram -gt $$ram_budget ]; then note=" OVER BUDGET"; fail=1; fi; \
-	  echo "$$fw $$mcu flash=$$flash/$$flash_budget ram=$$ram/$$ram_budget$$note"; \
+	  read flash ram boot_over parts < <($(AVR_SIZE) -A $(AVR_DIR)/$$fw.elf | awk '$$1==".text"{t=$$2} $$1==".data"{d=$$2} $$1==".bss"{b=$$2} $$1==".noinit"{n=$$2} $$1==".flash_block"{f=$$2} $$1==".boot"{o=$$2} END{print t+d+f+o, d+b+n, (o > 256), (f+o ? " (text+data " t+d ", LUT block " f+0 ", boot " o+0 "/256)" : "")}'); \
+	  note=""; if [ $$flash -gt $$flash_budget ] || [ $$ram -gt $$ram_budget ] || [ $$boot_over = 1 ]; then note=" OVER BUDGET"; fail=1; fi; \
+	  echo "$$fw $$mcu flash=$$flash/$$flash_budget ram=$$ram/$$ram_budget$${parts:+ $$parts}$$note"; \
 	done; exit $$fail
 
 # make flash-<fw>: mk/flash.mk, with the fuses above.

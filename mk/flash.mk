@@ -12,4 +12,4 @@ flash-%:
 	@test -n "$($*.mcu)" || { echo "flash: no firmware '$*' (one of: $(FIRMWARES))" >&2; exit 2; }
 	@command -v avrdude >/dev/null || { echo "flash: avrdude is missing: make deps" >&2; exit 2; }
 	@$(MAKE) --no-print-directory $(AVR_DIR)/$*.hex
-	avrdude -p $($*.mcu) -c $(PROGRAMMER) -P $(PORT) $(AVRDUDE_FLAGS) $($*.fuses) -U flash:w:$(AVR_DIR)/$*.hex:i
+	avrdude -p $($*.mcu) -c $(PROGRAMMER) -P $(PORT) $(AVRDUDE_FLAGS) $($*.fuses) -U flash:w:$(AVR_DIR)/$*.hex:i $($*.lock)

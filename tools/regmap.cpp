@@ -277,6 +277,12 @@ const std::map<std::string, std::string>& vision_meanings() {
       {"frame_counter", "Frames finished since reset, wrapping at 256."},
       {"result_count", "Regions of the last finished frame (0-16); 255 while a frame's regions grow (the window is then not one frame's)."},
       {"late_lines", "Camera lines lost since reset because the last one was not done (saturates at 255)."},
+      {"lut_status", "The colour LUT in flash: 0 invalid (a cut upload: no frames), 1 valid (built in, or the last upload that checked out), 2 an upload under way (no frames), 3 the last check failed (no frames)."},
+      {"lut_page", "LUT upload: writing it starts that page (0-31, 64 entries each) with an empty page buffer; status 2."},
+      {"lut_offset", "LUT upload: a 5-byte WRITE here (offset, 4 entries) puts entries offset..offset+3 (0, 4, ... 60, in order) of the page; after 60 the page is programmed. The same offset again is taken as a retry."},
+      {"lut_data", "LUT upload: entries offset, offset+1 of the WRITE at lut_offset."},
+      {"lut_data_2", "LUT upload: entries offset+2, offset+3 of the WRITE at lut_offset."},
+      {"lut_checksum", "LUT upload: writing it checks the whole LUT's CRC-16/MCRF4XX against it: status 1 (stored, valid after a reset) or 3. At reset: the LUT's checksum."},
       {"results", "Window: regions result_index.. of the last frame, 9 bytes each: object, pixels (low, high), centroid x, y, x_min, x_max, y_min, y_max; zeros past the last."},
   };
   return m;

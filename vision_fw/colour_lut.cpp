@@ -1,5 +1,7 @@
 #include "colour_lut.hpp"
 
+#include "lut_checksum.hpp"
+
 namespace vision_fw {
 namespace {
 
@@ -53,9 +55,16 @@ static_assert(rule_is_foldable(), "a Y bound of the default rule splits a pair: 
 }  // namespace
 
 constexpr Lut kDefaultLut = make_lut();
-// 64-byte aligned: one ATmega8 SPM page holds 64 entries, so the
-// bootloader can rewrite it page by page.
-__attribute__((aligned(64))) constexpr FlashLut kDefaultFlashLut MCU_FLASH_FIRST = make_flash_lut();
+// The flash block: 32 SPM pages, rewritten page by page by the LUT upload.
+constexpr FlashLut kDefaultFlashLut MCU_FLASH_BLOCK = make_flash_lut();
+#ifdef MCU_FLASH_BLOCK_SIZE
+static_assert(sizeof(FlashLut) == MCU_FLASH_BLOCK_SIZE, "the LUT fills the image's flash block (mk/avr.mk)");
+#endif
+
+uint16_t default_flash_lut_checksum() {
+  constexpr uint16_t checksum = lut_checksum(make_flash_lut());
+  return checksum;
+}
 
 bool lut_is_foldable(const Lut& lut) {
   for (uint16_t code = 0; code < kLutSize; ++code)

@@ -62,12 +62,18 @@ inline uint16_t flash_lut_index(uint16_t code) {
 struct FlashLut {
   uint8_t entry[kFlashLutSize];
 };
-// kDefaultLut folded, 64-byte aligned (an SPM page holds 64 entries).
-extern const FlashLut kDefaultFlashLut MCU_FLASH_FIRST;
+// kDefaultLut folded: the image's LUT, in the flash block the LUT upload
+// rewrites (MCU_FLASH_BLOCK, mcu/hal/self_program.hpp: on the ATmega8
+// 0x1700-0x1EFF, 32 pages of 64 entries; docs/vision_fw.md). Read the
+// module's LUT through module_lut() (camera.hpp), not this object: after an
+// upload the block holds another table (and on the host each MCU its own).
+extern const FlashLut kDefaultFlashLut MCU_FLASH_BLOCK;
 inline uint8_t flash_lut_class(const uint8_t* lut, uint16_t code) {
   return mcu::flash_read(&lut[flash_lut_index(code)]);
 }
 bool lut_is_foldable(const Lut& lut);
+// kDefaultFlashLut's checksum (lut_checksum.hpp), computed at compile time.
+uint16_t default_flash_lut_checksum();
 
 // The rule kDefaultLut is made of, for one code (host tools and tests).
 uint8_t default_class(uint8_t y_nibble, uint8_t cr_nibble, uint8_t cb_nibble);

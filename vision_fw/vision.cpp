@@ -63,12 +63,17 @@ void ControlTable::read_into(const uint8_t* regs, uint8_t address, uint8_t count
 }
 
 // Every rule is a register's range (algorithm's too: region growing is
-// the only one in this image, docs/vision_fw.md).
-uint8_t ControlTable::check_write(const uint8_t*, uint8_t, const uint8_t*, uint8_t) { return 0; }
+// the only one in this image, docs/vision_fw.md), but the LUT upload's,
+// whose writes go into flash here, before the answer (lut_upload.hpp).
+uint8_t ControlTable::check_write(const uint8_t*, uint8_t address, const uint8_t* data, uint8_t count) {
+  if (address < reg::lut_page || address > reg::lut_checksum) return 0;
+  return lut_write(state().lut, slave().registers(), address, data, count);
+}
 
 void App::init() {
   Slave& bus = slave();
   bus.init();
+  lut_init(bus.registers());
   mcu::clock::init();  // the parser's inter-byte timeout
   mcu::uart::init(bus.byte(reg::baud_rate));
   board::FrameDone::clear();
@@ -82,10 +87,13 @@ void App::init() {
 // (docs/vision_fw.md: the bus and the camera). From the frame's start the
 // last one's results are gone (check_bus_after_line). The test point PB1
 // is high from a frame's end to the next one's poll, so simavr can time it.
+// No frames without a valid LUT: during an upload, after a cut one.
 void App::poll() {
   State& s = state();
   Slave& bus = slave();
   bus.service();  // a new baud rate, once the answer that set it is out
+  lut_service(s.lut, bus.registers());
+  if (bus.byte(reg::lut_status) != kLutValid) return;
   if (!camera::frame_ready()) return;  // the host build: the next tick asks again
   uint8_t late = bus.byte(reg::late_lines);
   board::FrameDone::clear();

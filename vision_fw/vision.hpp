@@ -7,6 +7,7 @@
 #include <stdint.h>
 #include "control_table.hpp"
 #include "frames.hpp"
+#include "lut_upload.hpp"
 #include "mcu/dxl/slave.hpp"
 
 namespace vision_fw {
@@ -16,6 +17,7 @@ namespace vision_fw {
 // instance of its own.
 struct State {
   RegionsWork regions;
+  LutUpload lut;
 };
 using Slave = dxl::Slave<ControlTable>;
 

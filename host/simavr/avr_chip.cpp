@@ -56,6 +56,13 @@ struct ImageInfo {
   uint16_t ram_start = 0;
   uint16_t ram_size = 0;
   uint16_t static_end = 0;  // first byte after .data/.bss/.noinit
+  // Flash sections simavr's loader skips (it takes .text and .data only):
+  // vision_fw's LUT block and boot section, at their own addresses.
+  struct FlashSection {
+    uint32_t address;
+    std::vector<uint8_t> bytes;
+  };
+  std::vector<FlashSection> extra_flash;
 };
 
 // Validates the file and reads what simavr's loader does not give us: the
@@ -84,6 +91,11 @@ ImageInfo inspect_image(const std::string& path) {
     const char* sname = elf_strptr(elf, shstrndx, shdr.sh_name);
     Elf_Data* d = elf_getdata(scn, nullptr);
     if (!d || !sname) continue;
+    if (shdr.sh_type == SHT_PROGBITS && (shdr.sh_flags & SHF_ALLOC) && shdr.sh_addr < 0x800000 && d->d_buf &&
+        std::strcmp(sname, ".text") != 0 && std::strcmp(sname, ".data") != 0) {
+      const uint8_t* p = static_cast<const uint8_t*>(d->d_buf);
+      info.extra_flash.push_back({static_cast<uint32_t>(shdr.sh_addr), std::vector<uint8_t>(p, p + d->d_size)});
+    }
     if (std::strcmp(sname, ".note.gnu.avr.deviceinfo") == 0 && d->d_size >= 0x30) {
       const uint8_t* p = static_cast<const uint8_t*>(d->d_buf);
       auto u32 = [&](size_t o) { return uint32_t(p[o]) | uint32_t(p[o + 1]) << 8 | uint32_t(p[o + 2]) << 16 | uint32_t(p[o + 3]) << 24; };
@@ -228,6 +240,11 @@ AvrChip::AvrChip(Scheduler& scheduler, const std::string& elf_path, std::string 
   avr_init(avr_);
   avr_->log = LOG_ERROR;
   avr_load_firmware(avr_, fw.get());
+  for (const ImageInfo::FlashSection& section : info.extra_flash) {
+    if (section.address + section.bytes.size() > avr_->flashend + 1u)
+      throw std::runtime_error("simavr: '" + elf_path + "' has flash past the " + mcu_name_ + "'s end");
+    std::copy(section.bytes.begin(), section.bytes.end(), avr_->flash + section.address);
+  }
   avr_->frequency = kCpuHz;
   // ADC reference: AVcc = AREF = 5 V (servo board; REFS0 selects AVcc).
   avr_->vcc = avr_->avcc = avr_->aref = 5000;
@@ -323,6 +340,9 @@ void AvrChip::install_usart() {
   set_write(uart_->ubrrh.reg, &AvrChip::write_ubrrh_ucsrc);
   if (uart_->r_ucsrc && uart_->r_ucsrc != uart_->ubrrh.reg) set_write(uart_->r_ucsrc, &AvrChip::write_ubrrh_ucsrc);
 }
+
+uint8_t AvrChip::flash(uint16_t address) const { return address <= avr_->flashend ? avr_->flash[address] : 0xFF; }
+uint32_t AvrChip::flash_size() const { return avr_->flashend + 1u; }
 
 void AvrChip::power_on() {
   if (powered_) power_off();

@@ -98,6 +98,9 @@ class AvrChip final : public mcu::host::Chip, public mcu::host::SerialEndpoint {
   Time local_time() const;
   // Reads a data-space byte (registers, I/O, SRAM), for tests.
   uint8_t data(uint16_t address) const;
+  // Reads a flash byte (as self-programming left it), for tests.
+  uint8_t flash(uint16_t address) const;
+  uint32_t flash_size() const;
   // CPU, interrupt and USART model state in one line, for failing tests.
   std::string debug_state() const;
   // Runs the AVR up to `until` (the driver calls this; tests need not).

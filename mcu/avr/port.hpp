@@ -6,10 +6,14 @@
 #include <string.h>
 
 #define MCU_FLASH PROGMEM
-// Flash data placed first, right after the vectors (the linker script's
-// .progmem.gcc* comes before all other progmem): a large aligned table
-// there costs no padding in the middle of the others (vision_fw's LUT).
-#define MCU_FLASH_FIRST __attribute__((section(".progmem.gcc_first")))
+// The one flash object self-programming may rewrite (mcu/hal/self_program.hpp):
+// the section .flash_block, placed at its fixed address by the image's link
+// line (mk/avr.mk), outside .text.
+// Code that may go in the boot section's room beside the SPM routine
+// (mcu/avr/boot_spm.S): flash the application cannot have otherwise (its
+// block ends where the writable block starts). Nothing timed goes there.
+#define MCU_BOOT_SPARE __attribute__((section(".boot"), noinline))
+#define MCU_FLASH_BLOCK __attribute__((section(".flash_block")))
 // A flash literal: a lambda's static, not PSTR's statement expression,
 // which avr-gcc 5.4's LTO crashes on (lto_output_varpool_node) once the
 // function holding it is live.

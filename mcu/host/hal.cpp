@@ -5,6 +5,7 @@
 #include "../hal/console.hpp"
 #include "../hal/eeprom.hpp"
 #include "../hal/pwm.hpp"
+#include "../hal/self_program.hpp"
 #include "../hal/system.hpp"
 #include "../hal/uart.hpp"
 #include "../hal/watchdog.hpp"
@@ -76,6 +77,20 @@ void start(uint8_t channel) {
 bool busy() { return Mcu::current().adc().busy; }
 uint16_t result() { return Mcu::current().adc().result; }
 }  // namespace adc
+
+namespace self_program {
+const uint8_t* block(const uint8_t* object, uint16_t size) {
+  Mcu* mcu = Mcu::current_or_null();
+  return mcu ? mcu->flash_block(object, size) : object;
+}
+void fill(const uint8_t* address, uint16_t word) { Mcu::current().flash_fill(address, word); }
+bool program(const uint8_t* address) { return Mcu::current().flash_program(address); }
+uint16_t block_checksum() {
+  uint16_t crc = kChecksumInit;
+  for (uint8_t byte : Mcu::current().flash_block()) crc = checksum_update(crc, byte);
+  return crc;
+}
+}  // namespace self_program
 
 namespace eeprom {
 uint16_t size() { return Mcu::current().eeprom_size(); }

@@ -51,7 +51,9 @@ Mcu::Mcu(Scheduler& scheduler, const Firmware& firmware, std::string name, uint1
       on_uart_receive_(firmware.on_uart_receive),
       name_(std::move(name)),
       tick_phase_(tick_phase),
-      eeprom_(eeprom_size, 0xFF) {}  // an erased EEPROM reads 0xFF
+      eeprom_(eeprom_size, 0xFF) {  // an erased EEPROM reads 0xFF
+  page_buffer_.fill(0xFF);
+}
 
 Mcu::~Mcu() {
   if (alive_) *alive_ = false;
@@ -386,6 +388,30 @@ void Mcu::eeprom_write(uint16_t address, uint8_t value) {
   if (eeprom_busy() || address >= eeprom_.size()) return;
   eeprom_[address] = value;
   eeprom_ready_at_ = scheduler_.now() + kEepromWriteTime;
+}
+
+// --- self-programming: as mcu/avr/boot_spm.S, on this MCU's copy ---
+
+const uint8_t* Mcu::flash_block(const uint8_t* object, uint16_t size) {
+  if (flash_block_.empty()) flash_block_.assign(object, object + size);
+  return flash_block_.data();
+}
+
+void Mcu::flash_fill(const uint8_t* address, uint16_t word) {
+  std::size_t at = reinterpret_cast<std::uintptr_t>(address) % page_buffer_.size() & ~std::size_t{1};
+  page_buffer_[at] = static_cast<uint8_t>(word);
+  page_buffer_[at + 1] = static_cast<uint8_t>(word >> 8);
+}
+
+bool Mcu::flash_program(const uint8_t* address) {
+  const uint8_t* begin = flash_block_.data();
+  bool inside = !flash_block_.empty() && address >= begin && address < begin + flash_block_.size();
+  if (inside) {
+    std::size_t page = static_cast<std::size_t>(address - begin) / page_buffer_.size() * page_buffer_.size();
+    std::copy(page_buffer_.begin(), page_buffer_.end(), flash_block_.begin() + static_cast<long>(page));
+  }
+  page_buffer_.fill(0xFF);
+  return inside;
 }
 
 // --- watchdog ---

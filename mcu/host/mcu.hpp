@@ -141,6 +141,16 @@ class Mcu final : public Chip, public SerialEndpoint {
   void watchdog_kick() { watchdog_kicked_at_ = scheduler_.now(); }
   bool watchdog_caused_reset() const { return last_reset_by_watchdog_; }
   void* state(int slot, std::size_t size);
+  // Self-programming (mcu/hal/self_program.hpp): this MCU's copy of the
+  // firmware's flash block, made from the image's `object` at its first use
+  // and kept across resets and power cycles, as flash is.
+  const uint8_t* flash_block(const uint8_t* object, uint16_t size);
+  void flash_fill(const uint8_t* address, uint16_t word);
+  bool flash_program(const uint8_t* address);
+  // The block as it is now (empty before the firmware first used it), for tests.
+  const std::vector<uint8_t>& flash_block() const { return flash_block_; }
+  // The MCU whose event is running, or null (host tools outside of one).
+  static Mcu* current_or_null() { return current_; }
   // This MCU's firmware state of type T, for tests and tools looking in.
   template <class T>
   T& firmware_state() {
@@ -218,6 +228,8 @@ class Mcu final : public Chip, public SerialEndpoint {
   std::shared_ptr<bool> alive_;  // false once destroyed; made for the first refresh hook
   std::array<PortRegisters, 7> ports_{};
   std::vector<uint8_t> eeprom_;
+  std::vector<uint8_t> flash_block_;
+  std::array<uint8_t, 64> page_buffer_;  // SPM's, 0xFF when empty
   Time eeprom_ready_at_ = 0;
   bool watchdog_enabled_ = false;
   Time watchdog_kicked_at_ = 0;

@@ -12,7 +12,8 @@
 #include <type_traits>
 
 #define MCU_FLASH
-#define MCU_FLASH_FIRST
+#define MCU_FLASH_BLOCK
+#define MCU_BOOT_SPARE
 #define MCU_FLASH_STRING(s) (::mcu::FlashString{s})
 
 namespace mcu {

@@ -122,7 +122,7 @@ TEST_F(VisionModule, ReadsTheRegionsOfARenderedFrameThroughTheWindow) {
   ASSERT_EQ(master.read(kId, reg::results + 11, sizeof part, part), dxl::Result::kOk);
   EXPECT_TRUE(std::equal(part, part + sizeof part, whole + 11));
   ASSERT_EQ(master.read(kId, reg::results - 4, sizeof across, across), dxl::Result::kOk);
-  EXPECT_EQ(across[3], read_byte(reg::late_lines));
+  EXPECT_EQ(across[3], read_byte(static_cast<uint8_t>(reg::results - 1)));
   EXPECT_TRUE(std::equal(across + 4, across + sizeof across, whole));
 }
 

@@ -4,7 +4,10 @@
 #include "camera.hpp"
 
 #include "camera_feed.hpp"
+#include <cstring>
+
 #include "colour_lut.hpp"
+#include "lut_upload.hpp"
 
 namespace vision_fw {
 namespace camera {
@@ -13,8 +16,21 @@ Feed* g_feed = nullptr;
 uint8_t g_next_line = 0;
 }  // namespace
 
-const uint8_t* module_lut() { return kDefaultLut.entry; }
-uint8_t module_class(uint16_t code) { return lut_class(kDefaultLut.entry, code); }
+// The MCU's LUT block (lut_upload.hpp) unfolded to 4096 entries for
+// read_line, again whenever the block changed (an upload).
+const uint8_t* module_lut() {
+  static FlashLut seen;
+  static Lut unfolded;
+  static bool made = false;
+  const uint8_t* block = lut_block();
+  if (!made || std::memcmp(seen.entry, block, kFlashLutSize) != 0) {
+    std::memcpy(seen.entry, block, kFlashLutSize);
+    for (uint16_t code = 0; code < kLutSize; ++code) unfolded.entry[code] = block[flash_lut_index(code)];
+    made = true;
+  }
+  return unfolded.entry;
+}
+uint8_t module_class(uint16_t code) { return flash_lut_class(lut_block(), code); }
 
 void set_feed(Feed* feed) {
   g_feed = feed;
