@@ -1,11 +1,18 @@
 // lut_tool: builds vision_fw's 4096-entry colour LUT from labelled example
 // images (host/vision/lut_calibration.hpp) and writes it as a 4096-byte
-// file for vision_run --lut and, once the module has its bootloader, the
-// upload over the bus (docs/vision_fw.md: not built yet).
+// file for vision_run --lut, and uploads such a file into the module's
+// flash over the bus (docs/vision_fw.md, "The LUT upload").
 //
 //   build/host/lut_tool --out lut.bin [--base default|empty]
 //       [--image F.ppm|F.png --mask M.ppm|M.png]... [--colour class:r,g,b[:radius]]...
 //       [--min-votes N] [--grow N]
+//   build/host/lut_tool upload --port DEV [--id 200] [--baud 1000000] [--timeout MS] FILE
+//
+// upload: the table must be foldable (both Y of every pair (2k, 2k + 1) one
+// class: the module keeps 8 luma levels), else it is refused before a byte
+// is sent (exit 2); then its 32 pages, the checksum and lut_status read
+// back; prints JSON. No answer, a refused write or a checksum the module's
+// flash does not match: exit 1, with what failed.
 //
 // A mask is an image of the same size whose red channel (a grey PNG: its
 // grey) is each pixel's class, vision_fw's object codes (1 orange, 2 yellow,
@@ -19,8 +26,12 @@
 #include <string>
 #include <vector>
 
+#include <chrono>
+
 #include "host/vision/image_file.hpp"
 #include "host/vision/lut_calibration.hpp"
+#include "host/vision/lut_upload.hpp"
+#include "tools/bus_tool.hpp"
 
 namespace {
 
@@ -45,7 +56,8 @@ int usage(const std::string& error = "") {
   if (!error.empty()) std::fprintf(stderr, "lut_tool: %s\n", error.c_str());
   std::fprintf(stderr,
                "usage: lut_tool --out lut.bin [--base default|empty] [--image F --mask M]...\n"
-               "                [--colour class:r,g,b[:radius]]... [--min-votes N] [--grow N]\n");
+               "                [--colour class:r,g,b[:radius]]... [--min-votes N] [--grow N]\n"
+               "       lut_tool upload --port DEV [--id 200] [--baud 1000000] [--timeout MS] FILE\n");
   return 2;
 }
 
@@ -133,7 +145,75 @@ int run(const Options& o) {
 
 }  // namespace
 
+// lut_tool upload ...
+int upload(int argc, char** argv) {
+  tool::PortOptions port_options;
+  port_options.retries = 3;
+  long id = 200;
+  std::string file;
+  auto bad = [](const std::string& e) {
+    std::fprintf(stderr, "lut_tool upload: %s\n"
+                         "usage: lut_tool upload --port DEV [--id 200] [--baud 1000000] [--timeout MS] FILE\n",
+                 e.c_str());
+    return tool::kExitUsage;
+  };
+  for (int i = 2; i < argc; ++i) {
+    std::string a = argv[i];
+    const char* v = i + 1 < argc ? argv[i + 1] : nullptr;
+    if (a == "--port" || a == "--id" || a == "--baud" || a == "--timeout") {
+      if (!v) return bad(a + " needs a value");
+      ++i;
+      if (a == "--port") port_options.port = v;
+      else if (a == "--id" && !tool::number(v, 0, 253, id)) return bad(std::string("--id '") + v + "': 0-253");
+      else if (a == "--baud" && !tool::number(v, 1, 3000000, port_options.baud)) return bad(std::string("--baud '") + v + "'");
+      else if (a == "--timeout" && !tool::number(v, 1, 10000, port_options.timeout_ms))
+        return bad(std::string("--timeout '") + v + "': 1-10000 ms a status byte");
+    } else if (!a.empty() && a[0] == '-') {
+      return bad("unknown option '" + a + "'");
+    } else if (file.empty()) {
+      file = a;
+    } else {
+      return bad("one LUT file, not '" + file + "' and '" + a + "'");
+    }
+  }
+  if (port_options.port.empty()) return bad("no --port given");
+  if (file.empty()) return bad("no LUT file given");
+  vision_fw::Lut lut;
+  try {
+    lut = host::vision::read_lut(file);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "lut_tool upload: %s\n", e.what());
+    return tool::kExitUsage;
+  }
+  if (!vision_fw::lut_is_foldable(lut)) {
+    std::fprintf(stderr,
+                 "lut_tool upload: %s is not foldable: some Y pair (2k, 2k + 1) has two classes, and the module keeps "
+                 "8 luma levels (docs/vision_fw.md); nothing sent\n",
+                 file.c_str());
+    return tool::kExitUsage;
+  }
+  host::SerialPort port;
+  host::PortMaster master(port);
+  std::string error;
+  if (!tool::open_port(port_options, port, master, error)) {
+    std::fprintf(stderr, "lut_tool upload: %s\n", error.c_str());
+    return tool::kExitUsage;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  host::vision::LutUploadResult up = host::vision::upload_lut(master, static_cast<uint8_t>(id), host::vision::fold_lut(lut));
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  if (!up.error.empty()) {
+    std::fprintf(stderr, "lut_tool upload: module %ld: %s (%zu of 2048 entries sent)\n", id, up.error.c_str(), up.entries_sent);
+    return tool::kExitDevice;
+  }
+  std::printf("{\"uploaded\": \"%s\", \"id\": %ld, \"entries\": %zu, \"pages\": %d, \"checksum\": \"0x%04X\", "
+              "\"lut_status\": %u, \"ms\": %.1f}\n",
+              file.c_str(), id, up.entries_sent, vision_fw::kLutPages, up.checksum, up.status, ms);
+  return tool::kExitOk;
+}
+
 int main(int argc, char** argv) {
+  if (argc > 1 && std::string(argv[1]) == "upload") return upload(argc, argv);
   Options options;
   try {
     options = parse(argc, argv);

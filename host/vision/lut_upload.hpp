@@ -54,26 +54,30 @@ LutUploadResult upload_lut(Master& master, uint8_t id, const vision_fw::FlashLut
   out.checksum = vision_fw::lut_checksum(lut);
   auto failed = [&](dxl::Result r, const std::string& what) {
     out.result = r;
-    out.error = what + ": " + (r == dxl::Result::kTimeout ? "no answer" : dxl::result_name(r));
+    out.error = what + ": " + (r == dxl::Result::kTimeout ? std::string("no answer")
+                               : r == dxl::Result::kOk ? "refused (error bits 0x" + std::to_string(master.last_error()) + ")"
+                                                       : std::string(dxl::result_name(r)));
     return out;
   };
+  // An answer with an error bit (a range error: the module refused it) fails too.
+  auto taken = [&](dxl::Result r) { return r == dxl::Result::kOk && master.last_error() == 0; };
   for (uint8_t page = 0; page < vision_fw::kLutPages; ++page) {
     dxl::Result r = master.write_byte(id, reg::lut_page, page);
     for (int tries = 1; page == 0 && r == dxl::Result::kTimeout && tries < options.first_tries; ++tries)
       r = master.write_byte(id, reg::lut_page, page);
-    if (r != dxl::Result::kOk) return failed(r, "lut_page " + std::to_string(page));
+    if (!taken(r)) return failed(r, "lut_page " + std::to_string(page));
     for (uint8_t offset = 0; offset < vision_fw::kLutPageSize; offset = static_cast<uint8_t>(offset + 4)) {
       if (out.entries_sent >= options.stop_after) return out;
       const uint8_t* entries = &lut.entry[page * vision_fw::kLutPageSize + offset];
       const uint8_t data[1 + vision_fw::kLutDataBytes] = {offset, entries[0], entries[1], entries[2], entries[3]};
-      if ((r = master.write(id, reg::lut_offset, data, sizeof data)) != dxl::Result::kOk)
+      if (!taken(r = master.write(id, reg::lut_offset, data, sizeof data)))
         return failed(r, "page " + std::to_string(page) + " offset " + std::to_string(offset));
       out.entries_sent += vision_fw::kLutDataBytes;
     }
   }
   if (out.entries_sent >= options.stop_after) return out;
   dxl::Result r = master.write_word(id, reg::lut_checksum, out.checksum);
-  if (r != dxl::Result::kOk) return failed(r, "lut_checksum");
+  if (!taken(r)) return failed(r, "lut_checksum");
   if ((r = master.read(id, reg::lut_status, 1, &out.status)) != dxl::Result::kOk) return failed(r, "lut_status");
   if (out.status != vision_fw::kLutValid)
     out.error = "checksum mismatch: the module's LUT does not match the table's checksum 0x" + [&] {
