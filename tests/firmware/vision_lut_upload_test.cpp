@@ -43,6 +43,11 @@ constexpr uint8_t kId = 200;
 auto key(const vision_fw::RegionResult& r) {
   return std::make_tuple(r.object, r.pixels, r.centroid_x, r.centroid_y, r.x_min, r.x_max, r.y_min, r.y_max);
 }
+std::vector<decltype(key(vision_fw::RegionResult{}))> keys(const std::vector<vision_fw::RegionResult>& v) {
+  std::vector<decltype(key(vision_fw::RegionResult{}))> out;
+  for (const vision_fw::RegionResult& r : v) out.push_back(key(r));
+  return out;
+}
 std::vector<vision_fw::RegionResult> sorted(std::vector<vision_fw::RegionResult> v) {
   std::sort(v.begin(), v.end(), [](const vision_fw::RegionResult& a, const vision_fw::RegionResult& b) { return key(a) < key(b); });
   return v;
@@ -78,9 +83,11 @@ class VisionLutUpload : public DeviceOnBus {
     run_for(5 * kMs);
   }
   std::vector<vision_fw::RegionResult> next_frames_regions() {
-    uint8_t start = read_byte(reg::frame_counter);
-    for (int i = 0; i < 100 && read_byte(reg::frame_counter) == start; ++i) run_for(5 * kMs);
     vision_fw::camera::set_feed(&feed);  // frame_regions used the process's one camera feed
+    for (int frames = 0; frames < 2; ++frames) {  // the next frame begun after the feed is back, whole
+      uint8_t start = read_byte(reg::frame_counter);
+      for (int i = 0; i < 100 && read_byte(reg::frame_counter) == start; ++i) run_for(5 * kMs);
+    }
     host::vision::BusRegions got = host::vision::read_bus_regions(master, kId);
     EXPECT_EQ(got.result, dxl::Result::kOk);
     EXPECT_FALSE(got.torn);
@@ -98,8 +105,8 @@ TEST_F(VisionLutUpload, AWholeUploadChangesTheRegionsAndSurvivesAReset) {
   const vision_fw::Lut lut = no_field();
   auto expected = sorted(host::vision::frame_regions(frame, lut, 4));
   auto before = sorted(host::vision::frame_regions(frame, vision_fw::kDefaultLut, 4));
-  ASSERT_LT(expected.size(), before.size());
-  EXPECT_EQ(next_frames_regions().size(), before.size());
+  ASSERT_NE(keys(expected), keys(before)) << "the new table must change the frame's regions";
+  EXPECT_EQ(keys(next_frames_regions()), keys(before));
   host::vision::LutUploadResult up = host::vision::upload_lut(master, kId, host::vision::fold_lut(lut));
   ASSERT_TRUE(up.error.empty()) << up.error;
   EXPECT_EQ(up.status, vision_fw::kLutValid);
@@ -113,7 +120,7 @@ TEST_F(VisionLutUpload, AWholeUploadChangesTheRegionsAndSurvivesAReset) {
   reset();
   EXPECT_EQ(read_byte(reg::lut_status), vision_fw::kLutValid);
   EXPECT_EQ(module->flash_block(), table(host::vision::fold_lut(lut))) << "flash is kept across a reset";
-  EXPECT_EQ(next_frames_regions().size(), expected.size());
+  EXPECT_EQ(keys(next_frames_regions()), keys(expected));
 }
 
 TEST_F(VisionLutUpload, ACutUploadIsInvalidAfterAResetAndRunsNoFrames) {

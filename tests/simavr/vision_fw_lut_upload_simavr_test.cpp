@@ -42,6 +42,11 @@ constexpr uint16_t kBlockStart = 0x1700, kBlockEnd = 0x1F00, kFlashSize = 0x2000
 auto key(const vision_fw::RegionResult& r) {
   return std::make_tuple(r.object, r.pixels, r.centroid_x, r.centroid_y, r.x_min, r.x_max, r.y_min, r.y_max);
 }
+std::vector<decltype(key(vision_fw::RegionResult{}))> keys(const std::vector<vision_fw::RegionResult>& v) {
+  std::vector<decltype(key(vision_fw::RegionResult{}))> out;
+  for (const vision_fw::RegionResult& r : v) out.push_back(key(r));
+  return out;
+}
 std::vector<vision_fw::RegionResult> sorted(std::vector<vision_fw::RegionResult> v) {
   std::sort(v.begin(), v.end(), [](const vision_fw::RegionResult& a, const vision_fw::RegionResult& b) { return key(a) < key(b); });
   return v;
@@ -152,8 +157,8 @@ TEST_F(SimavrVisionLutUpload, AWholeUploadChangesTheRegionsAndIsValidAfterAReset
   const vision_fw::FlashLut table = new_table();
   auto before = sorted(host::vision::frame_regions(frame, vision_fw::kDefaultLut, 4));
   auto expected = sorted(host::vision::frame_regions(frame, unfolded(table), 4));
-  ASSERT_NE(before.size(), expected.size()) << "the new table must change the frame's regions";
-  ASSERT_EQ(one_frames_regions().size(), before.size());
+  ASSERT_NE(keys(expected), keys(before)) << "the new table must change the frame's regions";
+  EXPECT_EQ(keys(one_frames_regions()), keys(before));
 
   const mcu::host::Time started = scheduler.now();
   host::vision::LutUploadResult up = host::vision::upload_lut(master, kId, table);
@@ -178,7 +183,7 @@ TEST_F(SimavrVisionLutUpload, AWholeUploadChangesTheRegionsAndIsValidAfterAReset
   EXPECT_EQ(firmware_differs_at(image), -1);
   std::printf("LUT upload over the bus at 1 Mbps in simavr: %.1f ms for 2048 entries (32 pages, %zu WRITEs; "
               "simavr's SPM takes no time, the chip's page erase + write some 9 ms a page); stack margin %d B\n",
-              upload_ms, vision_fw::kFlashLutSize / vision_fw::kLutDataBytes, chip->stack_margin());
+              upload_ms, static_cast<size_t>(vision_fw::kFlashLutSize / vision_fw::kLutDataBytes), chip->stack_margin());
   RecordProperty("upload_ms", std::to_string(upload_ms));
 }
 
@@ -195,7 +200,9 @@ TEST_F(SimavrVisionLutUpload, AnUploadCutAfterAnyWriteLeavesAFirmwareThatBootsAn
     host::vision::LutUploadResult up = host::vision::upload_lut(master, kId, table, options);
     ASSERT_TRUE(up.error.empty()) << up.error;
     ASSERT_EQ(up.entries_sent, cut);
-    if (cut > 0) EXPECT_EQ(read_byte(reg::lut_status), vision_fw::kLutLoading);
+    if (cut > 0) {
+      EXPECT_EQ(read_byte(reg::lut_status), vision_fw::kLutLoading);
+    }
     reset();
     EXPECT_EQ(master.ping(kId), dxl::Result::kOk);
     EXPECT_EQ(firmware_differs_at(image), -1) << "the firmware outside the LUT block is the .hex's";
