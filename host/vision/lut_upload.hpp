@@ -46,6 +46,12 @@ struct LutUploadResult {
   uint16_t checksum = 0;                  // the table's
 };
 
+// A WRITE that programs a page (its last) or checks the table is answered
+// once that is done: page erase and write 2 x 4.5 ms on the chip (datasheet
+// t_WD_FLASH), the checksum 2.8 ms. The master waits at least this long for
+// those answers.
+constexpr uint32_t kLutSlowAnswerUs = 20000;
+
 template <class Master>
 LutUploadResult upload_lut(Master& master, uint8_t id, const vision_fw::FlashLut& lut,
                            const LutUploadOptions& options = LutUploadOptions()) {
@@ -70,13 +76,20 @@ LutUploadResult upload_lut(Master& master, uint8_t id, const vision_fw::FlashLut
       if (out.entries_sent >= options.stop_after) return out;
       const uint8_t* entries = &lut.entry[page * vision_fw::kLutPageSize + offset];
       const uint8_t data[1 + vision_fw::kLutDataBytes] = {offset, entries[0], entries[1], entries[2], entries[3]};
-      if (!taken(r = master.write(id, reg::lut_offset, data, sizeof data)))
+      const uint32_t timeout = master.timeout_us;
+      if (offset + 4 == vision_fw::kLutPageSize && master.timeout_us < kLutSlowAnswerUs) master.timeout_us = kLutSlowAnswerUs;
+      r = master.write(id, reg::lut_offset, data, sizeof data);
+      master.timeout_us = timeout;
+      if (!taken(r))
         return failed(r, "page " + std::to_string(page) + " offset " + std::to_string(offset));
       out.entries_sent += vision_fw::kLutDataBytes;
     }
   }
   if (out.entries_sent >= options.stop_after) return out;
+  const uint32_t timeout = master.timeout_us;
+  if (master.timeout_us < kLutSlowAnswerUs) master.timeout_us = kLutSlowAnswerUs;
   dxl::Result r = master.write_word(id, reg::lut_checksum, out.checksum);
+  master.timeout_us = timeout;
   if (!taken(r)) return failed(r, "lut_checksum");
   if ((r = master.read(id, reg::lut_status, 1, &out.status)) != dxl::Result::kOk) return failed(r, "lut_status");
   if (out.status != vision_fw::kLutValid)

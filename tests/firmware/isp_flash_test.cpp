@@ -44,6 +44,17 @@ constexpr uint8_t kHighFuse = programmed({kSpiEn, kCkOpt, kEeSave});
 // ATmega128 extended: M103C 1, WDTON 0; neither programmed (no ATmega103 mode).
 constexpr uint8_t kExtendedFuse = programmed({});
 static_assert(kLowFuse == 0x3F && kHighFuse == 0xC7 && kExtendedFuse == 0xFF, "the datasheet bits");
+// BOOTSZ1..0 left at 11 is the ATmega8's smallest boot section, 128 words
+// at 0x1F00, and BOOTRST unprogrammed resets to 0: vision_fw's SPM routine
+// lives there (docs/flashing.md), the others leave it unused.
+// Lock byte: LB1 0, LB2 1, BLB01 2, BLB02 3, BLB11 4, BLB12 5 (7..6 unused).
+// vision_fw programs BLB11 alone: boot lock mode 2, SPM may not write the
+// boot section (its own routine); the application section stays writable by
+// SPM (the LUT block) and ISP reads and writes everything (LB1, LB2 unprogrammed).
+constexpr int kBlb11 = 4;
+constexpr uint8_t kNoLocks = programmed({});
+constexpr uint8_t kVisionLock = programmed({kBlb11});
+static_assert(kNoLocks == 0xFF && kVisionLock == 0xEF, "the datasheet bits");
 
 struct FlashRun {
   int exit_code = -1;
@@ -103,7 +114,8 @@ TEST_P(IspFlash, TheFusesAndTheImageGoInAndAvrdudeVerifiesThem) {
   EXPECT_EQ(target.hfuse(), kHighFuse);
   if (board.chip == &isp::kAtmega128) EXPECT_EQ(target.efuse(), kExtendedFuse);
   else EXPECT_EQ(target.efuse(), board.chip->efuse);  // the ATmega8 has none
-  EXPECT_EQ(target.lock_bits(), 0xFF) << "no lock bits: ISP can always flash it again";
+  const bool vision = std::string(board.firmware) == "vision_fw";
+  EXPECT_EQ(target.lock_bits(), vision ? kVisionLock : kNoLocks) << "no ISP lock bits: ISP can always flash it again";
   EXPECT_EQ(target.chip_erases(), 1);
 
   // The chip holds the image, erased after it.

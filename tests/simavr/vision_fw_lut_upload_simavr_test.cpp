@@ -251,8 +251,11 @@ TEST_F(SimavrVisionLutUpload, APageOutsideTheBlockOrOutOfOrderIsRefused) {
   EXPECT_EQ(firmware_differs_at(image), -1);
   EXPECT_TRUE(std::equal(image.begin() + kBlockStart, image.begin() + kBlockEnd, block().begin())) << "no page programmed";
   // A wrong checksum is reported, and the module runs no frames.
+  master.timeout_us = host::vision::kLutSlowAnswerUs;  // the check: 2.8 ms before the answer
   ASSERT_EQ(master.write_word(kId, reg::lut_checksum, 0x1234), dxl::Result::kOk);
+  master.timeout_us = 2000;
   EXPECT_EQ(read_byte(reg::lut_status), vision_fw::kLutBadChecksum);
+  run_for(200 * kMs);  // the frame under way when the page started ends
   uint8_t counter = read_byte(reg::frame_counter);
   run_for(300 * kMs);
   EXPECT_EQ(read_byte(reg::frame_counter), counter) << "no frames with a bad table";
