@@ -255,7 +255,7 @@ TEST_F(SimavrVisionLutUpload, APageOutsideTheBlockOrOutOfOrderIsRefused) {
   ASSERT_EQ(master.write_word(kId, reg::lut_checksum, 0x1234), dxl::Result::kOk);
   master.timeout_us = 2000;
   EXPECT_EQ(read_byte(reg::lut_status), vision_fw::kLutBadChecksum);
-  run_for(200 * kMs);  // the frame under way when the page started ends
+  run_for(400 * kMs);  // the frame under way when the page started ends: its VSYNC wait and 120 lines
   uint8_t counter = read_byte(reg::frame_counter);
   run_for(300 * kMs);
   EXPECT_EQ(read_byte(reg::frame_counter), counter) << "no frames with a bad table";
