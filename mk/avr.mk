@@ -56,7 +56,7 @@ endef
 # servo_fw is the AX-12 build; the RX boards differ only in their board
 # header. io_fw is the IO board (thesis 3.2.6). vision_fw is the vision
 # module (thesis 10): its 4 KB colour LUT counts in its flash.
-FIRMWARES := servo_fw servo_fw_rx28 servo_fw_rx64 io_fw vision_fw vision_grid_bench vision_edges_bench cm5_os cm5_os_test cm5_csbp
+FIRMWARES := servo_fw servo_fw_rx28 servo_fw_rx64 io_fw vision_fw vision_grid_bench boot_spm_test vision_edges_bench cm5_os cm5_os_test cm5_csbp
 $(eval $(call atmega8_image,servo_fw,$(SERVO_SRC),-Iservo_fw -Iservo_fw/boards/ax12))
 $(eval $(call atmega8_image,servo_fw_rx28,$(SERVO_SRC),-Iservo_fw -Iservo_fw/boards/rx28))
 $(eval $(call atmega8_image,servo_fw_rx64,$(SERVO_SRC),-Iservo_fw -Iservo_fw/boards/rx64))
@@ -83,6 +83,11 @@ vision_fw.lock := -U lock:w:0xef:m
 VISION_FRAMES_SRC := $(addprefix vision_fw/,frames.cpp regions.cpp grid.cpp colour_lut.cpp) $(wildcard vision_fw/avr/*.cpp)
 $(eval $(call atmega8_image,vision_grid_bench,tests/avr/vision_grid_bench/main.cpp $(VISION_FRAMES_SRC),-Ivision_fw -Ivision_fw/boards/camera $(VISION_FLASH_BLOCK)))
 vision_grid_bench.ldflags := $(VISION_FLASH_LAYOUT)
+# boot_spm_test: vision_fw's boot-section SPM routine and flash layout asked
+# to program every page of the flash (tests/avr/boot_spm_test).
+$(eval $(call atmega8_image,boot_spm_test,tests/avr/boot_spm_test/main.cpp,-Itests/avr/boot_spm_test -Ivision_fw/boards/camera $(VISION_FLASH_BLOCK)))
+boot_spm_test.asm := mcu/avr/boot_spm.S
+boot_spm_test.ldflags := $(VISION_FLASH_LAYOUT)
 # vision_edges_bench: vision_fw's edge clustering on the camera's stream in
 # simavr, an ATmega128 test image (tests/avr/vision_edges_bench/main.cpp).
 $(eval $(call atmega128_image,vision_edges_bench,tests/avr/vision_edges_bench/main.cpp vision_fw/edges.cpp,-Ivision_fw -Itests/avr/cm5_board))
