@@ -5,6 +5,9 @@
 //     (READ Line and one line's growing: the camera's line period must be longer),
 //     vision_fw.edges_cycles_per_frame (edge clustering, on the ATmega128 test
 //     image tests/avr/vision_edges_bench: not in the module's flash yet)
+//   vision_fw.lut_upload_ms (the LUT upload over the bus at 1 Mbps, return
+//     delay 250, the camera running: simulated time; simavr's SPM takes no
+//     time, the chip adds some 9 ms a page)
 //   cm5_os.context_switch_cycles (a yield() to the other thread, end to
 //     end; target 120), cm5_os.preempt_switch_cycles, cm5_os.ram_per_thread_bytes,
 //     cm5_os.irq_off_max_cycles (the longest wait of a Timer1 compare
@@ -23,7 +26,11 @@
 #include "host/simavr/avr_chip.hpp"
 #include "host/sim/cm5_rig.hpp"
 #include "host/simavr/probe.hpp"
+#include "host/bus/bus.hpp"
+#include "host/bus/bus_master.hpp"
+#include "host/simavr/camera_part.hpp"
 #include "host/vision/frame_regions.hpp"
+#include "host/vision/lut_upload.hpp"
 #include "host/vision/simavr_frames.hpp"
 #include "tests/avr/cm5_os_test/report.hpp"
 
@@ -60,6 +67,24 @@ void vision() {
   result("vision_fw.edges_cycles_per_frame", static_cast<double>(edges.back().busy_cycles), "cycles", "533000");
   result("vision_fw.stack_bytes", run.stack_high_water, "bytes", "null");
   result("vision_fw.ram_margin_bytes", run.stack_margin, "bytes", "null");
+
+  // The built-in table uploaded again, as lut_tool upload does it.
+  mcu::host::Scheduler scheduler;
+  host::Bus bus(scheduler);
+  host::BusMaster port(scheduler, bus);
+  host::Master master(port);
+  host::simavr::AvrChip chip(scheduler, host::vision::vision_fw_elf(), "vision");
+  host::simavr::CameraPart camera(chip, host::simavr::CameraTiming());
+  camera.set_frame(host::vision::busy_field_frame(1).stream);
+  chip.attach(bus);
+  chip.power_on();
+  master.timeout_us = 2000;
+  master.retries = 80;
+  scheduler.run_until(scheduler.now() + 5 * kMs);
+  const mcu::host::Time start = scheduler.now();
+  host::vision::LutUploadResult up = host::vision::upload_lut(master, 200, vision_fw::kDefaultFlashLut);
+  if (!up.error.empty()) throw std::runtime_error("vision_fw: LUT upload: " + up.error);
+  result("vision_fw.lut_upload_ms", static_cast<double>(scheduler.now() - start) / kMs, "ms", "null");
 }
 
 // One power-on of the scheduler's test image in `scenario`, 55 ms; its value[].

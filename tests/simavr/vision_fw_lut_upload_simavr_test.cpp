@@ -26,6 +26,7 @@
 #include "host/vision/lut_upload.hpp"
 #include "host/vision/simavr_frames.hpp"
 #include "support/isp_target.hpp"
+#include "support/packets.hpp"
 #include "vision_fw/colour_lut.hpp"
 #include "vision_fw/control_table.hpp"
 #include "vision_fw/lut_checksum.hpp"
@@ -202,6 +203,14 @@ TEST_F(SimavrVisionLutUpload, AnUploadCutAfterAnyWriteLeavesAFirmwareThatBootsAn
     ASSERT_EQ(up.entries_sent, cut);
     if (cut > 0) {
       EXPECT_EQ(read_byte(reg::lut_status), vision_fw::kLutLoading);
+    }
+    if (cut < vision_fw::kFlashLutSize) {
+      // And the next WRITE cut on the wire after 1..10 of its 11 bytes.
+      const uint8_t* e = &table.entry[cut];
+      std::vector<uint8_t> next =
+          test::instruction(kId, dxl::kWrite, {reg::lut_offset, static_cast<uint8_t>(cut % vision_fw::kLutPageSize), e[0], e[1], e[2], e[3]});
+      master_port.send(next.data(), static_cast<uint8_t>(1 + cut % (next.size() - 1)));
+      run_for(2 * kMs);
     }
     reset();
     EXPECT_EQ(master.ping(kId), dxl::Result::kOk);
