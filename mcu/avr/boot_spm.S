@@ -30,6 +30,8 @@
 mcu_boot_fill:
     movw r30, r24
     movw r0, r22
+6:  sbic _SFR_IO_ADDR(EECR), EEWE      ; no SPM while the EEPROM writes (datasheet)
+    rjmp 6b
     in r19, _SFR_IO_ADDR(SREG)
     cli
     ldi r18, (1 << SPMEN)
@@ -47,10 +49,10 @@ mcu_boot_fill:
 mcu_boot_program:
     movw r30, r24
     andi r30, lo8(~(SPM_PAGESIZE - 1)) ; the page's first byte
+1:  sbic _SFR_IO_ADDR(EECR), EEWE      ; no SPM while the EEPROM writes, interrupts
+    rjmp 1b                           ; still on (the one EEPROM writer is the main loop)
     in r19, _SFR_IO_ADDR(SREG)
     cli
-1:  sbic _SFR_IO_ADDR(EECR), EEWE      ; no SPM while the EEPROM writes
-    rjmp 1b
     ldi r24, 1                        ; refused, until the page is checked
     movw r26, r30
     subi r26, lo8(MCU_FLASH_BLOCK_START)
