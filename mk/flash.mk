@@ -7,7 +7,9 @@ PROGRAMMER ?= usbasp
 PORT ?= usb
 AVRDUDE_FLAGS ?=
 # avrdude verifies what it wrote; a failed write leaves the chip erased,
-# never locked (no lock bits are set), so ISP can always flash it again.
+# never locked (no ISP lock bits are set), so ISP can always flash it again.
+# An image's lock byte (<fw>.lock, vision_fw's boot lock) goes after the
+# flash: the chip erase before the flash clears it.
 flash-%:
 	@test -n "$($*.mcu)" || { echo "flash: no firmware '$*' (one of: $(FIRMWARES))" >&2; exit 2; }
 	@command -v avrdude >/dev/null || { echo "flash: avrdude is missing: make deps" >&2; exit 2; }
