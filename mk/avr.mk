@@ -159,7 +159,7 @@ size: $(AVR_IMAGES)
 	for fw in $(FIRMWARES); do \
 	  case $$fw in $(foreach fw,$(FIRMWARES),$(fw)$(rparen) budget=$($(fw).flash):$($(fw).ram):$($(fw).mcu);;) esac; \
 	  IFS=: read flash_budget ram_budget mcu <<< "$$budget"; \
-	  read flash ram boot_over parts < <($(AVR_SIZE) -A $(AVR_DIR)/$$fw.elf | awk '$$1==".text"{t=$$2} $$1==".data"{d=$$2} $$1==".bss"{b=$$2} $$1==".noinit"{n=$$2} $$1==".flash_block"{f=$$2} $$1==".boot"{o=$$2} END{print t+d+f+o, d+b+n, (o > 256), (f+o ? " (text+data " t+d ", LUT block " f+0 ", boot " o+0 "/256)" : "")}'); \
+	  read flash ram boot_over parts < <($(AVR_SIZE) -A $(AVR_DIR)/$$fw.elf | awk '$$1==".text"{t=$$2} $$1==".data"{d=$$2} $$1==".bss"{b=$$2} $$1==".noinit"{n=$$2} $$1==".flash_block"{f=$$2} $$1==".boot"{o=$$2} END{print t+d+f+o, d+b+n, (o > 256), (f+o ? " (text+data " t+d ", LUT block " f+0 (o ? ", boot " o "/256" : "") ")" : "")}'); \
 	  note=""; if [ $$flash -gt $$flash_budget ] || [ $$ram -gt $$ram_budget ] || [ $$boot_over = 1 ]; then note=" OVER BUDGET"; fail=1; fi; \
 	  echo "$$fw $$mcu flash=$$flash/$$flash_budget ram=$$ram/$$ram_budget$${parts:+ $$parts}$$note"; \
 	done; exit $$fail
