@@ -13,6 +13,19 @@ namespace {
 constexpr uint8_t kInUse = kRegionInUse;
 constexpr uint8_t kTouched = kRegionTouched;
 
+// The pointer, its value hidden from the optimiser. With LTO avr-gcc knows
+// the state's static address and reaches each field of regions[i] as that
+// address plus i x 15, recomputed at every access (add_run's updates took
+// some 180 cycles a run); a pointer it cannot fold stays in Y or Z and
+// each field is one ldd/std with a displacement.
+template <typename T>
+inline T* in_register(T* p) {
+#if defined(__AVR__)
+  asm("" : "+b"(p));
+#endif
+  return p;
+}
+
 uint8_t root_of(const RegionState& s, uint8_t index) {
   // Fathers always lead to a root in fewer than kMaxRegions steps; the bound
   // keeps a corrupted chain from hanging the frame.
@@ -25,9 +38,9 @@ uint8_t root_of(const RegionState& s, uint8_t index) {
 // The free regions are a FILO linked through their father field (free
 // ones have no father), so the list costs no RAM of its own.
 void free_region(RegionState& s, uint8_t index) {
-  Region& r = s.regions[index];
-  r.flags = 0;
-  r.father = s.free_head;
+  Region* r = in_register(&s.regions[index]);
+  r->flags = 0;
+  r->father = s.free_head;
   s.free_head = index;
   ++s.free_count;
 }
@@ -35,45 +48,51 @@ void free_region(RegionState& s, uint8_t index) {
 uint8_t new_region(RegionState& s, uint8_t object) {
   uint8_t index = s.free_head;
   if (index >= kMaxRegions) return kNoRegion;
-  Region& r = s.regions[index];
-  s.free_head = r.father;
+  Region* r = in_register(&s.regions[index]);
+  s.free_head = r->father;
   --s.free_count;
-  r.father = index;
-  r.object = object;
-  r.pixels = 0;
-  r.sum_x = 0;
-  r.sum_y = 0;
-  r.x_min = 0xFF;
-  r.x_max = 0;
-  r.y_min = 0xFF;
-  r.y_max = 0;
-  r.flags = kInUse;
+  r->father = index;
+  r->object = object;
+  r->pixels = 0;
+  r->sum_x = 0;
+  r->sum_y = 0;
+  r->x_min = 0xFF;
+  r->x_max = 0;
+  r->y_min = 0xFF;
+  r->y_max = 0;
+  r->flags = kInUse;
   return index;
 }
 
-void add_run(Region& r, const Run& run, uint8_t y) {
-  uint8_t last = static_cast<uint8_t>(run.start + run.length - 1);
-  r.pixels = static_cast<uint16_t>(r.pixels + run.length);
+// The products are 8 x 8 bits (one `mul` each on the AVR): length - 1 is
+// kept in 8 bits, every operand below 256.
+void add_run(Region& region, uint8_t start, uint8_t length, uint8_t y) {
+  Region* r = in_register(&region);
+  const uint8_t before_last = static_cast<uint8_t>(length - 1);
+  const uint8_t last = static_cast<uint8_t>(start + before_last);
+  r->pixels = static_cast<uint16_t>(r->pixels + length);
   // x = start .. last: length x start + length (length - 1) / 2
-  r.sum_x += static_cast<uint16_t>(run.length * run.start) +
-             static_cast<uint16_t>((run.length * (run.length - 1)) >> 1);
-  r.sum_y += static_cast<uint16_t>(run.length * y);
-  if (run.start < r.x_min) r.x_min = run.start;
-  if (last > r.x_max) r.x_max = last;
-  if (y < r.y_min) r.y_min = y;
-  if (y > r.y_max) r.y_max = y;
-  r.flags |= kTouched;
+  r->sum_x += static_cast<uint16_t>(static_cast<uint16_t>(length * start) +
+                                    (static_cast<uint16_t>(length * before_last) >> 1));
+  r->sum_y += static_cast<uint16_t>(length * y);
+  if (start < r->x_min) r->x_min = start;
+  if (last > r->x_max) r->x_max = last;
+  if (y < r->y_min) r->y_min = y;
+  if (y > r->y_max) r->y_max = y;
+  r->flags = static_cast<uint8_t>(r->flags | kTouched);
 }
 
-void absorb(Region& into, const Region& from) {
-  into.pixels = static_cast<uint16_t>(into.pixels + from.pixels);
-  into.sum_x += from.sum_x;
-  into.sum_y += from.sum_y;
-  if (from.x_min < into.x_min) into.x_min = from.x_min;
-  if (from.x_max > into.x_max) into.x_max = from.x_max;
-  if (from.y_min < into.y_min) into.y_min = from.y_min;
-  if (from.y_max > into.y_max) into.y_max = from.y_max;
-  into.flags |= from.flags & kTouched;
+void absorb(Region& into_ref, const Region& from_ref) {
+  Region* into = in_register(&into_ref);
+  const Region* from = in_register(&from_ref);
+  into->pixels = static_cast<uint16_t>(into->pixels + from->pixels);
+  into->sum_x += from->sum_x;
+  into->sum_y += from->sum_y;
+  if (from->x_min < into->x_min) into->x_min = from->x_min;
+  if (from->x_max > into->x_max) into->x_max = from->x_max;
+  if (from->y_min < into->y_min) into->y_min = from->y_min;
+  if (from->y_max > into->y_max) into->y_max = from->y_max;
+  into->flags = static_cast<uint8_t>(into->flags | (from->flags & kTouched));
 }
 
 // sum / count for a quotient below 256 (a centroid: x < 160, y < 120):
@@ -96,28 +115,36 @@ uint8_t small_quotient(mcu::uint24 sum, uint16_t count) {
 // The result list keeps the kMaxResults largest regions of the frame: when
 // it is full a finished region replaces the smallest kept one if it has
 // more pixels (a tie keeps the earlier one).
-void report(RegionState& s, const Region& r) {
-  if (r.pixels == 0 || r.pixels < s.min_pixels) return;
-  uint8_t slot = s.result_count;
-  if (slot >= kMaxResults) {
-    slot = 0;
+void report(RegionState& s, const Region& region) {
+  const Region* r = in_register(&region);
+  const uint16_t pixels = r->pixels;
+  if (pixels == 0 || pixels < s.min_pixels) return;
+  RegionResult* out = in_register(&s.results[s.result_count]);
+  if (s.result_count >= kMaxResults) {
+    const RegionResult* kept = in_register(s.results);
+    out = s.results;
+    uint16_t smallest = kept->pixels;
     for (uint8_t i = 1; i < kMaxResults; ++i) {
-      if (s.results[i].pixels < s.results[slot].pixels) slot = i;
+      ++kept;
+      if (kept->pixels < smallest) {
+        smallest = kept->pixels;
+        out = s.results + i;
+      }
     }
-    if (r.pixels <= s.results[slot].pixels) return;
+    if (pixels <= smallest) return;
+    out = in_register(out);
   } else {
     ++s.result_count;
   }
-  RegionResult& out = s.results[slot];
-  uint16_t half = r.pixels >> 1;
-  out.object = r.object;
-  out.pixels = r.pixels;
-  out.centroid_x = small_quotient(r.sum_x + half, r.pixels);
-  out.centroid_y = small_quotient(r.sum_y + half, r.pixels);
-  out.x_min = r.x_min;
-  out.x_max = r.x_max;
-  out.y_min = r.y_min;
-  out.y_max = r.y_max;
+  uint16_t half = pixels >> 1;
+  out->object = r->object;
+  out->pixels = pixels;
+  out->centroid_x = small_quotient(r->sum_x + half, pixels);
+  out->centroid_y = small_quotient(r->sum_y + half, pixels);
+  out->x_min = r->x_min;
+  out->x_max = r->x_max;
+  out->y_min = r->y_min;
+  out->y_max = r->y_max;
 }
 
 // Keeps a run of the line (or counts it as dropped when the line is full).
@@ -134,49 +161,60 @@ inline Run* keep_run(RegionState& s, Run* run, Run* runs_end, uint8_t object, ui
   return run + 1;
 }
 
-// Run-length encodes one line into `runs`; returns the count. Written for
-// the AVR: a pointer walks the line, an 8-bit down counter ends it, and the
-// inner loop only compares a pixel with the run's class; x, the length and
-// the run's record are worked out once a run.
-uint8_t encode_line(RegionState& s, Run* runs, const uint8_t* classes) {
-  Run* run = runs;
+// Reads the pixels from `p` on until one differs from `object` or the
+// line ends; returns the last one read, `p` just past it. The run reaches
+// the line's end when that one is `object`, or when `p` has passed `end`.
+// On the AVR the scan is 4 cycles a pixel (ld, cp, brne) in blocks of 8,
+// the end checked once a block (0.5 a pixel; the loop a pixel at a time
+// took 7: ld, cp, brne, dec, brne), so it may read up to 7 bytes past the
+// line (the state after it: read, never written) and then says so by `p`.
+inline uint8_t scan_run(const uint8_t*& p, const uint8_t* end, uint8_t object) {
+#if defined(__AVR__)
+  uint8_t next;
+  asm volatile(
+      "1: ld %[next], %a[p]+\n\t cp %[next], %[object]\n\t brne 2f\n\t"
+      "ld %[next], %a[p]+\n\t cp %[next], %[object]\n\t brne 2f\n\t"
+      "ld %[next], %a[p]+\n\t cp %[next], %[object]\n\t brne 2f\n\t"
+      "ld %[next], %a[p]+\n\t cp %[next], %[object]\n\t brne 2f\n\t"
+      "ld %[next], %a[p]+\n\t cp %[next], %[object]\n\t brne 2f\n\t"
+      "ld %[next], %a[p]+\n\t cp %[next], %[object]\n\t brne 2f\n\t"
+      "ld %[next], %a[p]+\n\t cp %[next], %[object]\n\t brne 2f\n\t"
+      "ld %[next], %a[p]+\n\t cp %[next], %[object]\n\t brne 2f\n\t"
+      "cp %A[p], %A[end]\n\t"
+      "cpc %B[p], %B[end]\n\t"
+      "brlo 1b\n"
+      "2:"
+      : [next] "=&r"(next), [p] "+x"(p)
+      : [object] "r"(object), [end] "r"(end)
+      : "memory");
+  return next;
+#else
+  while (p != end) {
+    uint8_t next = *p++;
+    if (next != object) return next;
+  }
+  return object;
+#endif
+}
+
+// Run-length encodes one line into `runs`; returns the count. A pointer
+// walks the line and the scan only compares a pixel with the run's class;
+// x, the length and the run's record are worked out once a run.
+__attribute__((noinline)) uint8_t encode_line(RegionState& s, Run* runs, const uint8_t* classes) {
+  Run* run = in_register(runs);
   Run* const runs_end = runs + kMaxRunsPerLine;
+  const uint8_t* const end = classes + kImageWidth;
   const uint8_t* p = classes;
   uint8_t next = *p++;
-  uint8_t left = kImageWidth - 1;  // pixels after `next`
   for (;;) {
     const uint8_t object = next;
-    const uint8_t start = static_cast<uint8_t>(kImageWidth - 1 - left);
-    if (left == 0) {
-      run = keep_run(s, run, runs_end, object, start, 1);
-      break;
-    }
-    // The scan: until a pixel differs or the line ends (left counts down
-    // only over equal pixels). On the AVR 7 cycles a pixel: ld, cp, brne,
-    // dec, brne (gcc's own loop took 12, recomputing the pointer).
-#if defined(__AVR__)
-    asm volatile(
-        "1: ld %[next], %a[p]+\n\t"
-        "cp %[next], %[object]\n\t"
-        "brne 2f\n\t"
-        "dec %[left]\n\t"
-        "brne 1b\n"
-        "2:"
-        : [next] "=&r"(next), [left] "+r"(left), [p] "+e"(p)
-        : [object] "r"(object)
-        : "memory");
-#else
-    do {
-      next = *p++;
-      if (next != object) break;
-    } while (--left != 0);
-#endif
-    if (next == object) {  // the run reaches the line's end
+    const uint8_t start = static_cast<uint8_t>(p - 1 - classes);
+    if (p != end) next = scan_run(p, end, object);  // else the run is the line's last pixel
+    if (next == object || p > end) {  // the run reaches the line's end
       run = keep_run(s, run, runs_end, object, start, static_cast<uint8_t>(kImageWidth - start));
       break;
     }
-    --left;  // `next` is read
-    run = keep_run(s, run, runs_end, object, start, static_cast<uint8_t>(kImageWidth - 1 - left - start));
+    run = keep_run(s, run, runs_end, object, start, static_cast<uint8_t>(p - 1 - classes - start));
   }
   return static_cast<uint8_t>(run - runs);
 }
@@ -186,7 +224,7 @@ uint8_t encode_line(RegionState& s, Run* runs, const uint8_t* classes) {
 // logically: the first one's root gets the second as its father. Returns
 // whether any logical merge happened (else the physical merge has nothing
 // to do).
-bool connect_runs(RegionState& s, Run* runs, uint8_t count, const Run* above, uint8_t above_count) {
+__attribute__((noinline)) bool connect_runs(RegionState& s, Run* runs, uint8_t count, const Run* above, uint8_t above_count) {
   bool merged = false;
   const Run* const above_end = above + above_count;
   const Run* first_above = above;
@@ -217,7 +255,7 @@ bool connect_runs(RegionState& s, Run* runs, uint8_t count, const Run* above, ui
       }
     }
     run->region = region;
-    add_run(s.regions[region], *run, s.line);
+    add_run(s.regions[region], start, static_cast<uint8_t>(last - start + 1), s.line);
   }
   return merged;
 }
@@ -226,7 +264,7 @@ bool connect_runs(RegionState& s, Run* runs, uint8_t count, const Run* above, ui
 // (physical merge; only after a logical merge: otherwise every region in
 // use is a root and every run points at one); a root no run of this line
 // touched is finished.
-void close_line(RegionState& s, Run* runs, uint8_t count, bool merged) {
+__attribute__((noinline)) void close_line(RegionState& s, Run* runs, uint8_t count, bool merged) {
   if (merged) {
     for (uint8_t i = 0; i < kMaxRegions; ++i) {
       if (s.regions[i].flags & kInUse) s.regions[i].father = root_of(s, i);
@@ -242,7 +280,7 @@ void close_line(RegionState& s, Run* runs, uint8_t count, bool merged) {
       }
     }
   }
-  Region* r = s.regions;
+  Region* r = in_register(s.regions);
   for (uint8_t i = 0; i < kMaxRegions; ++i, ++r) {
     uint8_t flags = r->flags;
     if (!(flags & kInUse)) continue;
