@@ -200,7 +200,7 @@ inline uint8_t scan_run(const uint8_t*& p, const uint8_t* end, uint8_t object) {
 // Run-length encodes one line into `runs`; returns the count. A pointer
 // walks the line and the scan only compares a pixel with the run's class;
 // x, the length and the run's record are worked out once a run.
-__attribute__((noinline)) uint8_t encode_line(RegionState& s, Run* runs, const uint8_t* classes) {
+__attribute__((noinline, optimize("O2"))) uint8_t encode_line(RegionState& s, Run* runs, const uint8_t* classes) {
   Run* run = in_register(runs);
   Run* const runs_end = runs + kMaxRunsPerLine;
   const uint8_t* const end = classes + kImageWidth;
@@ -224,15 +224,21 @@ __attribute__((noinline)) uint8_t encode_line(RegionState& s, Run* runs, const u
 // logically: the first one's root gets the second as its father. Returns
 // whether any logical merge happened (else the physical merge has nothing
 // to do).
-__attribute__((noinline)) bool connect_runs(RegionState& s, Run* runs, uint8_t count, const Run* above, uint8_t above_count) {
+__attribute__((noinline, optimize("O2"))) bool connect_runs(RegionState& s, Run* runs, uint8_t count, const Run* above,
+                                                  uint8_t above_count) {
   bool merged = false;
   const Run* const above_end = above + above_count;
   const Run* first_above = above;
+  Region* const regions = in_register(s.regions);
+  const uint8_t y = s.line;
   for (Run* run = runs; run != runs + count; ++run) {
     const uint8_t start = run->start;
-    const uint8_t last = static_cast<uint8_t>(start + run->length - 1);
+    const uint8_t length = run->length;
+    const uint8_t last = static_cast<uint8_t>(start + length - 1);
     const uint8_t object = run->object;
-    while (first_above != above_end && first_above->start + first_above->length <= start) ++first_above;
+    // 8-bit ends: start + length <= 160.
+    while (first_above != above_end && static_cast<uint8_t>(first_above->start + first_above->length) <= start)
+      ++first_above;
     uint8_t region = kNoRegion;
     for (const Run* k = first_above; k != above_end && k->start <= last; ++k) {
       if (k->object != object || k->region == kNoRegion) continue;
@@ -242,7 +248,7 @@ __attribute__((noinline)) bool connect_runs(RegionState& s, Run* runs, uint8_t c
       } else {
         uint8_t own = root_of(s, region);
         if (own != root) {
-          s.regions[own].father = root;
+          regions[own].father = root;
           merged = true;
         }
       }
@@ -255,7 +261,7 @@ __attribute__((noinline)) bool connect_runs(RegionState& s, Run* runs, uint8_t c
       }
     }
     run->region = region;
-    add_run(s.regions[region], start, static_cast<uint8_t>(last - start + 1), s.line);
+    add_run(regions[region], start, length, y);
   }
   return merged;
 }
@@ -263,8 +269,13 @@ __attribute__((noinline)) bool connect_runs(RegionState& s, Run* runs, uint8_t c
 // After the line: every merged region goes into its root and is freed
 // (physical merge; only after a logical merge: otherwise every region in
 // use is a root and every run points at one); a root no run of this line
-// touched is finished.
-__attribute__((noinline)) void close_line(RegionState& s, Run* runs, uint8_t count, bool merged) {
+// touched is finished. The regions in use before the line are those of
+// the line before's runs (the untouched ones were finished then), so only
+// they can finish now: they are visited through those runs (in their
+// order, x), and the touched marks are cleared through this line's runs -
+// not a pass over all 20 regions every line (some 400 cycles).
+__attribute__((noinline, optimize("O2"))) void close_line(RegionState& s, Run* runs, uint8_t count, const Run* above,
+                                          uint8_t above_count, bool merged) {
   if (merged) {
     for (uint8_t i = 0; i < kMaxRegions; ++i) {
       if (s.regions[i].flags & kInUse) s.regions[i].father = root_of(s, i);
@@ -280,16 +291,17 @@ __attribute__((noinline)) void close_line(RegionState& s, Run* runs, uint8_t cou
       }
     }
   }
-  Region* r = in_register(s.regions);
-  for (uint8_t i = 0; i < kMaxRegions; ++i, ++r) {
-    uint8_t flags = r->flags;
-    if (!(flags & kInUse)) continue;
-    if (flags & kTouched) {
-      r->flags = kInUse;
-    } else {
-      report(s, *r);
-      free_region(s, i);
-    }
+  for (const Run* k = above; k != above + above_count; ++k) {
+    const uint8_t i = k->region;
+    if (i == kNoRegion) continue;
+    Region* r = in_register(&s.regions[i]);
+    // In use and untouched; a region merged away this line is free already.
+    if ((r->flags & (kInUse | kTouched)) != kInUse) continue;
+    report(s, *r);
+    free_region(s, i);
+  }
+  for (const Run* run = runs; run != runs + count; ++run) {
+    if (run->region != kNoRegion) s.regions[run->region].flags = kInUse;
   }
 }
 
@@ -309,8 +321,10 @@ void regions_add_line(RegionState& s, const uint8_t* classes) {
   uint8_t now = static_cast<uint8_t>(s.previous ^ 1);
   uint8_t count = encode_line(s, s.runs[now], classes);
   s.run_count[now] = count;
-  bool merged = connect_runs(s, s.runs[now], count, s.runs[s.previous], s.run_count[s.previous]);
-  close_line(s, s.runs[now], count, merged);
+  const Run* above = s.runs[s.previous];
+  const uint8_t above_count = s.run_count[s.previous];
+  bool merged = connect_runs(s, s.runs[now], count, above, above_count);
+  close_line(s, s.runs[now], count, above, above_count, merged);
   s.previous = now;
   ++s.line;
 }
