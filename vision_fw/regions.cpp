@@ -4,6 +4,7 @@
 #include "regions.hpp"
 
 #include "colour_lut.hpp"
+#include "run_encoder.hpp"
 
 #include <string.h>
 
@@ -147,78 +148,6 @@ void report(RegionState& s, const Region& region) {
   out->y_max = r->y_max;
 }
 
-// Keeps a run of the line (or counts it as dropped when the line is full).
-inline Run* keep_run(RegionState& s, Run* run, Run* runs_end, uint8_t object, uint8_t start, uint8_t length) {
-  if (object == kUnknown) return run;
-  if (run == runs_end) {
-    if (s.dropped_runs != 0xFF) ++s.dropped_runs;
-    return run;
-  }
-  run->start = start;
-  run->length = length;
-  run->object = object;
-  run->region = kNoRegion;
-  return run + 1;
-}
-
-// Reads the pixels from `p` on until one differs from `object` or the
-// line ends; returns the last one read, `p` just past it. The run reaches
-// the line's end when that one is `object`, or when `p` has passed `end`.
-// On the AVR the scan is 4 cycles a pixel (ld, cp, brne) in blocks of 8,
-// the end checked once a block (0.5 a pixel; the loop a pixel at a time
-// took 7: ld, cp, brne, dec, brne), so it may read up to 7 bytes past the
-// line (the state after it: read, never written) and then says so by `p`.
-inline uint8_t scan_run(const uint8_t*& p, const uint8_t* end, uint8_t object) {
-#if defined(__AVR__)
-  uint8_t next;
-  asm volatile(
-      "1: ld %[next], %a[p]+\n\t cp %[next], %[object]\n\t brne 2f\n\t"
-      "ld %[next], %a[p]+\n\t cp %[next], %[object]\n\t brne 2f\n\t"
-      "ld %[next], %a[p]+\n\t cp %[next], %[object]\n\t brne 2f\n\t"
-      "ld %[next], %a[p]+\n\t cp %[next], %[object]\n\t brne 2f\n\t"
-      "ld %[next], %a[p]+\n\t cp %[next], %[object]\n\t brne 2f\n\t"
-      "ld %[next], %a[p]+\n\t cp %[next], %[object]\n\t brne 2f\n\t"
-      "ld %[next], %a[p]+\n\t cp %[next], %[object]\n\t brne 2f\n\t"
-      "ld %[next], %a[p]+\n\t cp %[next], %[object]\n\t brne 2f\n\t"
-      "cp %A[p], %A[end]\n\t"
-      "cpc %B[p], %B[end]\n\t"
-      "brlo 1b\n"
-      "2:"
-      : [next] "=&r"(next), [p] "+x"(p)
-      : [object] "r"(object), [end] "r"(end)
-      : "memory");
-  return next;
-#else
-  while (p != end) {
-    uint8_t next = *p++;
-    if (next != object) return next;
-  }
-  return object;
-#endif
-}
-
-// Run-length encodes one line into `runs`; returns the count. A pointer
-// walks the line and the scan only compares a pixel with the run's class;
-// x, the length and the run's record are worked out once a run.
-__attribute__((noinline, optimize("O2"))) uint8_t encode_line(RegionState& s, Run* runs, const uint8_t* classes) {
-  Run* run = in_register(runs);
-  Run* const runs_end = runs + kMaxRunsPerLine;
-  const uint8_t* const end = classes + kImageWidth;
-  const uint8_t* p = classes;
-  uint8_t next = *p++;
-  for (;;) {
-    const uint8_t object = next;
-    const uint8_t start = static_cast<uint8_t>(p - 1 - classes);
-    if (p != end) next = scan_run(p, end, object);  // else the run is the line's last pixel
-    if (next == object || p > end) {  // the run reaches the line's end
-      run = keep_run(s, run, runs_end, object, start, static_cast<uint8_t>(kImageWidth - start));
-      break;
-    }
-    run = keep_run(s, run, runs_end, object, start, static_cast<uint8_t>(p - 1 - classes - start));
-  }
-  return static_cast<uint8_t>(run - runs);
-}
-
 // Connects each run to the overlapping runs of the same object in the line
 // before (4-connectivity); a run touching two regions merges them
 // logically: the first one's root gets the second as its father. Returns
@@ -319,7 +248,7 @@ void regions_begin_frame(RegionState& s, const RegionSettings& settings) {
 void regions_add_line(RegionState& s, const uint8_t* classes) {
   if (s.line >= kImageHeight) return;
   uint8_t now = static_cast<uint8_t>(s.previous ^ 1);
-  uint8_t count = encode_line(s, s.runs[now], classes);
+  uint8_t count = encode_line(s.runs[now], classes, s.dropped_runs);
   s.run_count[now] = count;
   const Run* above = s.runs[s.previous];
   const uint8_t above_count = s.run_count[s.previous];
