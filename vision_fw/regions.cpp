@@ -6,13 +6,13 @@
 #include "colour_lut.hpp"
 #include "run_encoder.hpp"
 
+#include <stddef.h>
 #include <string.h>
 
 namespace vision_fw {
 namespace {
 
 constexpr uint8_t kInUse = kRegionInUse;
-constexpr uint8_t kTouched = kRegionTouched;
 
 // The pointer, its value hidden from the optimiser. With LTO avr-gcc knows
 // the state's static address and reaches each field of regions[i] as that
@@ -46,43 +46,6 @@ void free_region(RegionState& s, uint8_t index) {
   ++s.free_count;
 }
 
-uint8_t new_region(RegionState& s, uint8_t object) {
-  uint8_t index = s.free_head;
-  if (index >= kMaxRegions) return kNoRegion;
-  Region* r = in_register(&s.regions[index]);
-  s.free_head = r->father;
-  --s.free_count;
-  r->father = index;
-  r->object = object;
-  r->pixels = 0;
-  r->sum_x = 0;
-  r->sum_y = 0;
-  r->x_min = 0xFF;
-  r->x_max = 0;
-  r->y_min = 0xFF;
-  r->y_max = 0;
-  r->flags = kInUse;
-  return index;
-}
-
-// The products are 8 x 8 bits (one `mul` each on the AVR): length - 1 is
-// kept in 8 bits, every operand below 256.
-void add_run(Region& region, uint8_t start, uint8_t length, uint8_t y) {
-  Region* r = in_register(&region);
-  const uint8_t before_last = static_cast<uint8_t>(length - 1);
-  const uint8_t last = static_cast<uint8_t>(start + before_last);
-  r->pixels = static_cast<uint16_t>(r->pixels + length);
-  // x = start .. last: length x start + length (length - 1) / 2
-  r->sum_x += static_cast<uint16_t>(static_cast<uint16_t>(length * start) +
-                                    (static_cast<uint16_t>(length * before_last) >> 1));
-  r->sum_y += static_cast<uint16_t>(length * y);
-  if (start < r->x_min) r->x_min = start;
-  if (last > r->x_max) r->x_max = last;
-  if (y < r->y_min) r->y_min = y;
-  if (y > r->y_max) r->y_max = y;
-  r->flags = static_cast<uint8_t>(r->flags | kTouched);
-}
-
 void absorb(Region& into_ref, const Region& from_ref) {
   Region* into = in_register(&into_ref);
   const Region* from = in_register(&from_ref);
@@ -93,7 +56,7 @@ void absorb(Region& into_ref, const Region& from_ref) {
   if (from->x_max > into->x_max) into->x_max = from->x_max;
   if (from->y_min < into->y_min) into->y_min = from->y_min;
   if (from->y_max > into->y_max) into->y_max = from->y_max;
-  into->flags = static_cast<uint8_t>(into->flags | (from->flags & kTouched));
+  if (from->flags > into->flags) into->flags = from->flags;  // the later stamp: touched if either was
 }
 
 // sum / count for a quotient below 256 (a centroid: x < 160, y < 120):
@@ -152,7 +115,277 @@ void report(RegionState& s, const Region& region) {
 // before (4-connectivity); a run touching two regions merges them
 // logically: the first one's root gets the second as its father. Returns
 // whether any logical merge happened (else the physical merge has nothing
-// to do).
+// to do). A run that finds no region takes a new one from the free FILO
+// and is added to its region's statistics.
+#if defined(__AVR__)
+// On the AVR in assembly (the C below, for the host, is the same steps):
+// avr-gcc's own took some 240 cycles a run, spilling its pointers; here
+// Y walks the runs, Z the line before's (then the region a run goes into,
+// added to with ldd/std), X the father chains, some 110 a run. A region
+// is regions + 15 x index (one mul). The free FILO's head and count
+// follow the regions; the dropped counter lies past the results.
+static_assert(sizeof(Region) == 15 && offsetof(Region, father) == 0 && offsetof(Region, object) == 1 &&
+                  offsetof(Region, pixels) == 2 && offsetof(Region, sum_x) == 4 && offsetof(Region, sum_y) == 7 &&
+                  offsetof(Region, x_min) == 10 && offsetof(Region, x_max) == 11 && offsetof(Region, y_min) == 12 &&
+                  offsetof(Region, y_max) == 13 && offsetof(Region, flags) == 14,
+              "connect_runs' assembly addresses a region's fields by these offsets");
+static_assert(offsetof(RegionState, free_head) == offsetof(RegionState, regions) + sizeof(Region) * kMaxRegions &&
+                  offsetof(RegionState, free_count) == offsetof(RegionState, free_head) + 1,
+              "connect_runs' assembly finds the free FILO right after the regions");
+static_assert(kInUse == 1 && kNoRegion == 0xFF && kMaxRegions == 20, "the assembly's constants");
+__attribute__((noinline)) bool connect_runs(RegionState& s, Run* runs, uint8_t count, const Run* above,
+                                            uint8_t above_count) {
+  if (count == 0) return false;
+  const Run* first_above = above;
+  const Run* const above_end = above + above_count;
+  Region* const regions = s.regions;
+  uint8_t merged = 0;
+  uint8_t start, last, object, region, t, u;
+  uint16_t acc;
+  asm volatile(
+      "movw r28, %[runs]\n"
+      "1:\n\t"  // ---- a run: Y
+      "ld %[start], Y\n\t"
+      "ldd %[last], Y+1\n\t"
+      "add %[last], %[start]\n\t"
+      "dec %[last]\n\t"  // start + length - 1
+      "ldd %[object], Y+2\n\t"
+      "movw r30, %[first]\n"
+      "2:\n\t"  // skip the runs above that end before this one starts
+      "cp r30, %A[above_end]\n\t"
+      "cpc r31, %B[above_end]\n\t"
+      "breq 3f\n\t"
+      "ld %[t], Z\n\t"
+      "ldd %[u], Z+1\n\t"
+      "add %[t], %[u]\n\t"  // their end, 8 bits: <= 160
+      "cp %[start], %[t]\n\t"
+      "brlo 3f\n\t"
+      "adiw r30, 4\n\t"
+      "rjmp 2b\n"
+      "3:\n\t"
+      "movw %[first], r30\n\t"
+      "ldi %[region], 0xFF\n"
+      "4:\n\t"  // each run above that overlaps: Z
+      "cp r30, %A[above_end]\n\t"
+      "cpc r31, %B[above_end]\n\t"
+      "breq 6f\n\t"
+      "ld %[t], Z\n\t"
+      "cp %[last], %[t]\n\t"
+      "brlo 6f\n\t"  // it starts past this run
+      "ldd %[t], Z+2\n\t"
+      "cp %[t], %[object]\n\t"
+      "brne 5f\n\t"
+      "ldd %[t], Z+3\n\t"
+      "cpi %[t], 0xFF\n\t"
+      "breq 5f\n\t"
+      "rcall 20f\n\t"  // t = its root
+      "cpi %[region], 0xFF\n\t"
+      "brne 7f\n\t"
+      "mov %[region], %[t]\n\t"
+      "rjmp 5f\n"
+      "7:\n\t"  // a second region: merge logically
+      "mov %A[acc], %[t]\n\t"
+      "mov %[t], %[region]\n\t"
+      "rcall 20f\n\t"  // t = the first one's root
+      "cp %[t], %A[acc]\n\t"
+      "breq 5f\n\t"
+      "mul %[t], %[fifteen]\n\t"
+      "movw r26, r0\n\t"
+      "add r26, %A[regions]\n\t"
+      "adc r27, %B[regions]\n\t"
+      "clr r1\n\t"
+      "st X, %A[acc]\n\t"  // its father: the other root
+      "inc %[merged]\n"
+      "5:\n\t"
+      "adiw r30, 4\n\t"
+      "rjmp 4b\n"
+      "6:\n\t"
+      "cpi %[region], 0xFF\n\t"
+      "breq 30f\n\t"
+      "rjmp 8f\n"
+      "30:\n\t"
+      // no region above: one from the free FILO
+      "movw r30, %[regions]\n\t"
+      "subi r30, lo8(-(%[free_head]))\n\t"
+      "sbci r31, hi8(-(%[free_head]))\n\t"
+      "ld %[region], Z\n\t"
+      "cpi %[region], 20\n\t"
+      "brsh 9f\n\t"
+      "mul %[region], %[fifteen]\n\t"
+      "movw r26, r0\n\t"
+      "add r26, %A[regions]\n\t"
+      "adc r27, %B[regions]\n\t"
+      "clr r1\n\t"
+      "ld %[t], X\n\t"
+      "st Z, %[t]\n\t"  // the head: the next free one
+      "ldd %[t], Z+1\n\t"
+      "dec %[t]\n\t"
+      "std Z+1, %[t]\n\t"
+      "movw r30, r26\n\t"
+      "st Z, %[region]\n\t"  // a root of its own
+      "std Z+1, %[object]\n\t"
+      "std Z+2, __zero_reg__\n\t"
+      "std Z+3, __zero_reg__\n\t"
+      "std Z+4, __zero_reg__\n\t"
+      "std Z+5, __zero_reg__\n\t"
+      "std Z+6, __zero_reg__\n\t"
+      "std Z+7, __zero_reg__\n\t"
+      "std Z+8, __zero_reg__\n\t"
+      "std Z+9, __zero_reg__\n\t"
+      "ldi %[t], 0xFF\n\t"
+      "std Z+10, %[t]\n\t"
+      "std Z+11, __zero_reg__\n\t"
+      "std Z+12, %[t]\n\t"
+      "std Z+13, __zero_reg__\n\t"
+      "ldi %[t], 1\n\t"
+      "std Z+14, %[t]\n\t"  // in use
+      "rjmp 10f\n"
+      "9:\n\t"  // none free: the run is counted, in no region
+      "subi r30, lo8(-(%[dropped]))\n\t"
+      "sbci r31, hi8(-(%[dropped]))\n\t"
+      "ld %[t], Z\n\t"
+      "cpi %[t], 0xFF\n\t"
+      "breq 31f\n\t"
+      "inc %[t]\n\t"
+      "st Z, %[t]\n"
+      "31:\n\t"
+      "rjmp 11f\n"
+      "8:\n\t"
+      "mul %[region], %[fifteen]\n\t"
+      "movw r30, r0\n\t"
+      "add r30, %A[regions]\n\t"
+      "adc r31, %B[regions]\n\t"
+      "clr r1\n"
+      "10:\n\t"  // the run goes into region Z
+      "std Y+3, %[region]\n\t"
+      "ldd %[t], Y+1\n\t"  // length
+      "ldd %[u], Z+2\n\t"
+      "add %[u], %[t]\n\t"
+      "std Z+2, %[u]\n\t"
+      "ldd %[u], Z+3\n\t"
+      "adc %[u], __zero_reg__\n\t"
+      "std Z+3, %[u]\n\t"  // pixels
+      "mov %[u], %[t]\n\t"
+      "dec %[u]\n\t"
+      "mul %[u], %[t]\n\t"
+      "movw %[acc], r0\n\t"
+      "lsr %B[acc]\n\t"
+      "ror %A[acc]\n\t"  // length (length - 1) / 2
+      "mul %[t], %[start]\n\t"
+      "add %A[acc], r0\n\t"
+      "adc %B[acc], r1\n\t"  // + length x start: the sum of x over the run
+      "clr r1\n\t"
+      "ldd %[u], Z+4\n\t"
+      "add %[u], %A[acc]\n\t"
+      "std Z+4, %[u]\n\t"
+      "ldd %[u], Z+5\n\t"
+      "adc %[u], %B[acc]\n\t"
+      "std Z+5, %[u]\n\t"
+      "ldd %[u], Z+6\n\t"
+      "adc %[u], __zero_reg__\n\t"
+      "std Z+6, %[u]\n\t"  // sum_x
+      "mul %[t], %[y]\n\t"
+      "ldd %[u], Z+7\n\t"
+      "add %[u], r0\n\t"
+      "std Z+7, %[u]\n\t"
+      "ldd %[u], Z+8\n\t"
+      "adc %[u], r1\n\t"
+      "std Z+8, %[u]\n\t"
+      "clr r1\n\t"  // eor: the carry stays
+      "ldd %[u], Z+9\n\t"
+      "adc %[u], __zero_reg__\n\t"
+      "std Z+9, %[u]\n\t"  // sum_y
+      "ldd %[u], Z+10\n\t"
+      "cp %[start], %[u]\n\t"
+      "brsh 12f\n\t"
+      "std Z+10, %[start]\n"
+      "12:\n\t"
+      "ldd %[u], Z+11\n\t"
+      "cp %[u], %[last]\n\t"
+      "brsh 13f\n\t"
+      "std Z+11, %[last]\n"
+      "13:\n\t"
+      "ldd %[u], Z+12\n\t"
+      "cp %[y], %[u]\n\t"
+      "brsh 14f\n\t"
+      "std Z+12, %[y]\n"
+      "14:\n\t"
+      "ldd %[u], Z+13\n\t"
+      "cp %[u], %[y]\n\t"
+      "brsh 15f\n\t"
+      "std Z+13, %[y]\n"
+      "15:\n\t"
+      "std Z+14, %[stamp]\n"  // touched: this line's stamp
+      "11:\n\t"
+      "adiw r28, 4\n\t"
+      "dec %[count]\n\t"
+      "breq 99f\n\t"
+      "rjmp 1b\n"
+      // t = the root of region t (at most 20 steps, as root_of); X = its record
+      "20:\n\t"
+      "ldi %[u], 20\n"
+      "21:\n\t"
+      "mul %[t], %[fifteen]\n\t"
+      "movw r26, r0\n\t"
+      "add r26, %A[regions]\n\t"
+      "adc r27, %B[regions]\n\t"
+      "ld %B[acc], X\n\t"
+      "cp %B[acc], %[t]\n\t"
+      "breq 22f\n\t"
+      "mov %[t], %B[acc]\n\t"
+      "dec %[u]\n\t"
+      "brne 21b\n"
+      "22:\n\t"
+      "clr r1\n\t"
+      "ret\n"
+      "99:"
+      : [count] "+r"(count), [first] "+r"(first_above), [merged] "+r"(merged), [start] "=&r"(start),
+        [last] "=&r"(last), [object] "=&r"(object), [region] "=&d"(region), [t] "=&d"(t), [u] "=&d"(u),
+        [acc] "=&r"(acc)
+      : [runs] "r"(runs), [above_end] "r"(above_end), [regions] "r"(regions), [y] "r"(s.line), [stamp] "r"(region_stamp(s.line)), [fifteen] "r"(static_cast<uint8_t>(15)),
+        [free_head] "i"(offsetof(RegionState, free_head) - offsetof(RegionState, regions)),
+        [dropped] "i"(offsetof(RegionState, dropped_regions) - offsetof(RegionState, free_head))
+      : "r26", "r27", "r28", "r29", "r30", "r31", "memory");
+  return merged != 0;
+}
+#else
+uint8_t new_region(RegionState& s, uint8_t object) {
+  uint8_t index = s.free_head;
+  if (index >= kMaxRegions) return kNoRegion;
+  Region* r = in_register(&s.regions[index]);
+  s.free_head = r->father;
+  --s.free_count;
+  r->father = index;
+  r->object = object;
+  r->pixels = 0;
+  r->sum_x = 0;
+  r->sum_y = 0;
+  r->x_min = 0xFF;
+  r->x_max = 0;
+  r->y_min = 0xFF;
+  r->y_max = 0;
+  r->flags = kInUse;
+  return index;
+}
+
+// The products are 8 x 8 bits (one `mul` each on the AVR): length - 1 is
+// kept in 8 bits, every operand below 256.
+void add_run(Region& region, uint8_t start, uint8_t length, uint8_t y, uint8_t stamp) {
+  Region* r = in_register(&region);
+  const uint8_t before_last = static_cast<uint8_t>(length - 1);
+  const uint8_t last = static_cast<uint8_t>(start + before_last);
+  r->pixels = static_cast<uint16_t>(r->pixels + length);
+  // x = start .. last: length x start + length (length - 1) / 2
+  r->sum_x += static_cast<uint16_t>(static_cast<uint16_t>(length * start) +
+                                    (static_cast<uint16_t>(length * before_last) >> 1));
+  r->sum_y += static_cast<uint16_t>(length * y);
+  if (start < r->x_min) r->x_min = start;
+  if (last > r->x_max) r->x_max = last;
+  if (y < r->y_min) r->y_min = y;
+  if (y > r->y_max) r->y_max = y;
+  r->flags = stamp;
+}
+
 __attribute__((noinline, optimize("O2"))) bool connect_runs(RegionState& s, Run* runs, uint8_t count, const Run* above,
                                                   uint8_t above_count) {
   bool merged = false;
@@ -160,6 +393,7 @@ __attribute__((noinline, optimize("O2"))) bool connect_runs(RegionState& s, Run*
   const Run* first_above = above;
   Region* const regions = in_register(s.regions);
   const uint8_t y = s.line;
+  const uint8_t stamp = region_stamp(y);
   for (Run* run = runs; run != runs + count; ++run) {
     const uint8_t start = run->start;
     const uint8_t length = run->length;
@@ -190,10 +424,12 @@ __attribute__((noinline, optimize("O2"))) bool connect_runs(RegionState& s, Run*
       }
     }
     run->region = region;
-    add_run(regions[region], start, length, y);
+    add_run(regions[region], start, length, y, stamp);
   }
   return merged;
 }
+
+#endif
 
 // After the line: every merged region goes into its root and is freed
 // (physical merge; only after a logical merge: otherwise every region in
@@ -201,8 +437,8 @@ __attribute__((noinline, optimize("O2"))) bool connect_runs(RegionState& s, Run*
 // touched is finished. The regions in use before the line are those of
 // the line before's runs (the untouched ones were finished then), so only
 // they can finish now: they are visited through those runs (in their
-// order, x), and the touched marks are cleared through this line's runs -
-// not a pass over all 20 regions every line (some 400 cycles).
+// order, x), not by a pass over all 20 regions every line (some 400
+// cycles); a touched region carries this line's stamp (region_stamp).
 __attribute__((noinline, optimize("O2"))) void close_line(RegionState& s, Run* runs, uint8_t count, const Run* above,
                                           uint8_t above_count, bool merged) {
   if (merged) {
@@ -220,17 +456,16 @@ __attribute__((noinline, optimize("O2"))) void close_line(RegionState& s, Run* r
       }
     }
   }
+  const uint8_t stamp = region_stamp(s.line);
   for (const Run* k = above; k != above + above_count; ++k) {
     const uint8_t i = k->region;
     if (i == kNoRegion) continue;
     Region* r = in_register(&s.regions[i]);
     // In use and untouched; a region merged away this line is free already.
-    if ((r->flags & (kInUse | kTouched)) != kInUse) continue;
+    const uint8_t flags = r->flags;
+    if (!(flags & kInUse) || flags == stamp) continue;
     report(s, *r);
     free_region(s, i);
-  }
-  for (const Run* run = runs; run != runs + count; ++run) {
-    if (run->region != kNoRegion) s.regions[run->region].flags = kInUse;
   }
 }
 

@@ -38,10 +38,14 @@ struct Region {
   mcu::uint24 sum_x;  // at most 19,200 pixels x 159 < 2^24
   mcu::uint24 sum_y;
   uint8_t x_min, x_max, y_min, y_max;
-  uint8_t flags;   // kRegionInUse, kRegionTouched
+  uint8_t flags;   // 0 while free, else kRegionInUse | the line stamp of its last run (region_stamp)
 };
-constexpr uint8_t kRegionInUse = 1;    // not in the free FILO
-constexpr uint8_t kRegionTouched = 2;  // a run of the current line belongs to it
+constexpr uint8_t kRegionInUse = 1;  // not in the free FILO
+// A region's flags once a run of line y went into it: in use, y + 1 in the
+// upper seven bits. "A run of this line belongs to it" is then one compare,
+// and nothing has to clear the mark after the line; the stamps grow with y.
+constexpr uint8_t region_stamp(uint8_t y) { return static_cast<uint8_t>(((y + 1) << 1) | kRegionInUse); }
+static_assert(kImageHeight < 127, "a line's stamp fits in seven bits");
 
 // A finished region as reported: centroid rounded to the pixel.
 struct RegionResult {

@@ -80,6 +80,52 @@ TEST(SimavrVision, GridBenchImageGivesTheSameRegionsAndTimesTheGrid) {
   EXPECT_GE(run.stack_margin, 40);
 }
 
+// Patches of random colours, a few pixels to a few dozen wide: lines with
+// more than 20 runs (dropped), more regions growing than 20 (dropped),
+// merges, noise specks finishing every line - every path of the AVR's
+// assembly (the run encoder, connect_runs) against the host build's C.
+std::vector<uint8_t> patch_noise_stream(uint32_t seed) {
+  uint32_t state = seed;
+  auto next = [&state]() {
+    state = state * 1103515245u + 12345u;
+    return (state >> 16) & 0x7FFF;
+  };
+  // Nibble codes (Y, Cr, Cb) the default LUT gives classes, and one it does not.
+  const uint8_t colours[][3] = {{7, 6, 6}, {14, 8, 8}, {9, 12, 4}, {1, 8, 8}, {10, 4, 12}, {12, 8, 2}, {3, 12, 12}};
+  std::vector<uint8_t> stream;
+  stream.reserve(120 * 320);
+  for (int y = 0; y < 120; ++y) {
+    int colour = next() % 7, left = 0;
+    const int widest = y < 60 ? 6 : 40;  // the top half: many runs a line; the bottom: long ones that merge
+    for (int pair = 0; pair < 80; ++pair) {
+      if (left-- <= 0) {
+        colour = next() % 7;
+        left = 1 + next() % widest;
+      }
+      const uint8_t* c = colours[colour];
+      uint8_t y0 = c[0], y1 = (next() % 4 == 0) ? colours[next() % 7][0] : c[0];  // a pair's pixels may differ
+      stream.insert(stream.end(), {c[2], y0, c[1], y1});
+    }
+  }
+  return stream;
+}
+
+TEST(SimavrVision, PatchNoiseGivesTheHostBuildsRegions) {
+  host::simavr::CameraTiming slow;
+  slow.line_cycles = 40000;  // every line's growing in time, whatever the noise
+  for (uint32_t seed : {1u, 2u}) {
+    std::vector<uint8_t> stream = patch_noise_stream(seed);
+    auto run = host::vision::run_vision_simavr(host::vision::vision_fw_elf(), stream, 1, slow);
+    ASSERT_EQ(run.frames.size(), 1u);
+    ASSERT_EQ(run.late_lines, 0);
+    auto expected = sorted(host::vision::stream_regions(stream, vision_fw::kDefaultLut, 4));
+    ASSERT_EQ(expected.size(), vision_fw::kMaxResults) << "the noise should fill the results";
+    auto got = sorted(run.frames[0].results);
+    ASSERT_EQ(got.size(), expected.size()) << "seed " << seed;
+    for (size_t i = 0; i < got.size(); ++i) EXPECT_EQ(key(got[i]), key(expected[i])) << "seed " << seed << " result " << i;
+  }
+}
+
 // READ Line samples each byte 3..5 cycles into its 9 (the HREF poll's 0..2
 // cycles of lag): data up to 3 cycles late or early against HREF still
 // reads right; 5 cycles late, the first read lands before its byte.
