@@ -1,7 +1,8 @@
 // The run encoder on the ATmega8 (thesis 10.2.1): the line scanned in
-// assembly, 4 cycles a pixel (ld, cp, brne) in blocks of 8 with the end
-// checked once a block, and each run written where it ends. avr-gcc's own
-// loop took 7 cycles a pixel hand-tuned in C (12 before), plus some 55 a run.
+// assembly, two pixels at a time (ld, ld, cp, cpc, brne: 3.5 cycles a
+// pixel) in blocks of 8 with the end checked once a block (0.5 a pixel),
+// and each run written where it ends. The C loop before took 7 cycles a
+// pixel (ld, cp, brne, dec, brne; avr-gcc's own 12) plus some 55 a run.
 #include "run_encoder.hpp"
 
 #include <stddef.h>
@@ -21,8 +22,8 @@ uint8_t encode_line(Run* runs, const uint8_t* classes, uint8_t& dropped) {
   Run* out = runs;
   uint8_t room = kMaxRunsPerLine;
   uint8_t lost = dropped;
-  uint8_t object, next, start, x, length, line;
-  // Registers: X walks the line, Z the runs. A block of 8 may read up to 7
+  uint8_t object, next, second, start, x, length, line;
+  // Registers: X walks the line, Z the runs. A block of 8 may read up to 8
   // bytes past the line (whatever lies after it: read, never written); a
   // difference found there means the run reached the line's end. T set:
   // the run being kept is the line's last.
@@ -34,20 +35,23 @@ uint8_t encode_line(Run* runs, const uint8_t* classes, uint8_t& dropped) {
       "cp %A[p], %A[end]\n\t"
       "cpc %B[p], %B[end]\n\t"
       "breq 4f\n"  // it is the line's last pixel
-      "2:\n\t"
-      "ld %[next], %a[p]+\n\t cp %[next], %[object]\n\t brne 3f\n\t"
-      "ld %[next], %a[p]+\n\t cp %[next], %[object]\n\t brne 3f\n\t"
-      "ld %[next], %a[p]+\n\t cp %[next], %[object]\n\t brne 3f\n\t"
-      "ld %[next], %a[p]+\n\t cp %[next], %[object]\n\t brne 3f\n\t"
-      "ld %[next], %a[p]+\n\t cp %[next], %[object]\n\t brne 3f\n\t"
-      "ld %[next], %a[p]+\n\t cp %[next], %[object]\n\t brne 3f\n\t"
-      "ld %[next], %a[p]+\n\t cp %[next], %[object]\n\t brne 3f\n\t"
-      "ld %[next], %a[p]+\n\t cp %[next], %[object]\n\t brne 3f\n\t"
+      "2:\n\t"  // two pixels at a time: Z stays set only if both equal `object`
+      "ld %[next], %a[p]+\n\t ld %[second], %a[p]+\n\t cp %[next], %[object]\n\t cpc %[second], %[object]\n\t brne 3f\n\t"
+      "ld %[next], %a[p]+\n\t ld %[second], %a[p]+\n\t cp %[next], %[object]\n\t cpc %[second], %[object]\n\t brne 3f\n\t"
+      "ld %[next], %a[p]+\n\t ld %[second], %a[p]+\n\t cp %[next], %[object]\n\t cpc %[second], %[object]\n\t brne 3f\n\t"
+      "ld %[next], %a[p]+\n\t ld %[second], %a[p]+\n\t cp %[next], %[object]\n\t cpc %[second], %[object]\n\t brne 3f\n\t"
       "cp %A[p], %A[end]\n\t"
       "cpc %B[p], %B[end]\n\t"
       "brlo 2b\n\t"
       "rjmp 4f\n"  // equal up to the end
-      "3:\n\t"
+      "3:\n\t"  // one of the two differs: the first that does is `next`
+      "cp %[next], %[object]\n\t"
+      "brne 9f\n\t"
+      "mov %[next], %[second]\n\t"
+      "rjmp 10f\n"
+      "9:\n\t"
+      "sbiw %A[p], 1\n"  // the second is the next run's
+      "10:\n\t"
       "cp %A[end], %A[p]\n\t"
       "cpc %B[end], %B[p]\n\t"
       "brlo 4f\n\t"  // the difference lies past the line
@@ -84,7 +88,7 @@ uint8_t encode_line(Run* runs, const uint8_t* classes, uint8_t& dropped) {
       "rjmp 1b\n"
       "8:"
       : [p] "+x"(p), [out] "+z"(out), [room] "+r"(room), [lost] "+d"(lost), [object] "=&r"(object),
-        [next] "=&r"(next), [start] "=&r"(start), [x] "=&r"(x), [length] "=&d"(length), [line] "=&r"(line)
+        [next] "=&r"(next), [second] "=&r"(second), [start] "=&r"(start), [x] "=&r"(x), [length] "=&d"(length), [line] "=&r"(line)
       : [end] "r"(end), [none] "r"(static_cast<uint8_t>(kNoRegion))
       : "memory");
   dropped = lost;
