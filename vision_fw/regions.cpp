@@ -123,7 +123,9 @@ void report(RegionState& s, const Region& region) {
 // Y walks the runs, Z the line before's (then the region a run goes into,
 // added to with ldd/std), X the father chains, some 110 a run. A region
 // is regions + 15 x index (one mul). The free FILO's head and count
-// follow the regions; the dropped counter lies past the results.
+// follow the regions; the dropped counter lies past the results. The
+// line before's runs end within 160 bytes of where they start, so their
+// end is told by its low byte.
 static_assert(sizeof(Region) == 15 && offsetof(Region, father) == 0 && offsetof(Region, object) == 1 &&
                   offsetof(Region, pixels) == 2 && offsetof(Region, sum_x) == 4 && offsetof(Region, sum_y) == 7 &&
                   offsetof(Region, x_min) == 10 && offsetof(Region, x_max) == 11 && offsetof(Region, y_min) == 12 &&
@@ -143,7 +145,7 @@ __attribute__((noinline)) bool connect_runs(RegionState& s, Run* runs, uint8_t c
   uint8_t start, last, object, region, t, u;
   uint16_t acc;
   asm volatile(
-      "movw r28, %[runs]\n"
+      "movw r28, r26\n"  // the runs: Y
       "1:\n\t"  // ---- a run: Y
       "ld %[start], Y\n\t"
       "ldd %[last], Y+1\n\t"
@@ -152,8 +154,7 @@ __attribute__((noinline)) bool connect_runs(RegionState& s, Run* runs, uint8_t c
       "ldd %[object], Y+2\n\t"
       "movw r30, %[first]\n"
       "2:\n\t"  // skip the runs above that end before this one starts
-      "cp r30, %A[above_end]\n\t"
-      "cpc r31, %B[above_end]\n\t"
+      "cp r30, %[above_end]\n\t"
       "breq 3f\n\t"
       "ld %[t], Z\n\t"
       "ldd %[u], Z+1\n\t"
@@ -166,8 +167,7 @@ __attribute__((noinline)) bool connect_runs(RegionState& s, Run* runs, uint8_t c
       "movw %[first], r30\n\t"
       "ldi %[region], 0xFF\n"
       "4:\n\t"  // each run above that overlaps: Z
-      "cp r30, %A[above_end]\n\t"
-      "cpc r31, %B[above_end]\n\t"
+      "cp r30, %[above_end]\n\t"
       "breq 6f\n\t"
       "ld %[t], Z\n\t"
       "cp %[last], %[t]\n\t"
@@ -341,11 +341,11 @@ __attribute__((noinline)) bool connect_runs(RegionState& s, Run* runs, uint8_t c
       "99:"
       : [count] "+r"(count), [first] "+r"(first_above), [merged] "+r"(merged), [start] "=&r"(start),
         [last] "=&r"(last), [object] "=&r"(object), [region] "=&d"(region), [t] "=&d"(t), [u] "=&d"(u),
-        [acc] "=&r"(acc)
-      : [runs] "r"(runs), [above_end] "r"(above_end), [regions] "r"(regions), [y] "r"(s.line), [stamp] "r"(region_stamp(s.line)), [fifteen] "r"(static_cast<uint8_t>(15)),
+        [acc] "=&r"(acc), [chain] "+x"(runs)
+      : [above_end] "r"(static_cast<uint8_t>(reinterpret_cast<uintptr_t>(above_end))), [regions] "r"(regions), [y] "r"(s.line), [stamp] "r"(region_stamp(s.line)), [fifteen] "r"(static_cast<uint8_t>(15)),
         [free_head] "i"(offsetof(RegionState, free_head) - offsetof(RegionState, regions)),
         [dropped] "i"(offsetof(RegionState, dropped_regions) - offsetof(RegionState, free_head))
-      : "r26", "r27", "r28", "r29", "r30", "r31", "memory");
+      : "r28", "r29", "r30", "r31", "memory");
   return merged != 0;
 }
 #else
@@ -439,7 +439,7 @@ __attribute__((noinline, optimize("O2"))) bool connect_runs(RegionState& s, Run*
 // they can finish now: they are visited through those runs (in their
 // order, x), not by a pass over all 20 regions every line (some 400
 // cycles); a touched region carries this line's stamp (region_stamp).
-__attribute__((noinline, optimize("O2"))) void close_line(RegionState& s, Run* runs, uint8_t count, const Run* above,
+inline void close_line(RegionState& s, Run* runs, uint8_t count, const Run* above,
                                           uint8_t above_count, bool merged) {
   if (merged) {
     for (uint8_t i = 0; i < kMaxRegions; ++i) {
