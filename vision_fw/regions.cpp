@@ -235,8 +235,7 @@ __attribute__((noinline)) bool connect_runs(RegionState& s, Run* runs, uint8_t c
       "ldi %[t], 0xFF\n\t"
       "std Z+10, %[t]\n\t"
       "std Z+11, __zero_reg__\n\t"
-      "std Z+12, %[t]\n\t"
-      "std Z+13, __zero_reg__\n\t"
+      "std Z+12, %[y]\n\t"  // y_min: its first line is this one
       "ldi %[t], 1\n\t"
       "std Z+14, %[t]\n\t"  // in use
       "rjmp 10f\n"
@@ -305,16 +304,7 @@ __attribute__((noinline)) bool connect_runs(RegionState& s, Run* runs, uint8_t c
       "brsh 13f\n\t"
       "std Z+11, %[last]\n"
       "13:\n\t"
-      "ldd %[u], Z+12\n\t"
-      "cp %[y], %[u]\n\t"
-      "brsh 14f\n\t"
-      "std Z+12, %[y]\n"
-      "14:\n\t"
-      "ldd %[u], Z+13\n\t"
-      "cp %[u], %[y]\n\t"
-      "brsh 15f\n\t"
-      "std Z+13, %[y]\n"
-      "15:\n\t"
+      "std Z+13, %[y]\n\t"  // y_max: the lines come in order, this one is the last
       "std Z+14, %[stamp]\n"  // touched: this line's stamp
       "11:\n\t"
       "adiw r28, 4\n\t"
