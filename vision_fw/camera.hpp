@@ -14,10 +14,11 @@
 namespace vision_fw {
 namespace camera {
 
-// Bytes every 9 MCU cycles: the camera's pixel clock is the 16 MHz crystal
-// divided by 9 (1.78 MHz); a 4:2:2 pixel pair (4 bytes) is 36 cycles, the
-// time the READ Line loop needs for two LUT look-ups (camera.cpp).
-constexpr uint8_t kCyclesPerByte = 9;
+// Bytes every 8 MCU cycles: the camera's pixel clock is the 16 MHz crystal
+// divided by 8 (2 MHz); a 4:2:2 pixel pair (4 bytes) is 32 cycles, the
+// time the READ Line loop needs for two LUT look-ups (camera.cpp; 36 and a
+// divider of 9 before the table was 256-byte aligned).
+constexpr uint8_t kCyclesPerByte = 8;
 constexpr uint16_t kBytesPerLine = 2 * kImageWidth;  // Cb Y Cr Y per pixel pair
 
 // The module's colour table in the backend's form, for read_line(): on the

@@ -55,7 +55,7 @@ static_assert(rule_is_foldable(), "a Y bound of the default rule splits a pair: 
 constexpr Lut kDefaultLut = make_lut();
 // 64-byte aligned: one ATmega8 SPM page holds 64 entries, so the
 // bootloader can rewrite it page by page.
-__attribute__((aligned(64))) constexpr FlashLut kDefaultFlashLut MCU_FLASH_FIRST = make_flash_lut();
+__attribute__((aligned(256))) constexpr FlashLut kDefaultFlashLut MCU_FLASH = make_flash_lut();
 
 bool lut_is_foldable(const Lut& lut) {
   for (uint16_t code = 0; code < kLutSize; ++code)

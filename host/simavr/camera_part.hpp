@@ -22,13 +22,14 @@ namespace simavr {
 // the first `vsync_lines`, the 120 active lines from `first_active_line`,
 // each with HREF high for 320 bytes of `cycles_per_byte` at its start, and
 // byte k on the port during [k, k + 1) * cycles_per_byte after HREF rose.
-// The defaults: a 1.78 MHz pixel clock (16 MHz / 9) and a 14,000-cycle line
-// (1.14 kHz), 140 lines: 1,960,000 cycles = 8.2 frames/s. READ Line and a
-// line's region growing take up to some 13,400 cycles on a busy view, and
-// with one line buffer the next line must not start before they are done
-// (docs/vision_fw.md); 6,000-cycle lines would be the thesis's 19 frames/s.
+// The defaults: a 2 MHz pixel clock (16 MHz / 8, READ Line's floor) and a
+// 14,000-cycle line (1.14 kHz), 140 lines: 1,960,000 cycles = 8.2 frames/s.
+// READ Line and a line's region growing take up to some 9,300 cycles on a
+// busy view, and with one line buffer the next line must not start before
+// they are done (docs/vision_fw.md); 6,000-cycle lines would be the
+// thesis's 19 frames/s.
 struct CameraTiming {
-  uint32_t cycles_per_byte = 9;
+  uint32_t cycles_per_byte = 8;
   uint32_t line_cycles = 14000;
   uint32_t lines_per_frame = 140;
   uint32_t vsync_lines = 3;

@@ -54,9 +54,9 @@ TEST(SimavrVision, CameraFramesGiveTheHostBuildsRegions) {
               static_cast<unsigned long long>(f.worst_line_cycles), run.static_ram, run.stack_high_water,
               run.stack_margin);
   RecordProperty("regions_cycles_per_frame", static_cast<int>(f.busy_cycles));
-  // READ Line alone is 120 x 320 x 9 = 345,600 cycles a frame; every line
+  // READ Line alone is 120 x 320 x 8 = 307,200 cycles a frame; every line
   // (READ Line and its growing) within the camera's line period.
-  EXPECT_GT(f.busy_cycles, 345600u);
+  EXPECT_GT(f.busy_cycles, 307200u);
   EXPECT_LT(f.worst_line_cycles, host::simavr::CameraTiming{}.line_cycles);
   // RAM: the stack never reaches the static data (the bus's share: the
   // bus test).
@@ -126,13 +126,14 @@ TEST(SimavrVision, PatchNoiseGivesTheHostBuildsRegions) {
   }
 }
 
-// READ Line samples each byte 3..5 cycles into its 9 (the HREF poll's 0..2
-// cycles of lag): data up to 3 cycles late or early against HREF still
-// reads right; 5 cycles late, the first read lands before its byte.
-TEST(SimavrVision, ReadLineHasThreeCyclesOfMarginEachSide) {
+// READ Line samples each byte 3..5 cycles into its 8 (the HREF poll's 0..2
+// cycles of lag): data up to 3 cycles late or 2 early against HREF still
+// reads right; 4 cycles late the first read lands before its byte, 3 early
+// the last one after it.
+TEST(SimavrVision, ReadLineHasThreeCyclesOfMarginLateAndTwoEarly) {
   host::world::CameraFrame frame = host::vision::busy_field_frame(1);
   auto expected = sorted(host::vision::frame_regions(frame, vision_fw::kDefaultLut, 4));
-  for (int delay : {-3, 3, 5}) {
+  for (int delay : {-3, -2, 3, 4}) {
     host::simavr::CameraTiming t;
     t.data_delay_cycles = delay;
     auto run = host::vision::run_vision_simavr(host::vision::vision_fw_elf(), frame.stream, 1, t);
@@ -140,12 +141,12 @@ TEST(SimavrVision, ReadLineHasThreeCyclesOfMarginEachSide) {
     auto got = sorted(run.frames[0].results);
     bool same = got.size() == expected.size();
     for (size_t i = 0; same && i < got.size(); ++i) same = key(got[i]) == key(expected[i]);
-    EXPECT_EQ(same, delay != 5) << "data " << delay << " cycles after HREF";
+    EXPECT_EQ(same, delay == -2 || delay == 3) << "data " << delay << " cycles after HREF";
   }
 }
 
 TEST(SimavrVision, LinesComingFasterThanTheyAreProcessedAreCounted) {
-  // 4,000-cycle lines: READ Line takes 2,880 of them, so a line after one
+  // 4,000-cycle lines: READ Line takes 2,560 of them, so a line after one
   // with many runs to grow is late; the frame goes on with the next.
   host::simavr::CameraTiming fast;
   fast.line_cycles = 4000;
@@ -188,7 +189,7 @@ TEST(SimavrVision, CameraPartRejectsTimingsThatDoNotFit) {
   mcu::host::Scheduler scheduler;
   host::simavr::AvrChip chip(scheduler, host::simavr::avr_image_dir() + "/vision_fw.elf", "vision");
   host::simavr::CameraTiming t;
-  t.line_cycles = 2000;  // shorter than 320 bytes of 9 cycles
+  t.line_cycles = 2000;  // shorter than 320 bytes of 8 cycles
   EXPECT_THROW(host::simavr::CameraPart(chip, t), std::invalid_argument);
   t = host::simavr::CameraTiming{};
   t.lines_per_frame = 100;  // fewer than the 120 active lines
@@ -204,10 +205,10 @@ TEST(SimavrVision, CameraPartRejectsTimingsThatDoNotFit) {
   const uint64_t line = part.timing().line_cycles;
   EXPECT_EQ(part.port_bits(3 * line), 0x00);                       // blanking
   EXPECT_EQ(part.port_bits(10 * line), 0x08);                      // HREF, byte 0 = 0
-  EXPECT_EQ(part.port_bits(10 * line + 9 * 5 + 8), 0x08 | 5 << 4);  // byte 5's last cycle
-  EXPECT_EQ(part.port_bits(10 * line + 9 * 6), 0x08 | 6 << 4);
-  EXPECT_EQ(part.port_bits(10 * line + 9 * 320), 0x00);            // HREF low after 320 bytes
-  EXPECT_EQ(part.port_bits(11 * line + 9), 0x08 | (321 % 16) << 4);  // line 1, byte 1
+  EXPECT_EQ(part.port_bits(10 * line + 8 * 5 + 7), 0x08 | 5 << 4);  // byte 5's last cycle
+  EXPECT_EQ(part.port_bits(10 * line + 8 * 6), 0x08 | 6 << 4);
+  EXPECT_EQ(part.port_bits(10 * line + 8 * 320), 0x00);            // HREF low after 320 bytes
+  EXPECT_EQ(part.port_bits(11 * line + 8), 0x08 | (321 % 16) << 4);  // line 1, byte 1
 }
 
 }  // namespace

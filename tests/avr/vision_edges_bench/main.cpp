@@ -22,8 +22,8 @@ static_assert(sizeof(vision_fw::EdgeResult) == 7, "the harness reads 7-byte resu
 __attribute__((used)) EdgesReport edges_report;  // read from outside only
 static uint8_t g_line[vision_fw::kStreamBytesPerLine];
 
-// The raw line: every byte's nibble on cycles 9k + 3..5 after HREF rose
-// (vision_fw/avr/camera.cpp's timing, without the LUT).
+// The raw line: every byte's nibble on cycles 8k + 4..6 after HREF rose
+// (vision_fw/avr/camera.cpp's byte clock, without the LUT).
 static void read_raw_line(uint8_t* out) {
   PORTB &= static_cast<uint8_t>(~(1 << 2));
   while (PIND & (1 << 3)) {
@@ -37,14 +37,13 @@ static void read_raw_line(uint8_t* out) {
       "swap r18\n\t"             // c1
       "andi r18, 0x0F\n\t"       // c2
       "st X+, r18\n\t"           // c3..c4
-      ".rept 4\n\tnop\n\t.endr\n\t"  // c5..c8
-      "in r18, %[pind]\n\t"      // c9
-      "swap r18\n\t"             // c10
-      "andi r18, 0x0F\n\t"       // c11
-      "st X+, r18\n\t"           // c12..c13
-      "nop\n\t"                  // c14
-      "dec %[pairs]\n\t"         // c15
-      "brne 2b\n\t"              // c16..c17: the next pair at c18
+      ".rept 3\n\tnop\n\t.endr\n\t"  // c5..c7
+      "in r18, %[pind]\n\t"      // c8
+      "swap r18\n\t"             // c9
+      "andi r18, 0x0F\n\t"       // c10
+      "st X+, r18\n\t"           // c11..c12
+      "dec %[pairs]\n\t"         // c13
+      "brne 2b\n\t"              // c14..c15: the next pair at c16
       : "+x"(out), [pairs] "+r"(pairs)
       : [pind] "I"(_SFR_IO_ADDR(PIND)), [portb] "I"(_SFR_IO_ADDR(PORTB))
       : "r18", "memory");
