@@ -37,8 +37,9 @@ bool frame_ready();
 void wait_frame();
 
 // Waits for the next line (HREF rising) and reads it: the class of each of
-// its 160 pixels through the LUT at `lut` (module_lut(); on the host any
-// 4096-entry table), pixel 2i and 2i+1 from the pair's Cb, Y, Cr, Y. Returns false
+// its 160 pixels through the LUT at `lut` (module_lut(), on the AVR a
+// 2048-entry table at a 256-byte boundary; on the host any 4096-entry
+// table), pixel 2i and 2i+1 from the pair's Cb, Y, Cr, Y. Returns false
 // when the line had started already (the caller was late): then it waited
 // for the one after, and that one is in `classes`. Called with interrupts
 // off (an interrupt would break the cycle count), from the wait for HREF to

@@ -53,8 +53,11 @@ static_assert(rule_is_foldable(), "a Y bound of the default rule splits a pair: 
 }  // namespace
 
 constexpr Lut kDefaultLut = make_lut();
-// 64-byte aligned: one ATmega8 SPM page holds 64 entries, so the
-// bootloader can rewrite it page by page.
+// 256-byte aligned: READ Line's ZL is then Cr << 4 | Cb with no carry into
+// ZH (vision_fw/avr/camera.cpp: 32 cycles a pixel pair instead of 36), and
+// a bootloader can rewrite it page by page (one SPM page holds 64 entries).
+// The alignment costs some 200 B of padding after the vectors while other
+// data does not fill them.
 __attribute__((aligned(256))) constexpr FlashLut kDefaultFlashLut MCU_FLASH = make_flash_lut();
 
 bool lut_is_foldable(const Lut& lut) {

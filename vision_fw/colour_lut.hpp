@@ -62,7 +62,7 @@ inline uint16_t flash_lut_index(uint16_t code) {
 struct FlashLut {
   uint8_t entry[kFlashLutSize];
 };
-// kDefaultLut folded, 64-byte aligned (an SPM page holds 64 entries).
+// kDefaultLut folded, 256-byte aligned (READ Line needs it; an SPM page holds 64 entries).
 extern const FlashLut kDefaultFlashLut MCU_FLASH;
 inline uint8_t flash_lut_class(const uint8_t* lut, uint16_t code) {
   return mcu::flash_read(&lut[flash_lut_index(code)]);
