@@ -14,10 +14,11 @@
 namespace vision_fw {
 namespace camera {
 
-// Bytes every 9 MCU cycles: the camera's pixel clock is the 16 MHz crystal
-// divided by 9 (1.78 MHz); a 4:2:2 pixel pair (4 bytes) is 36 cycles, the
-// time the READ Line loop needs for two LUT look-ups (camera.cpp).
-constexpr uint8_t kCyclesPerByte = 9;
+// Bytes every 8 MCU cycles: the camera's pixel clock is the 16 MHz crystal
+// divided by 8 (2 MHz); a 4:2:2 pixel pair (4 bytes) is 32 cycles, the
+// time the READ Line loop needs for two LUT look-ups (camera.cpp; 36 and a
+// divider of 9 before the table was 256-byte aligned).
+constexpr uint8_t kCyclesPerByte = 8;
 constexpr uint16_t kBytesPerLine = 2 * kImageWidth;  // Cb Y Cr Y per pixel pair
 
 // The module's colour table in the backend's form, for read_line(): on the
@@ -36,8 +37,9 @@ bool frame_ready();
 void wait_frame();
 
 // Waits for the next line (HREF rising) and reads it: the class of each of
-// its 160 pixels through the LUT at `lut` (module_lut(); on the host any
-// 4096-entry table), pixel 2i and 2i+1 from the pair's Cb, Y, Cr, Y. Returns false
+// its 160 pixels through the LUT at `lut` (module_lut(), on the AVR a
+// 2048-entry table at a 256-byte boundary; on the host any 4096-entry
+// table), pixel 2i and 2i+1 from the pair's Cb, Y, Cr, Y. Returns false
 // when the line had started already (the caller was late): then it waited
 // for the one after, and that one is in `classes`. Called with interrupts
 // off (an interrupt would break the cycle count), from the wait for HREF to

@@ -59,6 +59,8 @@ constexpr Lut kDefaultLut = make_lut();
 constexpr FlashLut kDefaultFlashLut MCU_FLASH_BLOCK = make_flash_lut();
 #ifdef MCU_FLASH_BLOCK_SIZE
 static_assert(sizeof(FlashLut) == MCU_FLASH_BLOCK_SIZE, "the LUT fills the image's flash block (mk/avr.mk)");
+// READ Line's ZL is Cr << 4 | Cb with no carry into ZH (vision_fw/avr/camera.cpp).
+static_assert((MCU_FLASH_BLOCK_START & 0xFF) == 0, "the LUT block is 256-byte aligned");
 #endif
 
 uint16_t default_flash_lut_checksum() {
