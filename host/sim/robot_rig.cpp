@@ -25,8 +25,10 @@ struct Device {
   ServoSettings settings;
 };
 
-std::unique_ptr<mcu::host::Chip> make_chip(const Options& o, const Device& d, Scheduler& scheduler, std::size_t index) {
-  Time phase = static_cast<Time>(index) * 37 * kUs;  // the boards' ticks are not in step
+std::unique_ptr<mcu::host::Chip> make_chip(const Options& o, const Device& d, Scheduler& scheduler, std::size_t index,
+                                          std::size_t robot) {
+  // The boards' ticks are not in step.
+  Time phase = static_cast<Time>(index) * 37 * kUs + static_cast<Time>(robot) * 11 * kUs;
   if (o.backend == Backend::kSimavr)
     return simavr::make_avr_chip(scheduler, o.avr_dir + "/" + d.firmware->name + ".elf", d.name, phase);
   return std::make_unique<mcu::host::Mcu>(scheduler, *d.firmware, d.name, 512, phase);
@@ -59,9 +61,9 @@ std::vector<Device> devices_of(const world::RobotModel& m, uint8_t baud) {
 
 }  // namespace
 
-RobotRig::RobotRig(const Options& o) : bus_(scheduler_), port_(scheduler_, bus_, o.baud_register) {
-  world::RobotModel model;
-  if (!world::robot_model(o.robot, model)) throw std::runtime_error("no robot '" + o.robot + "'");
+namespace {
+
+world::StartPose start_of(const Options& o) {
   const double kDeg = 3.14159265358979323846 / 180.0;
   world::StartPose start{o.start[0], o.start[1], o.start[2] * kDeg};
   // Lying: turned a quarter about the trunk's y (on the back: the chest up)
@@ -70,30 +72,54 @@ RobotRig::RobotRig(const Options& o) : bus_(scheduler_), port_(scheduler_, bus_,
   if (o.lying == "front") start.pitch = 90 * kDeg;
   if (o.lying == "right") start.roll = 90 * kDeg;
   if (o.lying == "left") start.roll = -90 * kDeg;
+  return start;
+}
+
+}  // namespace
+
+RobotRig::RobotRig(const Options& o) : RobotRig(o, {start_of(o)}) {}
+
+RobotRig::RobotRig(const Options& o, const std::vector<world::StartPose>& starts) {
+  if (starts.empty()) throw std::runtime_error("no robot to start");
+  world::RobotModel model;
+  if (!world::robot_model(o.robot, model)) throw std::runtime_error("no robot '" + o.robot + "'");
   world_ = std::make_unique<world::RobotWorld>(scheduler_, model, o.seed, world::Physics::kDefaultStep,
-                                               world::ContactSettings{}, start);
+                                               world::ContactSettings{}, starts[0]);
+  for (std::size_t k = 1; k < starts.size(); ++k) world_->add_robot(model, starts[k]);
   for (const PushSpec& p : o.pushes) world_->add_push({p.time_s, {p.impulse[0], p.impulse[1], p.impulse[2]}});
-  world::Robot& robot = world_->robot();
+  for (std::size_t k = 0; k < starts.size(); ++k) add_devices(o, k);
+}
+
+// Robot k's bus and devices. Robot 0's names, seeds and tick phases are the
+// single robot's; robot k's seeds are 10^6 k further on, its boards' ticks
+// 11 us k later, its chips named "r<k+1>.servo<id>" and so on.
+void RobotRig::add_devices(const Options& o, std::size_t k) {
+  members_.push_back(std::make_unique<Member>(scheduler_, o.baud_register));
+  Member& member = *members_.back();
+  world::Robot& robot = world_->robot(k);
+  const world::RobotModel& model = robot.model();
+  const uint64_t seed = o.seed * 1000 + 1000000 * k;
   std::vector<Device> devices = devices_of(model, o.baud_register);
   for (std::size_t i = 0; i < devices.size(); ++i) {
-    const Device& d = devices[i];
+    Device& d = devices[i];
+    if (k > 0) d.name = "r" + std::to_string(k + 1) + "." + d.name;
     std::string error;
     std::vector<uint8_t> image = provisioned_eeprom(*d.firmware, d.settings, error);
     if (image.empty()) throw std::runtime_error(d.name + ": " + error);
-    chips_.push_back(make_chip(o, d, scheduler_, i));
-    ids_.push_back(d.id);
-    mcu::host::Chip& chip = *chips_.back();
+    member.chips.push_back(make_chip(o, d, scheduler_, i, k));
+    member.ids.push_back(d.id);
+    mcu::host::Chip& chip = *member.chips.back();
     if (!chip.load_eeprom(image)) throw std::runtime_error(chip.name() + ": EEPROM image does not fit");
-    chip.attach(bus_);
+    chip.attach(member.bus);
     if (d.id == model.imu_board_id) {
       models::ImuOptions imu;
-      imu.seed = o.seed * 1000 + d.id;
+      imu.seed = seed + d.id;
       robot.attach_imu(chip, imu);
     } else if (d.id == model.feet_board_id) {
       robot.attach_feet(chip);
     } else {
       models::ServoModelOptions servo;
-      servo.seed = o.seed * 1000 + d.id;
+      servo.seed = seed + d.id;
       robot.attach_servo(chip, d.id, servo);
     }
     chip.power_on();
@@ -102,9 +128,10 @@ RobotRig::RobotRig(const Options& o) : bus_(scheduler_), port_(scheduler_, bus_,
 
 RobotRig::~RobotRig() = default;
 
-mcu::host::Chip* RobotRig::chip(uint8_t id) {
-  for (std::size_t i = 0; i < ids_.size(); ++i)
-    if (ids_[i] == id) return chips_[i].get();
+mcu::host::Chip* RobotRig::chip(uint8_t id, std::size_t k) {
+  const Member& m = *members_[k];
+  for (std::size_t i = 0; i < m.ids.size(); ++i)
+    if (m.ids[i] == id) return m.chips[i].get();
   return nullptr;
 }
 

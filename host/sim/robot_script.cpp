@@ -108,62 +108,73 @@ void RobotScript::wait_for_devices() {
 }
 
 void RobotScript::run(double end_s, const std::function<void(double, const RobotReading&)>& sample) {
-  wait_for_devices();
-  Time start = scheduler_.now();
-  bool torque_sent = false;
-  goals_.assign(ids_.size(), 512);
-  RobotReading last;
-  std::vector<double> angles;
-  for (long k = 0;; ++k) {
-    double t = k * kPeriodS;
-    if (t > end_s) break;
-    scheduler_.run_until(start + to_time(t));
-    if (motion_) motion_->goals(t, last, angles);
-    else angles = joint_angles(model_, posture_at(sequence_, t));
-    std::vector<uint8_t> data;
-    for (std::size_t i = 0; i < ids_.size(); ++i) {
-      double counts = std::round(models::angle_to_counts(angles[i]));
-      goals_[i] = static_cast<uint16_t>(counts < 0 ? 0 : (counts > 1023 ? 1023 : counts));
-      data.push_back(static_cast<uint8_t>(goals_[i]));
-      data.push_back(static_cast<uint8_t>(goals_[i] >> 8));
-    }
-    uint8_t n = static_cast<uint8_t>(ids_.size());
-    master_.sync_write(kGoalPosition, 2, ids_.data(), data.data(), n);
-    if (!torque_sent && sequence_ != Sequence::kLimp) {
-      // Goals first, then torque: the joints hold the posture from the start.
-      std::vector<uint8_t> on(ids_.size(), 1);
-      master_.sync_write(kTorqueEnable, 1, ids_.data(), on.data(), n);
-      torque_sent = true;
-    }
-    RobotReading r;
-    uint8_t b[8] = {};  // pitch, roll (0.01 deg), pitch and roll rates (0.1 deg/s)
-    r.imu_answered = master_.read(model_.imu_board_id, kPitch, 8, b) == dxl::Result::kOk;
-    if (r.imu_answered) {
-      r.imu_pitch_deg = static_cast<int16_t>(b[0] | (b[1] << 8)) / 100.0;
-      r.imu_roll_deg = static_cast<int16_t>(b[2] | (b[3] << 8)) / 100.0;
-      r.imu_pitch_rate_dps = static_cast<int16_t>(b[4] | (b[5] << 8)) / 10.0;
-      r.imu_roll_rate_dps = static_cast<int16_t>(b[6] | (b[7] << 8)) / 10.0;
-    } else {
-      ++failed_;
-    }
-    uint8_t contact = 0;
-    r.feet_answered = master_.read(model_.feet_board_id, kFootContact, 1, &contact) == dxl::Result::kOk;
-    if (r.feet_answered) r.feet_contact = contact;
-    else ++failed_;
-    if (motion_) {
-      r.positions_answered = true;
-      for (uint8_t id : motion_->watched_servos()) {
-        uint8_t p[2] = {};
-        bool ok = master_.read(id, kPresentPosition, 2, p) == dxl::Result::kOk;
-        if (!ok) ++failed_;
-        r.positions_answered = r.positions_answered && ok;
-        r.positions_rad.push_back(models::counts_to_angle(static_cast<uint16_t>(p[0] | (p[1] << 8))));
-      }
-    }
-    sample(t, r);
-    last = r;
-    if (stop_) break;
+  begin(end_s);
+  while (period(sample)) {
   }
+}
+
+void RobotScript::begin(double end_s) {
+  wait_for_devices();
+  start_ = scheduler_.now();
+  end_s_ = end_s;
+  period_ = 0;
+  torque_sent_ = false;
+  goals_.assign(ids_.size(), 512);
+  last_ = RobotReading{};
+}
+
+bool RobotScript::period(const std::function<void(double, const RobotReading&)>& sample) {
+  double t = period_ * kPeriodS;
+  if (t > end_s_ || stop_) return false;
+  ++period_;
+  // On a shared scheduler (a match) the robot before this one may have
+  // taken the time past the period's start: its packets then follow.
+  scheduler_.run_until(start_ + to_time(t));
+  if (motion_) motion_->goals(t, last_, angles_);
+  else angles_ = joint_angles(model_, posture_at(sequence_, t));
+  std::vector<uint8_t> data;
+  for (std::size_t i = 0; i < ids_.size(); ++i) {
+    double counts = std::round(models::angle_to_counts(angles_[i]));
+    goals_[i] = static_cast<uint16_t>(counts < 0 ? 0 : (counts > 1023 ? 1023 : counts));
+    data.push_back(static_cast<uint8_t>(goals_[i]));
+    data.push_back(static_cast<uint8_t>(goals_[i] >> 8));
+  }
+  uint8_t n = static_cast<uint8_t>(ids_.size());
+  master_.sync_write(kGoalPosition, 2, ids_.data(), data.data(), n);
+  if (!torque_sent_ && sequence_ != Sequence::kLimp) {
+    // Goals first, then torque: the joints hold the posture from the start.
+    std::vector<uint8_t> on(ids_.size(), 1);
+    master_.sync_write(kTorqueEnable, 1, ids_.data(), on.data(), n);
+    torque_sent_ = true;
+  }
+  RobotReading r;
+  uint8_t b[8] = {};  // pitch, roll (0.01 deg), pitch and roll rates (0.1 deg/s)
+  r.imu_answered = master_.read(model_.imu_board_id, kPitch, 8, b) == dxl::Result::kOk;
+  if (r.imu_answered) {
+    r.imu_pitch_deg = static_cast<int16_t>(b[0] | (b[1] << 8)) / 100.0;
+    r.imu_roll_deg = static_cast<int16_t>(b[2] | (b[3] << 8)) / 100.0;
+    r.imu_pitch_rate_dps = static_cast<int16_t>(b[4] | (b[5] << 8)) / 10.0;
+    r.imu_roll_rate_dps = static_cast<int16_t>(b[6] | (b[7] << 8)) / 10.0;
+  } else {
+    ++failed_;
+  }
+  uint8_t contact = 0;
+  r.feet_answered = master_.read(model_.feet_board_id, kFootContact, 1, &contact) == dxl::Result::kOk;
+  if (r.feet_answered) r.feet_contact = contact;
+  else ++failed_;
+  if (motion_) {
+    r.positions_answered = true;
+    for (uint8_t id : motion_->watched_servos()) {
+      uint8_t p[2] = {};
+      bool ok = master_.read(id, kPresentPosition, 2, p) == dxl::Result::kOk;
+      if (!ok) ++failed_;
+      r.positions_answered = r.positions_answered && ok;
+      r.positions_rad.push_back(models::counts_to_angle(static_cast<uint16_t>(p[0] | (p[1] << 8))));
+    }
+  }
+  sample(t, r);
+  last_ = r;
+  return !stop_;
 }
 
 }  // namespace host

@@ -70,6 +70,12 @@ class RobotScript {
   // until `end_s` of simulated time from then; calls `sample` once a
   // period, after that period's packets.
   void run(double end_s, const std::function<void(double t, const RobotReading&)>& sample);
+  // run() in pieces, for several robots' masters taking turns on one
+  // scheduler (match_run.hpp): begin() waits for the devices; each period()
+  // is one control period (its packets, then `sample`), false once the run
+  // is over (past end_s, or stopped).
+  void begin(double end_s);
+  bool period(const std::function<void(double t, const RobotReading&)>& sample);
   // Ends run() after the period in which it is called (from `sample`).
   void stop() { stop_ = true; }
   uint64_t failed_transactions() const { return failed_; }
@@ -87,6 +93,12 @@ class RobotScript {
   std::vector<uint16_t> goals_;
   uint64_t failed_ = 0;
   bool stop_ = false;
+  Time start_ = 0;
+  double end_s_ = 0;
+  long period_ = 0;
+  bool torque_sent_ = false;
+  RobotReading last_;
+  std::vector<double> angles_;
 };
 
 }  // namespace host

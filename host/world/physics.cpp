@@ -39,7 +39,7 @@ Physics::Physics(uint64_t seed, double step_s, ContactSettings contact, SolverSe
   // hash space here. The robot's geoms are a space of their own, tested only
   // against the rest: it never collides with itself.
   space_ = dSimpleSpaceCreate(nullptr);
-  robot_space_ = dSimpleSpaceCreate(space_);
+  robot_spaces_.push_back(dSimpleSpaceCreate(space_));
   contacts_ = dJointGroupCreate(0);
   scratch_.resize(static_cast<std::size_t>(contact_.max_points));
 }
@@ -50,12 +50,18 @@ Physics::~Physics() {
   dWorldDestroy(world_);  // and every body and joint
 }
 
+dSpaceID Physics::add_robot_space() {
+  if (robot_spaces_used_ == robot_spaces_.size()) robot_spaces_.push_back(dSimpleSpaceCreate(space_));
+  return robot_spaces_[robot_spaces_used_++];
+}
+
 void Physics::add_ground() { classify(dCreatePlane(space_, 0, 0, 1, 0), kStaticGeoms); }
 
 void Physics::classify(dGeomID geom, unsigned long category) {
   dGeomSetCategoryBits(geom, category);
   unsigned long collides = 0;
-  if (category & kRobotGeoms) collides = kStaticGeoms | kBallGeoms;
+  // Robot against robot: only ever between two robots' spaces.
+  if (category & kRobotGeoms) collides = kRobotGeoms | kStaticGeoms | kBallGeoms;
   if (category & kStaticGeoms) collides = kRobotGeoms | kBallGeoms;
   if (category & kBallGeoms) collides = kRobotGeoms | kStaticGeoms;
   dGeomSetCollideBits(geom, collides);

@@ -35,7 +35,8 @@ struct SolverSettings {
   double over_relaxation = 1.3;  // ODE's default
 };
 
-// Collision classes: the robot does not collide with itself.
+// Collision classes: a robot does not collide with itself (its geoms are a
+// space of their own, never collided within), but with another robot.
 enum : unsigned long { kRobotGeoms = 1, kStaticGeoms = 2, kBallGeoms = 4 };
 
 class Physics {
@@ -50,7 +51,11 @@ class Physics {
 
   dWorldID world() const { return world_; }
   dSpaceID space() const { return space_; }
-  dSpaceID robot_space() const { return robot_space_; }  // the robot's geoms go here
+  dSpaceID robot_space() const { return robot_spaces_.front(); }  // the first robot's geoms go here
+  // A space for one more robot's geoms: the first call returns robot_space(),
+  // each further one a new space (several robots on one field, each tested
+  // against the rest and the other robots, never against itself).
+  dSpaceID add_robot_space();
   double step_size() const { return step_; }
   const ContactSettings& contact() const { return contact_; }
 
@@ -78,7 +83,8 @@ class Physics {
   double soft_cfm_;
   dWorldID world_;
   dSpaceID space_;
-  dSpaceID robot_space_;
+  std::vector<dSpaceID> robot_spaces_;
+  std::size_t robot_spaces_used_ = 0;
   dJointGroupID contacts_;
   std::vector<uint8_t> touched_;
   std::vector<dContact> scratch_;

@@ -55,6 +55,7 @@ Robot::Robot(Physics& physics, const RobotModel& model, double x, double y, doub
     for (int j = 0; j < 3; ++j) rotation[4 * i + j] = at.r[3 * i + j];
   for (int i = 0; i < 3; ++i) rotation[4 * i + 3] = 0;
   dWorldID world = physics_.world();
+  const dSpaceID space = physics_.add_robot_space();
   for (std::size_t i = 0; i < model_.bodies.size(); ++i) {
     const BodySpec& b = model_.bodies[i];
     dBodyID body = dBodyCreate(world);
@@ -75,7 +76,7 @@ Robot::Robot(Physics& physics, const RobotModel& model, double x, double y, doub
     dBodySetPosition(body, p[0], p[1], p[2]);
     dBodySetRotation(body, rotation);
     // Every part can hit the ground (a robot that falls lands on its frame).
-    dGeomID box = dCreateBox(physics_.robot_space(), b.size.x, b.size.y, b.size.z);
+    dGeomID box = dCreateBox(space, b.size.x, b.size.y, b.size.z);
     dGeomSetBody(box, body);
     Physics::classify(box, kRobotGeoms);
     bodies_.push_back(body);
@@ -101,7 +102,7 @@ Robot::Robot(Physics& physics, const RobotModel& model, double x, double y, doub
     dBodyID body = bodies_[static_cast<std::size_t>(foot.body)];
     const BodySpec& spec = model_.bodies[static_cast<std::size_t>(foot.body)];
     for (int c = 0; c < 4; ++c) {
-      dGeomID sphere = dCreateSphere(physics_.robot_space(), foot.sphere_radius);
+      dGeomID sphere = dCreateSphere(space, foot.sphere_radius);
       dGeomSetBody(sphere, body);
       const Vec3& v = foot.corners[c];
       dGeomSetOffsetPosition(sphere, v.x - spec.centre.x, v.y - spec.centre.y, v.z - spec.centre.z);

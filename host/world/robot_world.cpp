@@ -11,8 +11,14 @@ RobotWorld::RobotWorld(mcu::host::Scheduler& scheduler, const RobotModel& model,
       physics_(seed, step_s, contact),
       // The robot at the centre spot facing the yellow goal, the ball 0.5 m ahead.
       field_(physics_),
-      robot_(physics_, model, start.x, start.y, start.yaw, start.pitch, start.roll),
-      alive_(std::make_shared<bool>(true)) {}
+      alive_(std::make_shared<bool>(true)) {
+  add_robot(model, start);
+}
+
+std::size_t RobotWorld::add_robot(const RobotModel& model, StartPose start) {
+  robots_.push_back(std::make_unique<Robot>(physics_, model, start.x, start.y, start.yaw, start.pitch, start.roll));
+  return robots_.size() - 1;
+}
 
 RobotWorld::~RobotWorld() { *alive_ = false; }
 
@@ -36,11 +42,11 @@ void RobotWorld::start() {
 void RobotWorld::step() {
   double now = mcu::host::seconds(scheduler_.now());
   double h = physics_.step_size();
-  for (const Push& p : pushes_)
-    if (p.time_s > now - h && p.time_s <= now) robot_.push(p.impulse);  // the first step from its time on
-  robot_.before_step();
+  for (const Push& p : pushes_)  // the first step from its time on
+    if (p.time_s > now - h && p.time_s <= now && p.robot < robots_.size()) robots_[p.robot]->push(p.impulse);
+  for (auto& r : robots_) r->before_step();
   physics_.step();
-  robot_.after_step();
+  for (auto& r : robots_) r->after_step();
   field_.after_step();
 }
 

@@ -1,10 +1,13 @@
-// A robot on the field, stepped on the simulation's clock (`--world field`):
-// the Physics world, the Field and the Robot, one physics step every
-// Physics::step_size() of scheduler time, pushes at given times.
+// Robots on the field, stepped on the simulation's clock (`--world field`):
+// the Physics world, the Field and the Robots (one, or several: each its
+// own RobotModel instance and start pose, colliding with the others and the
+// ball), one physics step every Physics::step_size() of scheduler time,
+// pushes at given times.
 //
 //   mcu::host::Scheduler scheduler;
 //   host::world::RobotWorld world(scheduler, host::world::fumanoid2009(), seed);
-//   world.robot().attach_servo(chip, id);   // each device, then power the chips on
+//   world.add_robot(host::world::fumanoid2009(), {1.5, 0, 3.14});  // a second one (optional)
+//   world.robot(k).attach_servo(chip, id);   // each device, then power the chips on
 //   world.start();
 //   scheduler.run_until(...);
 //
@@ -32,6 +35,7 @@ struct StartPose {
 struct Push {
   double time_s;
   double impulse[3];  // N s, on the trunk
+  std::size_t robot = 0;  // which one (add_robot's order, the first 0)
 };
 
 class RobotWorld {
@@ -42,13 +46,16 @@ class RobotWorld {
   RobotWorld(const RobotWorld&) = delete;
   RobotWorld& operator=(const RobotWorld&) = delete;
 
+  // Another robot (before start()); returns its index.
+  std::size_t add_robot(const RobotModel& model, StartPose start);
   void add_push(const Push& push) { pushes_.push_back(push); }
   void start();
 
   Physics& physics() { return physics_; }
   Field& field() { return field_; }
-  Robot& robot() { return robot_; }
-  const Robot& robot() const { return robot_; }
+  std::size_t robots() const { return robots_.size(); }
+  Robot& robot(std::size_t k = 0) { return *robots_[k]; }
+  const Robot& robot(std::size_t k = 0) const { return *robots_[k]; }
   uint64_t steps() const { return physics_.steps(); }
 
  private:
@@ -57,7 +64,7 @@ class RobotWorld {
   mcu::host::Scheduler& scheduler_;
   Physics physics_;
   Field field_;
-  Robot robot_;
+  std::vector<std::unique_ptr<Robot>> robots_;
   std::vector<Push> pushes_;
   std::shared_ptr<bool> alive_;
   bool started_ = false;
