@@ -27,6 +27,13 @@ BehaviourTuning default_behaviour_tuning() {
 
 namespace {
 
+// The keeper's ball speed (block_opponent): windows of 250 ms, three in a
+// row, on the distance smoothed by 5 % a step (0.2 s): a jump of the
+// estimate (a frame far off, then dead reckoning) is over in two windows.
+constexpr uint32_t kBlockSpeedWindowMs = 250;
+constexpr uint8_t kBlockComingWindows = 3;
+constexpr float kBlockSmoothing = 0.05f;
+
 float clamp(float v, float limit) { return v > limit ? limit : v < -limit ? -limit : v; }
 float distance_of(const world::Point2& p) { return sqrtf(p.x * p.x + p.y * p.y); }
 float bearing_of(const world::Point2& p) { return atan2f(p.y, p.x); }
@@ -179,16 +186,26 @@ Outcome kick(BehaviourLayer& b) {
 Outcome block_opponent(BehaviourLayer& b) {
   SCENARIO_BEGIN(b.engine);
   b.locals.block.last_distance = -1;
+  b.locals.block.coming = 0;
   for (;;) {
     BEHAVIOUR_FAIL_ON_FALL(b);
     if (ball(b).known) {
       const float d = distance_of(ball(b).relative);
-      const uint32_t dt = b.engine.now_ms - b.locals.block.last_ms;
-      const bool coming = b.locals.block.last_distance > 0 && dt > 0 &&
-                          (b.locals.block.last_distance - d) * 1000.0f / dt > b.tuning.dive_speed;
-      b.locals.block.last_distance = d;
-      b.locals.block.last_ms = b.engine.now_ms;
-      if (coming && d < b.tuning.dive_distance) break;
+      // The ball's approach: its distance smoothed, over windows of
+      // kBlockSpeedWindowMs, fast in kBlockComingWindows in a row. On the
+      // raw distance between two steps (10 ms) a frame's noise (+-25 % at
+      // 1.5 m on the walking robot) read as metres a second, and the keeper
+      // dived at a ball lying still (robot_sim --match keeper).
+      auto& k = b.locals.block;
+      k.distance = k.last_distance < 0 ? d : k.distance + kBlockSmoothing * (d - k.distance);
+      const uint32_t dt = b.engine.now_ms - k.last_ms;
+      if (k.last_distance < 0 || dt >= kBlockSpeedWindowMs) {
+        const bool fast = k.last_distance > 0 && (k.last_distance - k.distance) * 1000.0f / dt > b.tuning.dive_speed;
+        k.coming = fast ? static_cast<uint8_t>(k.coming + 1) : 0;
+        k.last_distance = k.distance;
+        k.last_ms = b.engine.now_ms;
+      }
+      if (k.coming >= kBlockComingWindows && k.distance < b.tuning.dive_distance) break;
       const world::Point2 goal = world::own_goal(*b.world);
       const float side = goal.x > 0 ? -1.0f : 1.0f;  // into the field
       const world::Point2 spot{goal.x + side * 0.25f, clamp(0.5f * ball(b).field.y, 0.6f)};

@@ -49,8 +49,10 @@ struct BehaviourLayer {
   bool has_ball;  // feedback for the Role layer: the ball at the feet
   union Locals {
     struct {
-      float last_distance;
+      float last_distance;  // the smoothed distance at last_ms
       uint32_t last_ms;
+      float distance;       // the ball's distance, smoothed (kBlockSmoothing a step)
+      uint8_t coming;       // windows in a row the ball came nearer fast
     } block;
     struct {
       float start_distance;

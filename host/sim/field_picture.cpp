@@ -7,9 +7,9 @@
 
 namespace host {
 
-bool write_field_picture(const world::FieldGeometry& g, const std::vector<PathPoint>& path, const std::string& dir,
-                         const std::string& title, std::string& error) {
-  const std::string csv = dir + "/paths.csv", script = dir + "/field.gp", png = dir + "/field.png";
+namespace {
+
+bool write_path_csv(const std::string& csv, const std::vector<PathPoint>& path, std::string& error) {
   std::FILE* f = std::fopen(csv.c_str(), "w");
   if (f == nullptr) {
     error = "cannot write " + csv;
@@ -20,12 +20,11 @@ bool write_field_picture(const world::FieldGeometry& g, const std::vector<PathPo
     std::fprintf(f, "%.3f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f\n", p.t, p.robot_x, p.robot_y, p.estimate_x, p.estimate_y,
                  p.ball_x, p.ball_y);
   std::fclose(f);
+  return true;
+}
 
-  f = std::fopen(script.c_str(), "w");
-  if (f == nullptr) {
-    error = "cannot write " + script;
-    return false;
-  }
+// The field's part of the script: terminal, ranges, carpet, lines, goals, poles.
+void write_field(std::FILE* f, const world::FieldGeometry& g, const std::string& png, const std::string& title) {
   const double hx = g.length / 2 + g.carpet_margin, hy = g.width / 2 + g.carpet_margin;
   std::fprintf(f, "set terminal png noenhanced size 1000,740\nset output %s\nset title %s\n", gnuplot_quoted(png).c_str(),
                gnuplot_quoted(title).c_str());
@@ -45,6 +44,20 @@ bool write_field_picture(const world::FieldGeometry& g, const std::vector<PathPo
   for (double s : {1.0, -1.0})
     std::fprintf(f, "set object %d circle at 0,%g size %g front fillcolor rgb '%s' fillstyle solid noborder\n", n++,
                  s * (g.width / 2 + g.pole_offset), g.pole_diameter / 2, s > 0 ? "#f0d000" : "#0050d0");
+}
+
+}  // namespace
+
+bool write_field_picture(const world::FieldGeometry& g, const std::vector<PathPoint>& path, const std::string& dir,
+                         const std::string& title, std::string& error) {
+  const std::string csv = dir + "/paths.csv", script = dir + "/field.gp", png = dir + "/field.png";
+  if (!write_path_csv(csv, path, error)) return false;
+  std::FILE* f = std::fopen(script.c_str(), "w");
+  if (f == nullptr) {
+    error = "cannot write " + script;
+    return false;
+  }
+  write_field(f, g, png, title);
   const std::string data = gnuplot_quoted(csv);
   std::fprintf(f,
                "plot %s using 2:3 with lines lw 2 lc rgb 'black' title 'robot (true trunk)', "
@@ -53,6 +66,37 @@ bool write_field_picture(const world::FieldGeometry& g, const std::vector<PathPo
                "%s every ::0::0 using 2:3 with points pt 7 ps 1.5 lc rgb 'black' title 'robot start', "
                "%s every ::0::0 using 6:7 with points pt 7 ps 1.5 lc rgb '#ff6e00' title 'ball start'\n",
                data.c_str(), data.c_str(), data.c_str(), data.c_str(), data.c_str());
+  std::fclose(f);
+  return run_gnuplot(script, error);
+}
+
+bool write_field_picture(const world::FieldGeometry& g, const std::vector<RobotPath>& paths, const std::string& dir,
+                         const std::string& title, std::string& error) {
+  if (paths.empty()) {
+    error = "no path to draw";
+    return false;
+  }
+  const std::string script = dir + "/field.gp", png = dir + "/field.png";
+  std::vector<std::string> data;
+  for (const RobotPath& p : paths) {
+    const std::string csv = dir + "/paths_" + p.name + ".csv";
+    if (!write_path_csv(csv, p.points, error)) return false;
+    data.push_back(gnuplot_quoted(csv));
+  }
+  std::FILE* f = std::fopen(script.c_str(), "w");
+  if (f == nullptr) {
+    error = "cannot write " + script;
+    return false;
+  }
+  write_field(f, g, png, title);
+  std::string plot = "plot " + data[0] + " using 6:7 with lines lw 2 lc rgb '#ff6e00' title 'ball', " + data[0] +
+                     " every ::0::0 using 6:7 with points pt 7 ps 1.5 lc rgb '#ff6e00' title 'ball start'";
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    const std::string colour = gnuplot_quoted(paths[i].colour), name = gnuplot_quoted(paths[i].name);
+    plot += ", " + data[i] + " using 2:3 with lines lw 2 lc rgb " + colour + " title " + name + ", " + data[i] +
+            " every ::0::0 using 2:3 with points pt 7 ps 1.5 lc rgb " + colour + " notitle";
+  }
+  std::fprintf(f, "%s\n", plot.c_str());
   std::fclose(f);
   return run_gnuplot(script, error);
 }

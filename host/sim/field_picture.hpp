@@ -17,4 +17,14 @@ struct PathPoint {
 bool write_field_picture(const world::FieldGeometry& field, const std::vector<PathPoint>& path, const std::string& dir,
                          const std::string& title, std::string& error);
 
+// Several robots (a match, match_run.hpp): each one's path in its colour
+// (gnuplot's, e.g. '#00b0d0'), `dir`/paths_<name>.csv each, the ball's
+// path from the first.
+struct RobotPath {
+  std::string name, colour;
+  std::vector<PathPoint> points;
+};
+bool write_field_picture(const world::FieldGeometry& field, const std::vector<RobotPath>& paths, const std::string& dir,
+                         const std::string& title, std::string& error);
+
 }  // namespace host

@@ -18,6 +18,10 @@ const char* usage() {
          "                            the field's master: --script's sequence (default), the\n"
          "                            walking engine (docs/walking.md), or cm5_os's planner playing\n"
          "                            the Attacker on the camera's view (docs/playing.md)\n"
+         "  --match keeper|2v2        several robots, each on its own bus with cm5_os's planner:\n"
+         "                            keeper: the attacker (from --seed) against a goalkeeper in the\n"
+         "                            yellow goal; 2v2: two teams of two, team messages over loopback\n"
+         "                            UDP, a game server's start and stop (docs/playing.md)\n"
          "  --vx V, --vy V            the walk's speed forward and to the left, m/s\n"
          "  --vyaw W                  the walk's turn rate, rad/s (+ counter-clockwise)\n"
          "  --walk-off LIST           controllers off: sync,ankle,step,stance,frontal or all\n"
@@ -158,6 +162,13 @@ bool parse_options(int argc, const char* const* argv, Options& o, bool& help, st
         return false;
       }
       o.controller = v;
+    } else if (arg == "--match") {
+      if (!value(v)) return false;
+      if (v != "keeper" && v != "2v2") {
+        error = "--match '" + v + "': keeper or 2v2";
+        return false;
+      }
+      o.match = v;
     } else if (arg == "--vx" || arg == "--vy" || arg == "--vyaw") {
       if (!value(v)) return false;
       double limit = arg == "--vyaw" ? 5.0 : 2.0;
@@ -258,6 +269,17 @@ bool parse_options(int argc, const char* const* argv, Options& o, bool& help, st
       if (!value(o.scene_path)) return false;
     } else {
       error = "unknown option '" + arg + "'";
+      return false;
+    }
+  }
+  if (!o.match.empty()) {
+    if (o.controller == "script") o.controller = "attacker";  // every robot plays
+    if (o.controller != "attacker") {
+      error = "--match needs --controller attacker (each robot's brain)";
+      return false;
+    }
+    if (o.pty || !o.lying.empty() || !o.log_path.empty() || !o.monitor_path.empty() || !o.scene_path.empty()) {
+      error = "--match has no --pty, --lying, --log, --monitor or --scene (one robot's)";
       return false;
     }
   }

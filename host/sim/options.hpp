@@ -28,6 +28,10 @@ struct Options {
   std::string script = "scripted"; // --script stand|limp|scripted (field)
   std::vector<PushSpec> pushes;    // --push T:FX,FY,FZ
   std::string controller = "script";  // --controller script|walk|attacker (field)
+  // --match keeper|2v2: several robots on the field (match_run.hpp), each
+  // cm5_os's planner (--controller attacker's brain); --start moves the
+  // attacker (robot 1).
+  std::string match;
   double vx = 0, vy = 0, vyaw = 0;    // --vx, --vy (m/s), --vyaw (rad/s): the walk's command
   std::string walk_off;               // --walk-off sync,ankle,step,stance,frontal|all
   std::string walk_set;               // --walk-set NAME=V,...: the engine's parameters

@@ -30,6 +30,7 @@ constexpr double kHeadRate = 6.0;        // rad/s the head's goal may move (an R
 // every kGlancePeriodS: looking down at the ball it sees none, and the
 // pose would run on odometry alone.
 constexpr double kGlancePeriodS = 3.0, kGlanceS = 0.8;
+constexpr double kKeeperScan = 0.8, kKeeperScanS = 4.0;  // rad, s: 78 deg either side, never the own goal behind
 
 // The odometry's calibration, measured as a real robot's would be: walked
 // on the simulated robot (robot_sim --controller walk, 12 s each), the
@@ -76,11 +77,11 @@ PlayerMotion::PlayerMotion(world::Robot& robot, world::Field& field, const walk:
   watched_.push_back(model.bodies[static_cast<std::size_t>(head)].servo_id);
   walk_angles_.assign(servos_, 0.0);
 
-  ::world::world_init(world_, 3, ::world::Pose2{float(settings.start_x), float(settings.start_y),
+  ::world::world_init(world_, settings.player, ::world::Pose2{float(settings.start_x), float(settings.start_y),
                                                  float(settings.start_yaw)});
   world_.game.phase = ::world::GamePhase::kPlaying;
-  world_.game.team = 0;  // towards the yellow goal
-  world_.game.strategy = csbp::kStrategyOffensive;  // player 3 attacks (the only field player: no mate to defend)
+  world_.game.team = settings.team;
+  world_.game.strategy = settings.strategy;
   world_.camera.focal_px = float(intrinsics_.focal_px());
   world_.camera.height_m = float(kCameraHeightM);
 
@@ -89,7 +90,7 @@ PlayerMotion::PlayerMotion(world::Robot& robot, world::Field& field, const walk:
   const csbp::JointSink sink{this, &PlayerMotion::write_goals};
   uint16_t initial[csbp::kMotionJoints];
   for (uint16_t& g : initial) g = 512;
-  csbp::planner_init(planner_, world_, walk, sink, initial, 3);
+  csbp::planner_init(planner_, world_, walk, sink, initial, settings.player);
   // The thesis-style keyframe kick topples the ODE robot (docs/playing.md):
   // the walking kick, through the ball for 2.5 s at 0.3 m/s.
   planner_.behaviour.tuning.kick_walk_ms = settings.keyframe_kick ? 0 : 2500;
@@ -204,19 +205,20 @@ void PlayerMotion::move_head(double t) {
   double pan = 0, tilt = 0;
   const double glance_phase = std::fmod(t, kGlancePeriodS);
   if (world_.ball.known && glance_phase > kGlancePeriodS - kGlanceS) {
-    // A glance at the landmarks for the pose: the yellow goal if the neck
-    // can turn to it, else the nearer pole.
+    // A glance at the landmarks for the pose: the goal it plays towards if
+    // the neck can turn to it, else the nearer pole.
     const ::world::Pose2& pose = world_.pose.mean;
     double best = 10;
-    for (uint8_t l : {uint8_t(::world::kYellowGoal), uint8_t(::world::kPoleYby), uint8_t(::world::kPoleByb),
-                      uint8_t(::world::kBlueGoal)}) {
+    const uint8_t ahead = world_.game.team == 0 ? ::world::kYellowGoal : ::world::kBlueGoal;
+    const uint8_t behind = world_.game.team == 0 ? ::world::kBlueGoal : ::world::kYellowGoal;
+    for (uint8_t l : {ahead, uint8_t(::world::kPoleYby), uint8_t(::world::kPoleByb), behind}) {
       const ::world::Point2 at = ::world::to_robot_frame(pose, ::world::landmark_position(l));
       const double bearing = std::atan2(at.y, at.x);
       if (std::fabs(bearing) < kGlancePanLimit && std::fabs(bearing) < best) {
         best = std::fabs(bearing);
         pan = bearing;
       }
-      if (best < kPanLimit && l == ::world::kYellowGoal) break;
+      if (best < kPanLimit && l == ahead) break;
     }
     pan = clamp(pan, -kGlancePanLimit, kGlancePanLimit);
     tilt = 0.12;
@@ -226,6 +228,13 @@ void PlayerMotion::move_head(double t) {
     tilt = std::atan2(kCameraHeightM - 0.0325, std::hypot(b.x, b.y));
   } else {
     tilt = std::fmod(t, 1.0) < 0.5 ? 0.35 : 0.85;
+    // The goalkeeper does not turn to search (its role blocks from the
+    // goal): its head sweeps +-kKeeperScan, a triangle of kKeeperScanS,
+    // while the field players' looks ahead as their SearchBall turns them.
+    if (settings_.player == 1) {
+      const double u = std::fmod(t, kKeeperScanS) / kKeeperScanS;
+      pan = kKeeperScan * (u < 0.5 ? 4 * u - 1 : 3 - 4 * u);
+    }
   }
   tilt = clamp(tilt, kTiltLimit[0], kTiltLimit[1]);
   head_pan_ = toward(head_pan_, pan, kHeadRate * RobotScript::kPeriodS);

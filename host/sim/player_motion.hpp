@@ -29,6 +29,11 @@ struct PlayerSettings {
   uint64_t seed = 1;               // the camera's noise
   double start_x = 0, start_y = 0, start_yaw = 0;  // the kick-off pose the world model starts from
   bool keyframe_kick = false;      // the keyframe kick of motions.cpp instead of the walking kick
+  // Who it is (a match, match_run.hpp): team 0 plays towards the yellow
+  // goal, 1 towards the blue; player 1 is the GoalKeeper (strategy_layer.cpp),
+  // 2 and 3 field players as the strategy arranges them.
+  uint8_t team = 0, player = 3;
+  uint8_t strategy = csbp::kStrategyOffensive;  // player 3 attacks (alone: no mate to defend)
 };
 
 class PlayerMotion : public Motion {
@@ -43,6 +48,7 @@ class PlayerMotion : public Motion {
   void goals(double t, const RobotReading& last, std::vector<double>& angles) override;
 
   const ::world::WorldModel& world_model() const { return world_; }
+  ::world::WorldModel& world_model() { return world_; }  // the team station's (game phase, mates)
   const csbp::Planner& planner() const { return planner_; }
   const walk::WalkState<double>& walk_state() const { return engine_.state(); }
   uint32_t frames() const { return frames_; }

@@ -12,6 +12,7 @@
 #include "host/sim/monitor_file.hpp"
 #include "host/bus/pty_bridge.hpp"
 #include "host/sim/bench_script.hpp"
+#include "host/sim/match_run.hpp"
 #include "host/sim/provision.hpp"
 #include "host/sim/report.hpp"
 #include "host/sim/robot_pty.hpp"
@@ -44,6 +45,7 @@ std::unique_ptr<mcu::host::Chip> make_chip(const Options& o, const DeviceSpec& d
 }  // namespace
 
 int run_simulation(const Options& o) {
+  if (o.world == "field" && !o.match.empty()) return run_match(o);
   if (o.world == "field") return o.pty ? run_robot_pty(o) : run_robot(o);
   Scheduler scheduler;
   Bus bus(scheduler);

@@ -415,7 +415,9 @@ TEST(CsbpRole, TheKeeperDivesAtAFastBallAndGetsUpAgain) {
   ASSERT_TRUE(rig.run_until(3000, [&] { return motion_status(rig.planner.motion).outcome == Outcome::kSucceeded; }));
   world::world_on_attitude(rig.world, 0.0f, 1.4f);
   ASSERT_TRUE(rig.run_until(1000, [&] { return rig.planner.role.recovering; }));
-  EXPECT_EQ(motion_status(rig.planner.motion).scenario, kMotionRollOverRight);
+  // The stand-up's first motion within the fall's grace (the block
+  // behaviour may still run when the posture turns).
+  ASSERT_TRUE(rig.run_until(600, [&] { return motion_status(rig.planner.motion).scenario == kMotionRollOverRight; }));
   ASSERT_TRUE(rig.run_until(4000, [&] { return motion_status(rig.planner.motion).scenario != kMotionRollOverRight; }));
   EXPECT_EQ(motion_status(rig.planner.motion).scenario, kMotionStandUpBack);
 }

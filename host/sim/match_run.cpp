@@ -1,0 +1,312 @@
+#include "match_run.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <cstdio>
+#include <memory>
+#include <stdexcept>
+
+#include "host/sim/field_picture.hpp"
+#include "host/sim/goal_detector.hpp"
+#include "host/sim/play_start.hpp"
+#include "host/sim/player_motion.hpp"
+#include "host/sim/report.hpp"
+#include "host/sim/robot_rig.hpp"
+#include "host/sim/robot_script.hpp"
+#include "host/sim/walk_motion.hpp"
+
+namespace host {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDeg = 180.0 / kPi;
+
+// Who plays: a name, the team and player number, where it starts, its
+// colour in the field picture.
+struct Lineup {
+  std::string name;
+  uint8_t team, player;
+  double start[3];  // m, m, deg
+  const char* colour;
+};
+
+// The keeper stands on its goal line's middle, 0.25 m into the field
+// (role_layer.cpp's goal_keeper spot), facing the field.
+std::vector<Lineup> lineup_of(const Options& o) {
+  const PlayStart drawn = play_start(o.seed);
+  Lineup attacker{"attacker", 0, 3, {drawn.robot[0], drawn.robot[1], drawn.robot[2]}, "#00b0d0"};
+  if (o.start_given)
+    for (int i = 0; i < 3; ++i) attacker.start[i] = o.start[i];
+  std::vector<Lineup> l = {attacker};
+  if (o.match == "keeper") l.push_back({"keeper", 1, 1, {2.75, 0.0, 180.0}, "#d000c0"});
+  return l;
+}
+
+// One robot's run: its master, script and brain, and what is measured.
+struct Member {
+  Member(Scheduler& scheduler, BusMaster& port, const world::RobotModel& model, PlayerMotion& motion)
+      : master(port), script(scheduler, master, model, motion) {}
+  Master master;
+  RobotScript script;
+  std::unique_ptr<PlayerMotion> player;
+  MatchRobotResult r;
+  std::vector<PathPoint> path;
+  double walked_from[2] = {0, 0};
+  bool down = false, touching = false, diving = false;
+  uint32_t periods = 0, in_goal_area = 0, side_periods = 0, on_ball_side = 0;
+};
+
+double own_goal_x(const world::FieldGeometry& g, uint8_t team) { return team == 0 ? -g.length / 2 : g.length / 2; }
+
+// A period's figures of member m (called after its packets).
+void measure(Member& m, world::Robot& robot, world::Field& field, double t) {
+  const world::FieldGeometry& g = field.geometry();
+  const world::Pose trunk = robot.trunk_pose();
+  double ball[3];
+  field.ball_position(ball);
+  const long period = std::lround(t / RobotScript::kPeriodS);
+  if (period % 50 == 0) {
+    m.r.distance_walked_m += std::hypot(trunk.position[0] - m.walked_from[0], trunk.position[1] - m.walked_from[1]);
+    m.walked_from[0] = trunk.position[0], m.walked_from[1] = trunk.position[1];
+  }
+  if (period % 10 == 0) {
+    const ::world::Pose2& e = m.player->world_model().pose.mean;
+    m.path.push_back({t, trunk.position[0], trunk.position[1], e.x, e.y, ball[0], ball[1]});
+  }
+  const double tilt = robot.trunk_tilt_from_vertical() * kDeg;
+  if (!m.down && tilt > 45.0) {
+    m.down = true;
+    ++m.r.falls;
+  } else if (m.down && tilt < 20.0) {
+    m.down = false;
+  }
+  const double goal_x = own_goal_x(g, m.r.team);
+  // The ball's distance from the nearer foot (what kicks and blocks it) or the trunk.
+  double to_ball = std::hypot(ball[0] - trunk.position[0], ball[1] - trunk.position[1]) - (kTouchM - kFootTouchM);
+  for (const world::FootSpec& f : robot.model().feet) {
+    const world::Pose p = robot.body_pose(static_cast<std::size_t>(f.body));
+    to_ball = std::min(to_ball, std::hypot(ball[0] - p.position[0], ball[1] - p.position[1]));
+  }
+  to_ball += kTouchM - kFootTouchM;  // against kTouchM: the trunk's reach
+  if (!m.touching && to_ball < kTouchM) {  // the foot within kFootTouchM, or the trunk within kTouchM
+    ++m.r.ball_touches;
+    if (std::fabs(ball[0] - goal_x) < kSaveZoneM) ++m.r.saves;
+  }
+  m.touching = to_ball < kTouchM + 0.05;  // a little hysteresis
+  ++m.periods;
+  const double slack = 0.3;
+  if (std::fabs(trunk.position[0] - goal_x) < g.goal_area_depth + slack &&
+      std::fabs(trunk.position[1]) < g.goal_area_width / 2 + slack)
+    ++m.in_goal_area;
+  m.r.max_goal_distance_m = std::max(m.r.max_goal_distance_m, std::hypot(trunk.position[0] - goal_x, trunk.position[1]));
+  if (ball[0] * goal_x > 0 && std::fabs(ball[1]) > 0.3) {
+    ++m.side_periods;
+    if (trunk.position[1] * ball[1] > 0) ++m.on_ball_side;
+  }
+  const uint8_t motion = static_cast<uint8_t>(csbp::motion_status(m.player->planner().motion).scenario);
+  const bool diving = motion == csbp::kMotionDiveLeft || motion == csbp::kMotionDiveRight;
+  if (diving && !m.diving) {
+    ++m.r.dives;
+    if (getenv("MATCH_DEBUG")) std::fprintf(stderr, "%s dives at %.2f s\n", m.r.name.c_str(), t);
+  }
+  m.diving = diving;
+  if (getenv("MATCH_DEBUG") && period % 10 == 0 && m.r.player == 1) {
+    const ::world::BallState& b = m.player->world_model().ball;
+    std::fprintf(stderr, "%.1f known %d d %.2f true %.2f\n", t, b.known, std::hypot(b.relative.x, b.relative.y),
+                 std::hypot(ball[0] - trunk.position[0], ball[1] - trunk.position[1]));
+  }
+  const uint8_t role = static_cast<uint8_t>(csbp::role_status(m.player->planner().role).scenario);
+  if (m.r.roles.empty() || m.r.roles.back() != role) m.r.roles.push_back(role);
+}
+
+}  // namespace
+
+int run_match(const Options& options, MatchResult* result) {
+  Options o = options;
+  const std::vector<Lineup> lineup = lineup_of(o);
+  if (lineup.size() < 2) {
+    std::fprintf(stderr, "robot_sim: no match '%s' (keeper or 2v2)\n", o.match.c_str());
+    return 1;
+  }
+  if (!o.ball_given) {
+    const PlayStart drawn = play_start(o.seed);
+    o.ball[0] = drawn.ball[0], o.ball[1] = drawn.ball[1];
+  }
+  std::vector<world::StartPose> starts;
+  for (const Lineup& l : lineup) starts.push_back({l.start[0], l.start[1], l.start[2] / kDeg});
+  std::unique_ptr<RobotRig> rig;
+  try {
+    rig = std::make_unique<RobotRig>(o, starts);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "robot_sim: %s\n", e.what());
+    return 1;
+  }
+  world::RobotWorld& world = rig->world();
+  world::Field& field = world.field();
+  field.place_ball(o.ball[0], o.ball[1]);
+  world.start();
+
+  walk::WalkParameters<double> parameters;
+  std::string error;
+  if (!walk_parameters(o.walk_off, o.walk_set, parameters, error)) {
+    std::fprintf(stderr, "robot_sim: %s\n", error.c_str());
+    return 1;
+  }
+  std::vector<std::unique_ptr<Member>> members;
+  for (std::size_t k = 0; k < lineup.size(); ++k) {
+    const Lineup& l = lineup[k];
+    PlayerSettings settings;
+    settings.seed = o.seed + 1000 * k;  // robot 0's camera noise is the lone attacker's
+    settings.start_x = l.start[0];
+    settings.start_y = l.start[1];
+    settings.start_yaw = l.start[2] / kDeg;
+    settings.team = l.team;
+    settings.player = l.player;
+    std::unique_ptr<PlayerMotion> player;
+    try {
+      player = std::make_unique<PlayerMotion>(rig->robot(k), field, parameters, settings);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "robot_sim: %s\n", e.what());
+      return 1;
+    }
+    members.push_back(std::make_unique<Member>(rig->scheduler(), rig->port(k), rig->model(), *player));
+    Member& m = *members.back();
+    m.player = std::move(player);
+    m.r.name = l.name;
+    m.r.team = l.team;
+    m.r.player = l.player;
+    for (int i = 0; i < 3; ++i) m.r.start[i] = l.start[i];
+    m.walked_from[0] = l.start[0], m.walked_from[1] = l.start[1];
+  }
+
+  MatchResult res;
+  res.match = o.match;
+  auto wall_start = std::chrono::steady_clock::now();
+  for (auto& m : members) m->script.begin(o.duration_s);
+  bool playing = true;
+  double now = 0;
+  while (playing) {
+    for (std::size_t k = 0; k < members.size() && playing; ++k) {
+      Member& m = *members[k];
+      world::Robot& robot = rig->robot(k);
+      playing = m.script.period([&](double t, const RobotReading&) {
+        now = t;
+        measure(m, robot, field, t);
+      });
+    }
+    if (!playing) break;
+    // The referee, once a round of periods.
+    double ball[3];
+    field.ball_position(ball);
+    const GoalSide goal = ball_in_goal(field.geometry(), ball);
+    if (goal != GoalSide::kNone) {
+      res.scored = goal == GoalSide::kYellow;
+      res.own_goal = goal == GoalSide::kBlue;
+      ++res.goals[goal == GoalSide::kYellow ? 0 : 1];
+      res.time_to_score_s = now;
+      break;
+    }
+    double at[2] = {ball[0], ball[1]};
+    if (ball_back_in(field.geometry(), at)) {
+      field.place_ball(at[0], at[1]);
+      ++res.ball_outs;
+    }
+  }
+  auto wall_end = std::chrono::steady_clock::now();
+  res.sim_time_s = mcu::host::seconds(rig->scheduler().now());
+  res.wall_time_s = std::chrono::duration<double>(wall_end - wall_start).count();
+  bool clean = true;
+  for (std::size_t k = 0; k < members.size(); ++k) {
+    Member& m = *members[k];
+    m.r.failed_transactions = m.script.failed_transactions();
+    m.r.bus_bytes = rig->bus(k).bytes();
+    m.r.bus_errors = rig->bus(k).collisions() + rig->bus(k).framing_errors();
+    const world::Pose end = rig->robot(k).trunk_pose();
+    m.r.end[0] = end.position[0], m.r.end[1] = end.position[1];
+    if (m.periods > 0) m.r.in_goal_area_pct = 100.0 * m.in_goal_area / m.periods;
+    if (m.side_periods > 0) m.r.ball_side_pct = 100.0 * m.on_ball_side / m.side_periods;
+    clean = clean && m.r.failed_transactions == 0 && m.r.bus_errors == 0;
+    res.robots.push_back(m.r);
+  }
+  const double rtf = res.wall_time_s > 0 ? res.sim_time_s / res.wall_time_s : 0.0;
+
+  std::printf("robot_sim: match %s, %zu robots, %.2f s simulated in %.2f s (%.2fx); ball from (%.2f, %.2f): %s",
+              o.match.c_str(), members.size(), res.sim_time_s, res.wall_time_s, rtf, o.ball[0], o.ball[1],
+              res.scored ? "scored (yellow goal) at " : res.own_goal ? "blue goal at " : "no goal in ");
+  std::printf("%.1f s, %u outs\n", res.scored || res.own_goal ? res.time_to_score_s : o.duration_s, res.ball_outs);
+  for (const MatchRobotResult& r : res.robots)
+    std::printf("robot_sim:   %-8s team %u player %u from (%.2f, %.2f, %.0f deg): walked %.2f m, %u falls, "
+                "%u touches, %u saves, %u dives, in its goal area %.0f %%, on the ball's side %.0f %%, %llu bus bytes, "
+                "%llu failed\n",
+                r.name.c_str(), r.team, r.player, r.start[0], r.start[1], r.start[2], r.distance_walked_m, r.falls,
+                r.ball_touches, r.saves, r.dives, r.in_goal_area_pct, r.ball_side_pct,
+                static_cast<unsigned long long>(r.bus_bytes),
+                static_cast<unsigned long long>(r.failed_transactions + r.bus_errors));
+
+  if (!o.plot_dir.empty()) {
+    if (!make_directories(o.plot_dir, error)) {
+      std::fprintf(stderr, "robot_sim: --plot: %s\n", error.c_str());
+      return 1;
+    }
+    std::vector<RobotPath> paths;
+    for (std::size_t k = 0; k < members.size(); ++k)
+      paths.push_back({members[k]->r.name, lineup[k].colour, members[k]->path});
+    char title[160];
+    std::snprintf(title, sizeof title, "%s, seed %llu: %s", o.match.c_str(), static_cast<unsigned long long>(o.seed),
+                  res.scored ? ("scored at " + std::to_string(res.time_to_score_s).substr(0, 5) + " s").c_str()
+                             : "no goal");
+    if (!write_field_picture(field.geometry(), paths, o.plot_dir, title, error))
+      std::fprintf(stderr, "robot_sim: --plot: %s\n", error.c_str());
+  }
+  if (!o.summary_path.empty()) {
+    Summary s;
+    s.text("match", o.match);
+    s.number("seed", static_cast<double>(o.seed));
+    s.number("sim_time_s", res.sim_time_s);
+    s.number("wall_time_s", res.wall_time_s);
+    s.number("real_time_factor", rtf);
+    s.number("robots", static_cast<double>(members.size()));
+    s.boolean("scored", res.scored);
+    s.number("time_to_score_s", res.scored ? res.time_to_score_s : NAN);
+    s.boolean("own_goal", res.own_goal);
+    s.number("goals_team0", res.goals[0]);
+    s.number("goals_team1", res.goals[1]);
+    s.number("ball_outs", res.ball_outs);
+    s.number("ball_start_x_m", o.ball[0]);
+    s.number("ball_start_y_m", o.ball[1]);
+    for (const MatchRobotResult& r : res.robots) {
+      const std::string k = r.name + "_";
+      s.number(k + "team", r.team);
+      s.number(k + "player", r.player);
+      s.number(k + "start_x_m", r.start[0]);
+      s.number(k + "start_y_m", r.start[1]);
+      s.number(k + "start_yaw_deg", r.start[2]);
+      s.number(k + "end_x_m", r.end[0]);
+      s.number(k + "end_y_m", r.end[1]);
+      s.number(k + "distance_walked_m", r.distance_walked_m);
+      s.number(k + "falls", r.falls);
+      s.number(k + "ball_touches", r.ball_touches);
+      s.number(k + "saves", r.saves);
+      s.number(k + "dives", r.dives);
+      s.number(k + "in_goal_area_pct", r.in_goal_area_pct);
+      s.number(k + "max_goal_distance_m", r.max_goal_distance_m);
+      s.number(k + "ball_side_pct", r.ball_side_pct);
+      s.number(k + "bus_bytes", static_cast<double>(r.bus_bytes));
+      s.number(k + "bus_errors", static_cast<double>(r.bus_errors));
+      s.number(k + "failed_transactions", static_cast<double>(r.failed_transactions));
+      std::string roles;
+      for (uint8_t role : r.roles) roles += (roles.empty() ? "" : ",") + std::to_string(role);
+      s.text(k + "roles", roles);
+    }
+    if (!s.write(o.summary_path, error)) {
+      std::fprintf(stderr, "robot_sim: %s\n", error.c_str());
+      return 1;
+    }
+  }
+  if (result) *result = res;
+  return clean ? 0 : 1;
+}
+
+}  // namespace host
