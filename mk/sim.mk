@@ -34,6 +34,16 @@ WALK_SCENARIOS := walk walk_open walk_push
 PLAY_SCENARIOS := penalty
 penalty.args = --controller attacker --seed $(SEED) --duration 120 --ball 1.2,0 --start 0.6,0,0
 SEEDS ?= 10
+# make sim SCENARIO=keeper|2v2: several robots on one field (robot_sim
+# --match, docs/playing.md), each on its own bus with its own 24 devices and
+# cm5_os planner; summary.json (the score, each robot's figures) and
+# field.png (every robot's path) in build/sim/<scenario>/:
+#   keeper  the attacker (from SEED) against a goalkeeper in the yellow goal
+#   2v2     two teams of two, team messages over loopback UDP, the game
+#           server's start and stop
+MATCH_SCENARIOS := keeper 2v2
+keeper.args = --match keeper --seed $(SEED) --duration 120
+2v2.args = --match 2v2 --seed $(SEED) --duration 120
 # The default scenario (docs/playing.md): cm5_os's planner plays the
 # Attacker on the camera's view; the run ends at the goal or after 120 s.
 # make sim SEED=N draws another start (host/sim/play_start.hpp).
@@ -56,6 +66,12 @@ sim: deps
 	@rm -rf $(SIM_DIR)/$(SCENARIO) && mkdir -p $(SIM_DIR)/$(SCENARIO)
 	$(SIM_ROBOT) $($(SCENARIO).args) --summary $(SIM_DIR)/$(SCENARIO)/summary.json --plot $(SIM_DIR)/$(SCENARIO)
 	@grep -h '"scored"\|"time_to_score_s"' $(SIM_DIR)/$(SCENARIO)/summary.json
+else ifneq ($(filter $(SCENARIO),$(MATCH_SCENARIOS)),)
+sim: deps
+	@$(MAKE) --no-print-directory -j$(JOBS) $(BUILD)/host/robot_sim
+	@rm -rf $(SIM_DIR)/$(SCENARIO) && mkdir -p $(SIM_DIR)/$(SCENARIO)
+	$(SIM_ROBOT) $($(SCENARIO).args) --summary $(SIM_DIR)/$(SCENARIO)/summary.json --plot $(SIM_DIR)/$(SCENARIO)
+	@grep -h '"scored"\|"time_to_score_s"\|"goals_team\|"real_time_factor"' $(SIM_DIR)/$(SCENARIO)/summary.json
 else ifneq ($(filter $(SCENARIO),$(MODEL_SCENARIOS)),)
 sim: deps
 	@$(MAKE) --no-print-directory -j$(JOBS) $(BUILD)/host/walking_models
