@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <deque>
 #include "bus.hpp"
+#include "master_clock.hpp"
 #include "mcu/dxl/master.hpp"
 
 namespace host {
@@ -15,6 +16,9 @@ class BusMaster final : public SerialEndpoint {
   ~BusMaster() override;
 
   void set_baud(uint8_t baud_register) { bit_time_ = mcu::host::bit_time_of_register(baud_register); }
+  // Waits through `clock` instead of running the scheduler itself (several
+  // masters on one scheduler, master_clock.hpp); nullptr: alone again.
+  void set_clock(MasterClock* clock) { clock_ = clock; }
 
   // Transport
   void send(const uint8_t* bytes, uint8_t length);   // returns when the last stop bit is out
@@ -35,8 +39,10 @@ class BusMaster final : public SerialEndpoint {
 
  private:
   void send_next();
+  bool whole_packet() const;
 
   Scheduler& scheduler_;
+  MasterClock* clock_ = nullptr;
   SerialLine& line_;
   Time bit_time_;
   std::deque<uint8_t> to_send_;

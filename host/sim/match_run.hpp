@@ -36,6 +36,13 @@ struct MatchRobotResult {
   // off the middle (|y| > 0.3 m), the share it stood on the ball's side.
   double in_goal_area_pct = 0, max_goal_distance_m = 0, ball_side_pct = 0;
   std::vector<uint8_t> roles;     // every role it played (csbp/ids.hpp), in order
+  // 2v2: its team messages (match_radio.hpp), and when its world model
+  // took the server's start and stop (-1: never); how far its trunk went
+  // before the start, and from 1 s after the stop to the end.
+  int datagrams_sent = 0, datagrams_received = 0;
+  uint16_t packets_accepted = 0, packets_rejected = 0;
+  double started_at_s = -1, stopped_at_s = -1;
+  double moved_before_start_m = 0, moved_after_stop_m = 0;
 };
 
 constexpr double kTouchM = 0.22;      // the trunk: half its depth, the leg's reach and the ball's radius
@@ -49,8 +56,15 @@ struct MatchResult {
   double time_to_score_s = -1;
   int goals[2] = {0, 0};          // per team
   uint32_t ball_outs = 0;
+  uint64_t handovers = 0;         // turns.hpp's: the masters' threads taking turns
+  // 2v2: the game server's start and stop (sim time), its datagrams.
+  double start_sent_s = -1, stop_sent_s = -1;
+  int server_sent = 0, server_received = 0;
   std::vector<MatchRobotResult> robots;
 };
+
+constexpr double kGameStartS = 2.0;   // 2v2: the server's start
+constexpr double kAfterStopS = 2.0;   // 2v2: the match runs on after the server's stop (a goal, or the end)
 
 // Returns the process exit code (0 ok, 1 a failure, its message on stderr).
 int run_match(const Options& options, MatchResult* result = nullptr);

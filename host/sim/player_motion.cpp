@@ -79,7 +79,7 @@ PlayerMotion::PlayerMotion(world::Robot& robot, world::Field& field, const walk:
 
   ::world::world_init(world_, settings.player, ::world::Pose2{float(settings.start_x), float(settings.start_y),
                                                  float(settings.start_yaw)});
-  world_.game.phase = ::world::GamePhase::kPlaying;
+  world_.game.phase = settings.playing ? ::world::GamePhase::kPlaying : ::world::GamePhase::kInitial;
   world_.game.team = settings.team;
   world_.game.strategy = settings.strategy;
   world_.camera.focal_px = float(intrinsics_.focal_px());

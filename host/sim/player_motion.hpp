@@ -34,6 +34,7 @@ struct PlayerSettings {
   // 2 and 3 field players as the strategy arranges them.
   uint8_t team = 0, player = 3;
   uint8_t strategy = csbp::kStrategyOffensive;  // player 3 attacks (alone: no mate to defend)
+  bool playing = true;  // false: the game's phase is initial until a game server starts it
 };
 
 class PlayerMotion : public Motion {

@@ -102,9 +102,14 @@ void RobotScript::wait_for_devices() {
         ++failed_;
         break;
       }
-      scheduler_.run_until(scheduler_.now() + to_time(0.001));
+      run_until(scheduler_.now() + to_time(0.001));
     }
   }
+}
+
+void RobotScript::run_until(Time t) {
+  if (clock_ == nullptr) scheduler_.run_until(t);
+  else if (t > scheduler_.now()) clock_->wait(t, [] { return false; });
 }
 
 void RobotScript::run(double end_s, const std::function<void(double, const RobotReading&)>& sample) {
@@ -129,7 +134,7 @@ bool RobotScript::period(const std::function<void(double, const RobotReading&)>&
   ++period_;
   // On a shared scheduler (a match) the robot before this one may have
   // taken the time past the period's start: its packets then follow.
-  scheduler_.run_until(start_ + to_time(t));
+  run_until(start_ + to_time(t));
   if (motion_) motion_->goals(t, last_, angles_);
   else angles_ = joint_angles(model_, posture_at(sequence_, t));
   std::vector<uint8_t> data;

@@ -76,6 +76,9 @@ class RobotScript {
   // is over (past end_s, or stopped).
   void begin(double end_s);
   bool period(const std::function<void(double t, const RobotReading&)>& sample);
+  // Waits for the periods through `clock` (several masters on one
+  // scheduler, host/sim/turns.hpp); its port must wait through it too.
+  void set_clock(MasterClock* clock) { clock_ = clock; }
   // Ends run() after the period in which it is called (from `sample`).
   void stop() { stop_ = true; }
   uint64_t failed_transactions() const { return failed_; }
@@ -83,8 +86,10 @@ class RobotScript {
 
  private:
   void wait_for_devices();
+  void run_until(Time t);
 
   Scheduler& scheduler_;
+  MasterClock* clock_ = nullptr;
   Master& master_;
   const world::RobotModel& model_;
   Sequence sequence_;
