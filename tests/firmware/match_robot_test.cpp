@@ -104,3 +104,45 @@ TEST(MatchRobot, TheKeeperStaysInItsGoalAndMovesToTheBallsSide) {
 }
 
 }  // namespace
+
+namespace {
+
+// Two against two: each robot's status over real loopback UDP to its mate
+// and the game server, the server's start at 2 s and stop at 4 s. Nobody
+// walks before the start; the field players walk between; all stand still
+// from a second after the stop; the keepers keep, the field players attack.
+TEST(MatchRobot, TwoAgainstTwoTalkOverUdpAndPlayOnlyBetweenTheServersStartAndStop) {
+  host::Options o = keeper_match(0, 0, 0, 0.0, 0.1, 6.0);
+  o.match = "2v2";
+  o.start_given = false;
+  host::MatchResult r;
+  ASSERT_EQ(host::run_match(o, &r), 0);
+  ASSERT_EQ(r.robots.size(), 4u);
+  EXPECT_NEAR(r.start_sent_s, host::kGameStartS, 0.02);
+  EXPECT_NEAR(r.stop_sent_s, 6.0 - host::kAfterStopS, 0.02);
+  EXPECT_EQ(r.server_sent, 8);  // start and stop to each of the four
+  EXPECT_GE(r.server_received, 4 * 11) << "a status every 0.5 s from each";
+  for (const host::MatchRobotResult& m : r.robots) {
+    EXPECT_EQ(m.failed_transactions, 0u) << m.name;
+    EXPECT_GE(m.datagrams_sent, 11) << m.name;
+    // Its mate's statuses and the server's two packets came in, all accepted.
+    EXPECT_GE(m.datagrams_received, 11 + 2) << m.name;
+    EXPECT_EQ(m.packets_accepted, m.datagrams_received) << m.name;
+    EXPECT_EQ(m.packets_rejected, 0) << m.name;
+    EXPECT_NEAR(m.started_at_s, host::kGameStartS, 0.05) << m.name;
+    EXPECT_NEAR(m.stopped_at_s, 6.0 - host::kAfterStopS, 0.05) << m.name;
+    EXPECT_LT(m.moved_before_start_m, 0.05) << m.name << " stood until the start";
+    EXPECT_LT(m.moved_after_stop_m, 0.05) << m.name << " stood after the stop";
+    ASSERT_GE(m.roles.size(), 3u) << m.name;
+    EXPECT_EQ(m.roles.front(), 0u) << m.name << ": kRoleNone before the start";
+    EXPECT_EQ(m.roles.back(), 0u) << m.name << ": and after the stop";
+    EXPECT_EQ(m.roles[1], m.player == 1 ? 3u : 1u) << m.name << ": the keeper keeps, the field player attacks";
+  }
+  // The field players walked towards the ball while the game was on.
+  for (std::size_t k : {1u, 3u}) {
+    const host::MatchRobotResult& m = r.robots[k];
+    EXPECT_GT(std::hypot(m.end[0] - m.start[0], m.end[1] - m.start[1]), 0.1) << m.name;
+  }
+}
+
+}  // namespace
