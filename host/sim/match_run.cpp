@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <cstdio>
 #include <memory>
 #include <stdexcept>
@@ -104,8 +103,10 @@ void measure(Member& m, world::Robot& robot, world::Field& field, double t) {
   if (!m.touching && to_ball < kTouchM) {  // the foot within kFootTouchM, or the trunk within kTouchM
     ++m.r.ball_touches;
     if (std::fabs(ball[0] - goal_x) < kSaveZoneM) ++m.r.saves;
+    m.touching = true;
+  } else if (m.touching && to_ball > kTouchM + 0.05) {  // a little hysteresis
+    m.touching = false;
   }
-  m.touching = to_ball < kTouchM + 0.05;  // a little hysteresis
   ++m.periods;
   const double slack = 0.3;
   if (std::fabs(trunk.position[0] - goal_x) < g.goal_area_depth + slack &&
@@ -118,16 +119,8 @@ void measure(Member& m, world::Robot& robot, world::Field& field, double t) {
   }
   const uint8_t motion = static_cast<uint8_t>(csbp::motion_status(m.player->planner().motion).scenario);
   const bool diving = motion == csbp::kMotionDiveLeft || motion == csbp::kMotionDiveRight;
-  if (diving && !m.diving) {
-    ++m.r.dives;
-    if (getenv("MATCH_DEBUG")) std::fprintf(stderr, "%s dives at %.2f s\n", m.r.name.c_str(), t);
-  }
+  if (diving && !m.diving) ++m.r.dives;
   m.diving = diving;
-  if (getenv("MATCH_DEBUG") && period % 10 == 0 && m.r.player == 1) {
-    const ::world::BallState& b = m.player->world_model().ball;
-    std::fprintf(stderr, "%.1f known %d d %.2f true %.2f\n", t, b.known, std::hypot(b.relative.x, b.relative.y),
-                 std::hypot(ball[0] - trunk.position[0], ball[1] - trunk.position[1]));
-  }
   const uint8_t role = static_cast<uint8_t>(csbp::role_status(m.player->planner().role).scenario);
   if (m.r.roles.empty() || m.r.roles.back() != role) m.r.roles.push_back(role);
 }
