@@ -16,6 +16,7 @@
 #include "host/sim/robot_script.hpp"
 #include "host/sim/turns.hpp"
 #include "host/sim/walk_motion.hpp"
+#include "vision_fw/colour_lut.hpp"
 
 namespace host {
 
@@ -187,6 +188,15 @@ int run_match(const Options& options, MatchResult* result) {
     m.walked_from[0] = l.start[0], m.walked_from[1] = l.start[1];
   }
 
+  // Each robot's camera sees the others (their bodies black, the trunk in
+  // the team's colour), unless --match-blind.
+  for (std::size_t k = 0; k < members.size(); ++k) {
+    std::vector<PlayerMotion::Other> others;
+    for (std::size_t j = 0; j < members.size(); ++j)
+      if (j != k)
+        others.push_back({&rig->robot(j), lineup[j].team == 0 ? uint8_t(vision_fw::kCyan) : uint8_t(vision_fw::kMagenta)});
+    if (!o.match_blind) members[k]->player->set_others(others);
+  }
   MatchResult res;
   res.match = o.match;
   auto wall_start = std::chrono::steady_clock::now();

@@ -22,6 +22,7 @@ const char* usage() {
          "                            keeper: the attacker (from --seed) against a goalkeeper in the\n"
          "                            yellow goal; 2v2: two teams of two, team messages over loopback\n"
          "                            UDP, a game server's start and stop (docs/playing.md)\n"
+         "  --match-blind             the robots' cameras do not see each other\n"
          "  --vx V, --vy V            the walk's speed forward and to the left, m/s\n"
          "  --vyaw W                  the walk's turn rate, rad/s (+ counter-clockwise)\n"
          "  --walk-off LIST           controllers off: sync,ankle,step,stance,frontal or all\n"
@@ -169,6 +170,8 @@ bool parse_options(int argc, const char* const* argv, Options& o, bool& help, st
         return false;
       }
       o.match = v;
+    } else if (arg == "--match-blind") {
+      o.match_blind = true;
     } else if (arg == "--vx" || arg == "--vy" || arg == "--vyaw") {
       if (!value(v)) return false;
       double limit = arg == "--vyaw" ? 5.0 : 2.0;
@@ -271,6 +274,10 @@ bool parse_options(int argc, const char* const* argv, Options& o, bool& help, st
       error = "unknown option '" + arg + "'";
       return false;
     }
+  }
+  if (o.match_blind && o.match.empty()) {
+    error = "--match-blind needs --match";
+    return false;
   }
   if (!o.match.empty()) {
     if (o.controller == "script") o.controller = "attacker";  // every robot plays

@@ -32,6 +32,7 @@ struct Options {
   // cm5_os's planner (--controller attacker's brain); --start moves the
   // attacker (robot 1).
   std::string match;
+  bool match_blind = false;  // --match-blind: the robots' cameras do not see each other
   double vx = 0, vy = 0, vyaw = 0;    // --vx, --vy (m/s), --vyaw (rad/s): the walk's command
   std::string walk_off;               // --walk-off sync,ankle,step,stance,frontal|all
   std::string walk_set;               // --walk-set NAME=V,...: the engine's parameters

@@ -185,6 +185,17 @@ void PlayerMotion::see(uint32_t now_ms) {
   world::CameraScene scene;
   scene.geometry = field_.geometry();
   field_.ball_position(scene.ball);
+  for (std::size_t k = 0; k < others_.size(); ++k) {
+    const world::Robot& other = *others_[k].robot;
+    for (std::size_t b = 0; b < other.model().bodies.size(); ++b) {
+      const world::Pose p = other.body_pose(b);
+      const world::Vec3& size = other.model().bodies[b].size;
+      world::SceneBox box{{p.position[0], p.position[1], p.position[2]}, {}, {size.x / 2, size.y / 2, size.z / 2},
+                          b == 0 ? others_[k].marker : uint8_t(vision_fw::kBlack), static_cast<int>(k)};
+      for (int i = 0; i < 9; ++i) box.rotation[i] = p.rotation[i];
+      scene.boxes.push_back(box);
+    }
+  }
   world::CameraNoise noise;
   noise.seed = static_cast<uint32_t>(settings_.seed * 100003u + frames_);
   const world::CameraFrame frame = world::render(intrinsics_, world::camera_pose_of(robot_), scene, noise);

@@ -45,6 +45,15 @@ class PlayerMotion : public Motion {
   PlayerMotion(const PlayerMotion&) = delete;
   PlayerMotion& operator=(const PlayerMotion&) = delete;
 
+  // The other robots on the field (a match): the camera sees their bodies,
+  // black, the trunk in its team's marker colour (vision_fw::kCyan or
+  // kMagenta, thesis table 10.2).
+  struct Other {
+    const world::Robot* robot;
+    uint8_t marker;
+  };
+  void set_others(const std::vector<Other>& others) { others_ = others; }
+
   const std::vector<uint8_t>& watched_servos() const override { return watched_; }
   void goals(double t, const RobotReading& last, std::vector<double>& angles) override;
 
@@ -68,6 +77,7 @@ class PlayerMotion : public Motion {
 
   world::Robot& robot_;
   world::Field& field_;
+  std::vector<Other> others_;
   PlayerSettings settings_;
   walk::WalkEngine<double> engine_;
   ::world::WorldModel world_;

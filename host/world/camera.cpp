@@ -98,6 +98,7 @@ Rgb nominal_rgb(uint8_t object) {
 
 CameraFrame render_truth(const CameraIntrinsics& k, const CameraPose& pose, const CameraScene& scene) {
   FieldRaycast field(scene.geometry, scene.ball);
+  field.set_boxes(scene.boxes);
   CameraFrame frame;
   frame.width = k.width;
   frame.height = k.height;

@@ -45,10 +45,23 @@ struct CameraPose {
 // tilted down by `pitch_down` (rad).
 CameraPose camera_looking(double x, double y, double z, double yaw_rad, double pitch_down_rad);
 
-// What is in the scene: the field and where the ball is (its centre).
+// A box in the scene that is not the field's: another robot's body (a
+// match: robot_sim --match), in one of vision_fw's classes (black, or a
+// team's cyan or magenta marker, thesis table 10.2).
+struct SceneBox {
+  double centre[3];    // world, m
+  double rotation[9];  // row-major, world from box
+  double half[3];      // half its size along its own axes, m
+  uint8_t object;
+  int group;           // whose: boxes of one robot come one after the other
+};
+
+// What is in the scene: the field, where the ball is (its centre), and
+// other robots' bodies (none: the field alone).
 struct CameraScene {
   FieldGeometry geometry;
   double ball[3] = {0.5, 0.0, 0.0325};
+  std::vector<SceneBox> boxes;
 };
 
 // Pixel classes are vision_fw's object codes (vision_fw/colour_lut.hpp):

@@ -1,5 +1,6 @@
 #include "field_raycast.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include "vision_fw/colour_lut.hpp"
@@ -53,6 +54,30 @@ FieldRaycast::FieldRaycast(const FieldGeometry& geometry, const double ball_cent
   poles_.push_back(Pole{0, -py, {vision_fw::kBlue, vision_fw::kYellow, vision_fw::kBlue}});
 }
 
+void FieldRaycast::set_boxes(const std::vector<SceneBox>& boxes) {
+  scene_boxes_ = boxes;
+  groups_.clear();
+  for (std::size_t i = 0; i < boxes.size();) {
+    std::size_t j = i;
+    Group g{{0, 0, 0}, 0, i, 0};
+    while (j < boxes.size() && boxes[j].group == boxes[i].group) {
+      for (int a = 0; a < 3; ++a) g.centre[a] += boxes[j].centre[a];
+      ++j;
+    }
+    g.count = j - i;
+    for (int a = 0; a < 3; ++a) g.centre[a] /= static_cast<double>(g.count);
+    for (std::size_t k = i; k < j; ++k) {
+      const SceneBox& b = boxes[k];
+      const double reach = std::hypot(std::hypot(b.centre[0] - g.centre[0], b.centre[1] - g.centre[1]),
+                                      b.centre[2] - g.centre[2]) +
+                           std::hypot(std::hypot(b.half[0], b.half[1]), b.half[2]);
+      g.radius = std::max(g.radius, reach);
+    }
+    groups_.push_back(g);
+    i = j;
+  }
+}
+
 uint8_t FieldRaycast::carpet_class(double x, double y) const {
   const FieldGeometry& g = g_;
   if (std::fabs(x) > g.length / 2 + g.carpet_margin || std::fabs(y) > g.width / 2 + g.carpet_margin)
@@ -81,6 +106,26 @@ uint8_t FieldRaycast::cast(const double o[3], const double d[3], double& distanc
     if (disc >= 0) consider(-b - std::sqrt(disc), vision_fw::kOrange);
   }
   for (const Box& box : boxes_) consider(ray_box(o, d, box.lo, box.hi), box.object);
+  for (const Group& g : groups_) {
+    // The group's bounding sphere first: most rays miss a robot.
+    double oc[3], b = 0, c = 0;
+    for (int i = 0; i < 3; ++i) oc[i] = o[i] - g.centre[i], b += oc[i] * d[i], c += oc[i] * oc[i];
+    if (b * b - (c - g.radius * g.radius) < 0 || (b > 0 && c > g.radius * g.radius)) continue;
+    for (std::size_t k = g.first; k < g.first + g.count; ++k) {
+      // The ray in the box's axes (R^T), then the slab test against +-half.
+      const SceneBox& s = scene_boxes_[k];
+      double lo[3], hi[3], ob[3], db[3];
+      for (int i = 0; i < 3; ++i) {
+        ob[i] = db[i] = 0;
+        for (int j = 0; j < 3; ++j) {
+          ob[i] += s.rotation[3 * j + i] * (o[j] - s.centre[j]);
+          db[i] += s.rotation[3 * j + i] * d[j];
+        }
+        lo[i] = -s.half[i], hi[i] = s.half[i];
+      }
+      consider(ray_box(ob, db, lo, hi), s.object);
+    }
+  }
   const double r = g_.pole_diameter / 2, h = g_.pole_height;
   for (const Pole& p : poles_) {
     // The side: |o_xy + t d_xy - c|^2 = r^2, entering from outside.

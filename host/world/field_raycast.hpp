@@ -13,6 +13,7 @@
 #pragma once
 #include <cstdint>
 #include <vector>
+#include "host/world/camera.hpp"
 #include "host/world/field.hpp"
 
 namespace host {
@@ -21,6 +22,10 @@ namespace world {
 class FieldRaycast {
  public:
   FieldRaycast(const FieldGeometry& geometry, const double ball_centre[3]);
+  // Other robots' bodies as oriented boxes, each in its class; a bounding
+  // sphere per run of boxes of one `group` (a robot) lets a ray that misses
+  // it skip them all.
+  void set_boxes(const std::vector<SceneBox>& boxes);
   // The class of the first surface the ray origin + t dir (t > 0) meets; 0
   // (unknown) when it meets none (above the horizon) or the floor beyond
   // the carpet. `distance` gets t (infinity for none).
@@ -42,6 +47,12 @@ class FieldRaycast {
   std::vector<LineSegment> lines_;
   std::vector<Box> boxes_;
   std::vector<Pole> poles_;
+  struct Group {
+    double centre[3], radius;
+    std::size_t first, count;
+  };
+  std::vector<SceneBox> scene_boxes_;
+  std::vector<Group> groups_;
 };
 
 }  // namespace world

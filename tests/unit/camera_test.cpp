@@ -362,4 +362,31 @@ TEST(Camera, RenderTime) {
   EXPECT_LT(ms, 1000.0);
 }
 
+// Another robot's body (robot_sim --match): an oriented box in its class.
+// A box 1 m ahead turned 45 degrees about z covers the centre pixel; its
+// projected width is that of the turned square's diagonal, not its side;
+// behind the camera it is not seen, and it hides the ball behind it.
+TEST(Camera, ARobotsBoxIsSeenInItsColourTurnedAsItStands) {
+  CameraIntrinsics k = pinhole_camera();
+  CameraPose pose = camera_looking(0.0, 0.0, 0.3, 0.0, 0.0);
+  CameraScene scene;
+  scene.ball[0] = 1.5, scene.ball[1] = 0.0, scene.ball[2] = 0.0325;
+  const double c = std::cos(kPi / 4), s = std::sin(kPi / 4);
+  SceneBox box{{1.0, 0.0, 0.3}, {c, -s, 0, s, c, 0, 0, 0, 1}, {0.1, 0.1, 0.2}, vision_fw::kCyan, 0};
+  scene.boxes.push_back(box);
+  CameraFrame f = render_truth(k, pose, scene);
+  EXPECT_EQ(f.class_at(80, 60), vision_fw::kCyan);
+  int row = 0;
+  for (int u = 0; u < k.width; ++u) row += f.class_at(u, 60) == vision_fw::kCyan;
+  // The diagonal, 0.283 m, at 0.859-1 m: about 128 px * 0.283 / 0.9 = 40 px (the side alone: 28).
+  EXPECT_GT(row, 34);
+  EXPECT_LT(row, 48);
+  int orange = 0;
+  for (uint8_t v : f.truth) orange += v == vision_fw::kOrange;
+  EXPECT_EQ(orange, 0) << "the ball is behind the box";
+  scene.boxes[0].centre[0] = -1.0;
+  f = render_truth(k, pose, scene);
+  for (uint8_t v : f.truth) EXPECT_NE(v, vision_fw::kCyan);
+}
+
 }  // namespace
