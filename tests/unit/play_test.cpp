@@ -100,6 +100,24 @@ TEST(PlayOptions, AttackerAndBall) {
   }
 }
 
+TEST(PlayOptions, Match) {
+  host::Options o;
+  std::string error;
+  ASSERT_TRUE(parse({"--match", "2v2", "--match-blind", "--seed", "3"}, o, error)) << error;
+  EXPECT_EQ(o.match, "2v2");
+  EXPECT_TRUE(o.match_blind);
+  EXPECT_EQ(o.controller, "attacker");  // every robot plays
+  EXPECT_EQ(o.world, "field");
+  for (std::vector<const char*> bad :
+       {std::vector<const char*>{"--match", "3v3"}, {"--match-blind"}, {"--match", "keeper", "--controller", "walk"},
+        {"--match", "keeper", "--pty"}, {"--match", "keeper", "--log", "x.csv"}}) {
+    host::Options p;
+    error.clear();
+    EXPECT_FALSE(parse(bad, p, error)) << bad[0];
+    EXPECT_FALSE(error.empty());
+  }
+}
+
 // The chain the attacker sees through, on the 2009 robot's walking camera
 // (0.52 m up): a ball at a known place is found at its bearing and
 // distance, with the head panned; and a pole's yellow-green edge, whose
