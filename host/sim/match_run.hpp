@@ -2,14 +2,14 @@
 // One scheduler, one Physics and Field, and per robot its own bus with its
 // 24 devices (robot_rig.hpp), its own master (robot_script.hpp) and its own
 // brain (player_motion.hpp: cm5_os's planner, vision and world model). The
-// masters take turns each control period: robot 0's packets, then robot 1's
-// (its 10 ms period starts when robot 0's packets end, as a second CM5 not
-// in step with the first).
+// masters run at once (turns.hpp: a thread each, one at a time), each
+// robot's camera sees the others (unless --match-blind).
 //   keeper  the attacker of --controller attacker (team 0, player 3, its
 //           start and the ball from --seed) against a goalkeeper (team 1,
 //           player 1: strategy_layer.cpp's GoalKeeper) starting in the
 //           yellow goal it defends
-//   2v2     two teams of two (match_2v2.hpp)
+//   2v2     two teams of two, keeper and field player each, their team
+//           messages and the game server's start and stop (match_radio.hpp)
 #pragma once
 #include <cstdint>
 #include <string>

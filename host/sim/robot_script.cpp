@@ -132,8 +132,8 @@ bool RobotScript::period(const std::function<void(double, const RobotReading&)>&
   double t = period_ * kPeriodS;
   if (t > end_s_ || stop_) return false;
   ++period_;
-  // On a shared scheduler (a match) the robot before this one may have
-  // taken the time past the period's start: its packets then follow.
+  // Past the period's start already (the last period's packets took
+  // longer than 10 ms): this one's follow at once.
   run_until(start_ + to_time(t));
   if (motion_) motion_->goals(t, last_, angles_);
   else angles_ = joint_angles(model_, posture_at(sequence_, t));

@@ -70,10 +70,9 @@ class RobotScript {
   // until `end_s` of simulated time from then; calls `sample` once a
   // period, after that period's packets.
   void run(double end_s, const std::function<void(double t, const RobotReading&)>& sample);
-  // run() in pieces, for several robots' masters taking turns on one
-  // scheduler (match_run.hpp): begin() waits for the devices; each period()
-  // is one control period (its packets, then `sample`), false once the run
-  // is over (past end_s, or stopped).
+  // run() in pieces: begin() waits for the devices; each period() is one
+  // control period (its packets, then `sample`), false once the run is
+  // over (past end_s, or stopped).
   void begin(double end_s);
   bool period(const std::function<void(double t, const RobotReading&)>& sample);
   // Waits for the periods through `clock` (several masters on one
