@@ -29,6 +29,12 @@ struct PlayerSettings {
   uint64_t seed = 1;               // the camera's noise
   double start_x = 0, start_y = 0, start_yaw = 0;  // the kick-off pose the world model starts from
   bool keyframe_kick = false;      // the keyframe kick of motions.cpp instead of the walking kick
+  // Who it is (a match, match_run.hpp): team 0 plays towards the yellow
+  // goal, 1 towards the blue; player 1 is the GoalKeeper (strategy_layer.cpp),
+  // 2 and 3 field players as the strategy arranges them.
+  uint8_t team = 0, player = 3;
+  uint8_t strategy = csbp::kStrategyOffensive;  // player 3 attacks (alone: no mate to defend)
+  bool playing = true;  // false: the game's phase is initial until a game server starts it
 };
 
 class PlayerMotion : public Motion {
@@ -39,10 +45,20 @@ class PlayerMotion : public Motion {
   PlayerMotion(const PlayerMotion&) = delete;
   PlayerMotion& operator=(const PlayerMotion&) = delete;
 
+  // The other robots on the field (a match): the camera sees their bodies,
+  // black, the trunk in its team's marker colour (vision_fw::kCyan or
+  // kMagenta, thesis table 10.2).
+  struct Other {
+    const world::Robot* robot;
+    uint8_t marker;
+  };
+  void set_others(const std::vector<Other>& others) { others_ = others; }
+
   const std::vector<uint8_t>& watched_servos() const override { return watched_; }
   void goals(double t, const RobotReading& last, std::vector<double>& angles) override;
 
   const ::world::WorldModel& world_model() const { return world_; }
+  ::world::WorldModel& world_model() { return world_; }  // the team station's (game phase, mates)
   const csbp::Planner& planner() const { return planner_; }
   const walk::WalkState<double>& walk_state() const { return engine_.state(); }
   uint32_t frames() const { return frames_; }
@@ -61,6 +77,7 @@ class PlayerMotion : public Motion {
 
   world::Robot& robot_;
   world::Field& field_;
+  std::vector<Other> others_;
   PlayerSettings settings_;
   walk::WalkEngine<double> engine_;
   ::world::WorldModel world_;

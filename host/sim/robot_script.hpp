@@ -70,6 +70,14 @@ class RobotScript {
   // until `end_s` of simulated time from then; calls `sample` once a
   // period, after that period's packets.
   void run(double end_s, const std::function<void(double t, const RobotReading&)>& sample);
+  // run() in pieces: begin() waits for the devices; each period() is one
+  // control period (its packets, then `sample`), false once the run is
+  // over (past end_s, or stopped).
+  void begin(double end_s);
+  bool period(const std::function<void(double t, const RobotReading&)>& sample);
+  // Waits for the periods through `clock` (several masters on one
+  // scheduler, host/sim/turns.hpp); its port must wait through it too.
+  void set_clock(MasterClock* clock) { clock_ = clock; }
   // Ends run() after the period in which it is called (from `sample`).
   void stop() { stop_ = true; }
   uint64_t failed_transactions() const { return failed_; }
@@ -77,8 +85,10 @@ class RobotScript {
 
  private:
   void wait_for_devices();
+  void run_until(Time t);
 
   Scheduler& scheduler_;
+  MasterClock* clock_ = nullptr;
   Master& master_;
   const world::RobotModel& model_;
   Sequence sequence_;
@@ -87,6 +97,12 @@ class RobotScript {
   std::vector<uint16_t> goals_;
   uint64_t failed_ = 0;
   bool stop_ = false;
+  Time start_ = 0;
+  double end_s_ = 0;
+  long period_ = 0;
+  bool torque_sent_ = false;
+  RobotReading last_;
+  std::vector<double> angles_;
 };
 
 }  // namespace host
