@@ -2,7 +2,10 @@
 # The walk's push matrix (docs/walking.md): robot_sim walking at --vx 0.3,
 # one push each from behind (+x), the front (-x), the right (+y) and the
 # left (-y), at several phases of a step (T = 5.0 .. 5.2 s), per impulse
-# (PUSH_TIMES, PUSH_DIRS, JOBS override);
+# (PUSH_TIMES, PUSH_DIRS, JOBS override). PUSH_FRAME=robot pushes along the
+# robot's own heading (x forward, y left; --push T:F:robot), the default
+# (world) along the field's axes: the walk starts facing 45 deg, so there
+# +x is a push from behind and the left, +y from behind and the right;
 # prints survived/total per impulse and per direction.
 #   tools/walk_push_matrix.sh [ROBOT_SIM] [IMPULSES] [EXTRA robot_sim ARGS...]
 #   e.g. tools/walk_push_matrix.sh build/host/robot_sim "2 4"
@@ -14,6 +17,10 @@ IMPULSES=${2:-2 3 4}
 TIMES=${PUSH_TIMES:-5.0 5.05 5.1 5.15 5.2}
 DIRS=${PUSH_DIRS:-+x -x +y -y}
 JOBS=${JOBS:-2}
+case ${PUSH_FRAME:-world} in
+  world) FRAME="" ;; robot) FRAME=":robot" ;;
+  *) echo "walk_push_matrix.sh: PUSH_FRAME must be world or robot" >&2; exit 2 ;;
+esac
 OUT=$(mktemp -d)
 trap 'rm -rf "$OUT"' EXIT
 for J in $IMPULSES; do
@@ -22,7 +29,7 @@ for J in $IMPULSES; do
       +x) F="$J,0,0" ;; -x) F="-$J,0,0" ;; +y) F="0,$J,0" ;; -y) F="0,-$J,0" ;;
     esac
     for T in $TIMES; do
-      echo "$J $DIR $T $F"
+      echo "$J $DIR $T $F$FRAME"
     done
   done
 done | EXTRA="$*" xargs -P "$JOBS" -L 1 sh -c '

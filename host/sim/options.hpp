@@ -20,13 +20,14 @@ struct DeviceSpec {
 struct PushSpec {
   double time_s = 0;
   double impulse[3] = {0, 0, 0};  // N s
+  bool robot_frame = false;  // T:FX,FY,FZ:robot: x forward, y left of the trunk's heading at T
 };
 
 struct Options {
   std::string world = "bench";     // bench | field
   std::string robot;               // --robot fumanoid2009|bioloid2007 (field; default fumanoid2009)
   std::string script = "scripted"; // --script stand|limp|scripted (field)
-  std::vector<PushSpec> pushes;    // --push T:FX,FY,FZ
+  std::vector<PushSpec> pushes;    // --push T:FX,FY,FZ[:robot]
   std::string controller = "script";  // --controller script|walk|attacker (field)
   double vx = 0, vy = 0, vyaw = 0;    // --vx, --vy (m/s), --vyaw (rad/s): the walk's command
   std::string walk_off;               // --walk-off sync,ankle,step,stance,frontal|all

@@ -72,7 +72,7 @@ RobotRig::RobotRig(const Options& o) : bus_(scheduler_), port_(scheduler_, bus_,
   if (o.lying == "left") start.roll = -90 * kDeg;
   world_ = std::make_unique<world::RobotWorld>(scheduler_, model, o.seed, world::Physics::kDefaultStep,
                                                world::ContactSettings{}, start);
-  for (const PushSpec& p : o.pushes) world_->add_push({p.time_s, {p.impulse[0], p.impulse[1], p.impulse[2]}});
+  for (const PushSpec& p : o.pushes) world_->add_push({p.time_s, {p.impulse[0], p.impulse[1], p.impulse[2]}, p.robot_frame});
   world::Robot& robot = world_->robot();
   std::vector<Device> devices = devices_of(model, o.baud_register);
   for (std::size_t i = 0; i < devices.size(); ++i) {

@@ -37,7 +37,16 @@ void RobotWorld::step() {
   double now = mcu::host::seconds(scheduler_.now());
   double h = physics_.step_size();
   for (const Push& p : pushes_)
-    if (p.time_s > now - h && p.time_s <= now) robot_.push(p.impulse);  // the first step from its time on
+    if (p.time_s > now - h && p.time_s <= now) {  // the first step from its time on
+      double impulse[3] = {p.impulse[0], p.impulse[1], p.impulse[2]};
+      if (p.robot_frame) {
+        const Pose trunk = robot_.trunk_pose();
+        const double yaw = std::atan2(trunk.rotation[3], trunk.rotation[0]);
+        impulse[0] = std::cos(yaw) * p.impulse[0] - std::sin(yaw) * p.impulse[1];
+        impulse[1] = std::sin(yaw) * p.impulse[0] + std::cos(yaw) * p.impulse[1];
+      }
+      robot_.push(impulse);
+    }
   robot_.before_step();
   physics_.step();
   robot_.after_step();

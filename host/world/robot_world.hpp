@@ -32,6 +32,7 @@ struct StartPose {
 struct Push {
   double time_s;
   double impulse[3];  // N s, on the trunk
+  bool robot_frame;   // x, y turned by the trunk's heading (yaw) at the push's time
 };
 
 class RobotWorld {
