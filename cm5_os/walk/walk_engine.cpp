@@ -49,7 +49,7 @@ inline uint8_t index(Side s) { return s == Side::kLeft ? 0 : 1; }
 
 template <typename Real>
 WalkEngine<Real>::WalkEngine(const WalkParameters<Real>& p)
-    : p_(p), v_{0, 0, 0}, gate_(0), crouched_(0), waited_(0), last_corners_(0), tilt_{0, 0}, rate_{0, 0}, theta_rate_(0),
+    : p_(p), v_{0, 0, 0}, gate_(0), crouched_(0), waited_(0), last_corners_(0), pushed_(0), tilt_{0, 0}, rate_{0, 0}, theta_rate_(0),
       ref_rate_(0), phase_for_{-1, -1, -1}, per_dt_(0), per_period_(0), per_swing_end_(1), phase_step_(0), from_{}, last_{} {
   bump_.start();
   lift_.start();
@@ -126,6 +126,7 @@ void WalkEngine<Real>::exchange_legs() {
   waited_ = 0;
   last_corners_ = 0;
   ++state_.steps;
+  if (pushed_ != 0) --pushed_;
   if (state_.stance == Side::kLeft) frontal_limiter_.end_cycle(p_.frontal_smoothing);
 }
 
@@ -213,6 +214,16 @@ void WalkEngine<Real>::control(PhaseTerms& t) {
     // The capture point's offset, (theta_s rate) / omega_0, as an angle:
     // running faster than the reference, the foot lands further forward.
     t.landing -= km::clamp(p_.capture_pitch * (theta_rate_ - ref_rate_), -p_.capture_max, p_.capture_max) * gate_;
+  }
+  if (p_.upright != 0) {
+    // The push reflex: the landing upright while the trunk is tilted past
+    // push_tilt and for two steps after (pushed_ counts the exchanges).
+    if (km::fabs(tilt_[0]) > p_.push_tilt || km::fabs(tilt_[1]) > p_.push_tilt) pushed_ = 3;
+    if (pushed_ != 0 || p_.push_tilt <= 0) {
+      const Real u = p_.upright * gate_;
+      t.landing -= u * tilt_[0];    // pitched forward, the foot lands further ahead
+      t.side_step -= u * tilt_[1];  // rolled right, the foot lands further right
+    }
   }
   state_.swing_landing = t.landing;
   Real clearance = p_.clearance;

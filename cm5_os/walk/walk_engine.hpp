@@ -87,6 +87,16 @@ struct WalkParameters {
   Real capture_roll = Real(0);              // rad of leg roll per rad/s past the band
   Real capture_roll_band = Real(0.4);       // rad/s
   Real capture_roll_max = Real(0.35);       // rad
+  // Beyond the thesis, off by default: the push reflex (docs/walking.md).
+  // Eq. 7.29's landing and the side step are angles from the vertical (the
+  // stance angle is upright by the IMU), the legs' goals are in the
+  // pelvis's frame: a tilted trunk carries the swing foot with it (rolled
+  // right 10 deg, the right foot lands 5 cm further in). `upright` takes
+  // that share of the IMU's pitch and roll off the landing; while the trunk
+  // is tilted past `push_tilt` (rad), and for the next two steps. 0 = off;
+  // push_tilt 0 = always (that costs the walk's speed).
+  Real upright = Real(0);
+  Real push_tilt = Real(0);
   bool frontal_limit = true;
   Real frontal_gain = Real(1.551);    // rad of clearance per rad of peak-to-peak
   Real frontal_smoothing = Real(0.3);
@@ -159,6 +169,7 @@ class WalkEngine {
   Real crouched_;      // 0 standing straight .. 1 at the crouch
   Real waited_;        // s at phase 1 waiting for the strike
   uint8_t last_corners_;  // swing sole corners down in the last reading
+  uint8_t pushed_;        // steps left of the push reflex (push_tilt), in last_corners_'s padding
   Real leg_length_;    // m, hip to ankle at the crouch
   Real inverse_length_;  // 1 / m
   Real tilt_[2];       // the last trunk pitch and roll from the IMU (rad)

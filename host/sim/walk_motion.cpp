@@ -41,6 +41,8 @@ const NamedParameter kNamed[] = {
     {"capture_roll", &walk::WalkParameters<double>::capture_roll},
     {"capture_roll_band", &walk::WalkParameters<double>::capture_roll_band},
     {"capture_roll_max", &walk::WalkParameters<double>::capture_roll_max},
+    {"upright", &walk::WalkParameters<double>::upright},
+    {"push_tilt", &walk::WalkParameters<double>::push_tilt},
     {"step_gain", &walk::WalkParameters<double>::step_gain},
     {"stance_ke", &walk::WalkParameters<double>::stance_ke},
     {"stance_ktheta", &walk::WalkParameters<double>::stance_ktheta},

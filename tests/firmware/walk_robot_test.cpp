@@ -67,6 +67,40 @@ TEST(WalkRobot, SurvivesAPushFromTheSideWhileWalking) {
   EXPECT_GT(r.pushes[0].max_tilt_deg, 2.0);  // it was a push
 }
 
+TEST(WalkRobot, SurvivesASidePushAlongItsOwnHeading) {
+  // --push T:F:robot: 2 N s to the robot's right (its own y, not the
+  // field's) at 5 s, in a left stance: the right swing foot catches it.
+  host::Options o = walk(0.3, 0, 0, 7.0);
+  host::PushSpec push;
+  push.time_s = 5.0;
+  push.impulse[1] = -2.0;
+  push.robot_frame = true;
+  o.pushes.push_back(push);
+  host::RobotRunResult r;
+  ASSERT_EQ(host::run_robot(o, &r), 0);
+  ASSERT_EQ(r.pushes.size(), 1u);
+  EXPECT_TRUE(r.pushes[0].survived) << "fell at " << r.fell_at_s << " s";
+  EXPECT_GT(r.pushes[0].max_tilt_deg, 5.0);  // it was a push
+}
+
+TEST(WalkRobot, TheUprightLandingCatchesASidePushFromTheRight) {
+  // The push reflex (--walk-set upright=0.5,push_tilt=0.14, off by
+  // default): 2 N s to the robot's left at 5.4 s, the trunk tilted past
+  // 8 deg, the swing foot lands upright by the IMU's tilt and holds it.
+  host::Options o = walk(0.3, 0, 0, 7.5);
+  o.walk_set = "upright=0.5,push_tilt=0.14";
+  host::PushSpec push;
+  push.time_s = 5.4;
+  push.impulse[1] = 2.0;
+  push.robot_frame = true;
+  o.pushes.push_back(push);
+  host::RobotRunResult r;
+  ASSERT_EQ(host::run_robot(o, &r), 0);
+  ASSERT_EQ(r.pushes.size(), 1u);
+  EXPECT_TRUE(r.pushes[0].survived) << "fell at " << r.fell_at_s << " s";
+  EXPECT_GT(r.pushes[0].max_tilt_deg, 8.0);  // past push_tilt: the reflex was on
+}
+
 TEST(WalkRobot, WithoutTheGyroTermsTheSameSidePushFellsIt) {
   // The walk's push rule is what saves it: with the gyro terms off the
   // walk itself holds at 0.2 m/s, but not through the same push.

@@ -54,6 +54,12 @@ TEST(Options, PushesAreTimesAndImpulses) {
   EXPECT_DOUBLE_EQ(p.options.pushes[0].impulse[0], 0.3);
   EXPECT_DOUBLE_EQ(p.options.pushes[0].impulse[1], -0.1);
   EXPECT_DOUBLE_EQ(p.options.pushes[1].impulse[2], 0.1);
+  EXPECT_FALSE(p.options.pushes[0].robot_frame);
+  Parsed q = parse({"--world", "field", "--push", "5:0,2,0:robot"});
+  ASSERT_TRUE(q.ok) << q.error;
+  ASSERT_EQ(q.options.pushes.size(), 1u);
+  EXPECT_TRUE(q.options.pushes[0].robot_frame);
+  EXPECT_DOUBLE_EQ(q.options.pushes[0].impulse[1], 2.0);
 }
 
 TEST(Options, LyingStartsOnTheField) {
@@ -74,6 +80,8 @@ TEST(Options, BadArgumentsGetAnErrorNamingThem) {
       {"--push", "-1:1,2,3"},
       {"--push", "1;1,2,3"},
       {"--push", "1:1,,3"},
+      {"--push", "1:1,2,3:trunk"},
+      {"--push", "1:1,2,3:"},
       {"--world", "field", "--device", "servo:1"},
       {"--world", "bench", "--robot", "fumanoid2009"},
       {"--push", "1:0,0,0"},  // no robot on the bench
