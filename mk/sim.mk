@@ -23,7 +23,8 @@ MODEL_SCENARIOS := frontal walker ode_walker models
 #   walk_push  --vx 0.3 and a 2 N s burst from behind at 5 s (fig. 7.12)
 #   walk_push_matrix  tools/walk_push_matrix.sh: 2 and 4 N s from four sides
 #              at five phases, survived/total per impulse (WALK_SET=... adds
-#              --walk-set, e.g. capture_pitch=0.1,capture_roll=0.3)
+#              --walk-set, e.g. upright=0.5,push_tilt=0.14; PUSH_FRAME=robot
+#              pushes along the robot's heading, not the field's axes)
 WALK_SCENARIOS := walk walk_open walk_push
 # make sim SCENARIO=penalty|play_seeds: the attacker (docs/playing.md)
 #   penalty     the ball on the penalty mark (1.8 m before the yellow goal,
