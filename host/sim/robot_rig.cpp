@@ -86,7 +86,11 @@ RobotRig::RobotRig(const Options& o, const std::vector<world::StartPose>& starts
   world_ = std::make_unique<world::RobotWorld>(scheduler_, model, o.seed, world::Physics::kDefaultStep,
                                                world::ContactSettings{}, starts[0]);
   for (std::size_t k = 1; k < starts.size(); ++k) world_->add_robot(model, starts[k]);
-  for (const PushSpec& p : o.pushes) world_->add_push({p.time_s, {p.impulse[0], p.impulse[1], p.impulse[2]}});
+  for (const PushSpec& p : o.pushes) {
+    world::Push push{p.time_s, {p.impulse[0], p.impulse[1], p.impulse[2]}};
+    push.robot_frame = p.robot_frame;
+    world_->add_push(push);
+  }
   for (std::size_t k = 0; k < starts.size(); ++k) add_devices(o, k);
 }
 

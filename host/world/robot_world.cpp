@@ -42,8 +42,18 @@ void RobotWorld::start() {
 void RobotWorld::step() {
   double now = mcu::host::seconds(scheduler_.now());
   double h = physics_.step_size();
-  for (const Push& p : pushes_)  // the first step from its time on
-    if (p.time_s > now - h && p.time_s <= now && p.robot < robots_.size()) robots_[p.robot]->push(p.impulse);
+  for (const Push& p : pushes_)
+    if (p.time_s > now - h && p.time_s <= now && p.robot < robots_.size()) {  // the first step from its time on
+      Robot& robot = *robots_[p.robot];
+      double impulse[3] = {p.impulse[0], p.impulse[1], p.impulse[2]};
+      if (p.robot_frame) {
+        const Pose trunk = robot.trunk_pose();
+        const double yaw = std::atan2(trunk.rotation[3], trunk.rotation[0]);
+        impulse[0] = std::cos(yaw) * p.impulse[0] - std::sin(yaw) * p.impulse[1];
+        impulse[1] = std::sin(yaw) * p.impulse[0] + std::cos(yaw) * p.impulse[1];
+      }
+      robot.push(impulse);
+    }
   for (auto& r : robots_) r->before_step();
   physics_.step();
   for (auto& r : robots_) r->after_step();

@@ -36,6 +36,7 @@ struct Push {
   double time_s;
   double impulse[3];  // N s, on the trunk
   std::size_t robot = 0;  // which one (add_robot's order, the first 0)
+  bool robot_frame = false;  // x, y turned by the robot's trunk heading (yaw) at the push's time
 };
 
 class RobotWorld {
