@@ -15,6 +15,7 @@
 #include "host/vision/frame_feed.hpp"
 #include "host/vision/frame_regions.hpp"
 #include "mcu/host/mcu.hpp"
+#include "support/region_keys.hpp"
 #include "support/device_on_bus.hpp"
 #include "support/packets.hpp"
 #include "vision_fw/colour_lut.hpp"
@@ -29,13 +30,8 @@ using mcu::host::kMs;
 namespace reg = vision_fw::reg;
 constexpr uint8_t kId = 200;  // the factory id cm5_os looks for
 
-auto key(const vision_fw::RegionResult& r) {
-  return std::make_tuple(r.object, r.pixels, r.centroid_x, r.centroid_y, r.x_min, r.x_max, r.y_min, r.y_max);
-}
-std::vector<vision_fw::RegionResult> sorted(std::vector<vision_fw::RegionResult> v) {
-  std::sort(v.begin(), v.end(), [](const vision_fw::RegionResult& a, const vision_fw::RegionResult& b) { return key(a) < key(b); });
-  return v;
-}
+using region_keys::key;
+using region_keys::sorted;
 
 class VisionModule : public DeviceOnBus {
  protected:

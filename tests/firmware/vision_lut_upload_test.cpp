@@ -22,6 +22,7 @@
 #include "host/vision/image_file.hpp"
 #include "host/vision/lut_upload.hpp"
 #include "mcu/host/mcu.hpp"
+#include "support/region_keys.hpp"
 #include "support/child_process.hpp"
 #include "support/device_on_bus.hpp"
 #include "support/packets.hpp"
@@ -40,18 +41,9 @@ using std::chrono::milliseconds;
 namespace reg = vision_fw::reg;
 constexpr uint8_t kId = 200;
 
-auto key(const vision_fw::RegionResult& r) {
-  return std::make_tuple(r.object, r.pixels, r.centroid_x, r.centroid_y, r.x_min, r.x_max, r.y_min, r.y_max);
-}
-std::vector<decltype(key(vision_fw::RegionResult{}))> keys(const std::vector<vision_fw::RegionResult>& v) {
-  std::vector<decltype(key(vision_fw::RegionResult{}))> out;
-  for (const vision_fw::RegionResult& r : v) out.push_back(key(r));
-  return out;
-}
-std::vector<vision_fw::RegionResult> sorted(std::vector<vision_fw::RegionResult> v) {
-  std::sort(v.begin(), v.end(), [](const vision_fw::RegionResult& a, const vision_fw::RegionResult& b) { return key(a) < key(b); });
-  return v;
-}
+using region_keys::key;
+using region_keys::sorted;
+using region_keys::keys;
 
 // The built-in table without the field's class: the frame loses its green regions.
 vision_fw::Lut no_field() {

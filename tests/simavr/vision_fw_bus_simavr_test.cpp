@@ -18,6 +18,7 @@
 #include "host/vision/bus_regions.hpp"
 #include "host/vision/frame_regions.hpp"
 #include "host/vision/simavr_frames.hpp"
+#include "support/region_keys.hpp"
 #include "support/packets.hpp"
 #include "vision_fw/colour_lut.hpp"
 #include "vision_fw/control_table.hpp"
@@ -28,13 +29,8 @@ using mcu::host::kMs;
 namespace reg = vision_fw::reg;
 constexpr uint8_t kId = 200;
 
-auto key(const vision_fw::RegionResult& r) {
-  return std::make_tuple(r.object, r.pixels, r.centroid_x, r.centroid_y, r.x_min, r.x_max, r.y_min, r.y_max);
-}
-std::vector<vision_fw::RegionResult> sorted(std::vector<vision_fw::RegionResult> v) {
-  std::sort(v.begin(), v.end(), [](const vision_fw::RegionResult& a, const vision_fw::RegionResult& b) { return key(a) < key(b); });
-  return v;
-}
+using region_keys::key;
+using region_keys::sorted;
 
 class SimavrVisionBus : public ::testing::Test {
  protected:

@@ -25,6 +25,7 @@
 #include "host/vision/frame_regions.hpp"
 #include "host/vision/lut_upload.hpp"
 #include "host/vision/simavr_frames.hpp"
+#include "support/region_keys.hpp"
 #include "support/isp_target.hpp"
 #include "support/packets.hpp"
 #include "vision_fw/colour_lut.hpp"
@@ -40,18 +41,9 @@ constexpr uint8_t kId = 200;
 // The memory map (mk/avr.mk, docs/vision_fw.md).
 constexpr uint16_t kBlockStart = 0x1700, kBlockEnd = 0x1F00, kFlashSize = 0x2000;
 
-auto key(const vision_fw::RegionResult& r) {
-  return std::make_tuple(r.object, r.pixels, r.centroid_x, r.centroid_y, r.x_min, r.x_max, r.y_min, r.y_max);
-}
-std::vector<decltype(key(vision_fw::RegionResult{}))> keys(const std::vector<vision_fw::RegionResult>& v) {
-  std::vector<decltype(key(vision_fw::RegionResult{}))> out;
-  for (const vision_fw::RegionResult& r : v) out.push_back(key(r));
-  return out;
-}
-std::vector<vision_fw::RegionResult> sorted(std::vector<vision_fw::RegionResult> v) {
-  std::sort(v.begin(), v.end(), [](const vision_fw::RegionResult& a, const vision_fw::RegionResult& b) { return key(a) < key(b); });
-  return v;
-}
+using region_keys::key;
+using region_keys::sorted;
+using region_keys::keys;
 
 // A table unlike the built-in one on every page: no field (green is
 // unknown), and each page's first entry cyan.
