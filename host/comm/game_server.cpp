@@ -25,7 +25,7 @@ int GameServer::poll(int timeout_ms) {
       ++rejected_[static_cast<size_t>(reason)];
       continue;
     }
-    latest_[decoded.header.sender] = decoded.status;
+    latest_[robot_key(decoded.status.team, decoded.header.sender)] = decoded.status;
     ++kept;
   }
   return kept;

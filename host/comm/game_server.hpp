@@ -24,7 +24,10 @@ class GameServer {
   // Status packets received within timeout_ms; returns how many were kept.
   int poll(int timeout_ms);
 
-  const std::map<uint8_t, ::comm::StatusPacket>& robots() const { return latest_; }
+  // The latest status of each robot, keyed by robot_key(team, id): both
+  // teams number their players from 1.
+  static uint16_t robot_key(uint8_t team, uint8_t id) { return static_cast<uint16_t>(team << 8 | id); }
+  const std::map<uint16_t, ::comm::StatusPacket>& robots() const { return latest_; }
   int rejected(::comm::Reject reason) const { return rejected_[static_cast<size_t>(reason)]; }
 
  private:
@@ -32,7 +35,7 @@ class GameServer {
   UdpSocket socket_;
   std::vector<uint16_t> robots_;
   uint8_t sequence_ = 0;
-  std::map<uint8_t, ::comm::StatusPacket> latest_;
+  std::map<uint16_t, ::comm::StatusPacket> latest_;
   std::array<int, static_cast<size_t>(::comm::Reject::kCount)> rejected_{};
 };
 

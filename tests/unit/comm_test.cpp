@@ -205,9 +205,10 @@ TEST(CommUdp, TeamMatesAndTheServerOverLoopback) {
   EXPECT_EQ(b.world.mates[0].behaviour, 2);
   EXPECT_EQ(b.station.accepted, 4);
   EXPECT_EQ(server.poll(1000), 2);
-  ASSERT_EQ(server.robots().count(1), 1u);
-  EXPECT_EQ(server.robots().at(1).x_mm, 500);
-  EXPECT_EQ(server.robots().at(1).role, 1);
+  const uint16_t robot1 = host::comm::GameServer::robot_key(a.world.game.team, 1);
+  ASSERT_EQ(server.robots().count(robot1), 1u);
+  EXPECT_EQ(server.robots().at(robot1).x_mm, 500);
+  EXPECT_EQ(server.robots().at(robot1).role, 1);
 
   // A server packet for robot 2 only.
   server.send({comm::ServerCommand::kGameStop, 2, 0, 0, false});
@@ -255,6 +256,26 @@ TEST(CommUdp, BadDatagramsAreCountedAndChangeNothing) {
   EXPECT_EQ(0, std::memcmp(&before.mates, &b.world.mates, sizeof before.mates));
   EXPECT_EQ(0, std::memcmp(&before.game, &b.world.game, sizeof before.game));
   EXPECT_STREQ(comm::reject_name(b.station.last_reject), "other team");
+}
+
+// Both teams number their players from 1: the server keeps player 1 of
+// each team apart.
+TEST(CommUdp, TheServerTellsTheTeamsPlayersApart) {
+  host::comm::GameServer server(kLimits);
+  host::comm::UdpSocket robots;
+  comm::StatusPacket s = sample_status();
+  uint8_t bytes[comm::kMaxPacketBytes];
+  for (uint8_t team = 0; team < 2; ++team) {
+    s.team = team;
+    s.x_mm = static_cast<int16_t>(team == 0 ? -1000 : 1000);
+    robots.send_to(server.port(), bytes, comm::encode_status({comm::PacketType::kStatus, 1, team}, s, bytes));
+  }
+  int kept = 0;
+  for (int tries = 0; tries < 10 && kept < 2; ++tries) kept += server.poll(200);
+  ASSERT_EQ(kept, 2);
+  ASSERT_EQ(server.robots().size(), 2u);
+  EXPECT_EQ(server.robots().at(host::comm::GameServer::robot_key(0, 1)).x_mm, -1000);
+  EXPECT_EQ(server.robots().at(host::comm::GameServer::robot_key(1, 1)).x_mm, 1000);
 }
 
 }  // namespace
