@@ -50,6 +50,39 @@ Real symmetric_swing_angle(Real gain, Real nominal_landing, Real theta_s, Real t
   return nominal_landing - gain * (theta_s - theta_ref);
 }
 
+// 7.5.3's first variant (fig. 7.11): the energy of the inverted-pendulum
+// stance from the stance angle and its rate, eqs. 7.11-7.12 with a stance
+// leg of constant length (l' = 0) and the angle from the vertical,
+// E / (m l^2) = 1/2 theta_s'^2 + (g / l) cos theta_s, the cosine to second
+// order (|theta_s| < 0.35 rad: within 6e-4 of its own change) and its
+// constant g / l dropped: 1/2 (theta_s'^2 - omega_0^2 theta_s^2) in
+// rad^2/s^2 with omega_0^2 = g / l (the linear inverted pendulum's orbital
+// energy). No cosine, three products: cheap on the ATmega128.
+template <typename Real>
+Real pendulum_energy(Real omega2, Real theta, Real rate) {
+  return (rate * rate - omega2 * theta * theta) * Real(0.5);
+}
+
+// Fig. 7.11's controller: the estimated energy's error against the
+// reference's (the pattern's own stance angle and rate at this phase),
+// low-passed to the "average energy level" (`smoothing` per call, in
+// (0, 1]), sets the step: more energy than the reference lands the swing
+// leg further out (a longer step, a larger opening angle alpha and so a
+// larger heel-strike loss, eq. 7.7: E_k+ = E_k- cos^2 alpha), less energy a
+// shorter step that keeps more of it. The landing's change in rad (negative
+// = further forward, as eq. 7.29's), `gain` rad per rad^2/s^2, at most
+// `most` either way.
+template <typename Real>
+struct EnergyStepControl {
+  Real filtered = 0;  // the low-passed energy error (rad^2/s^2)
+
+  void sample(Real energy, Real reference, Real smoothing) { filtered += smoothing * ((energy - reference) - filtered); }
+  Real landing_change(Real gain, Real most) const {
+    const Real d = gain * filtered;
+    return d > most ? -most : (d < -most ? most : -d);
+  }
+};
+
 // Eq. 7.31: l_s = l_0 + K_e (theta_s - theta_ref) (1 - sig(K_theta theta_s)),
 // returned as the change l_s - l_0 (m). The sigmoid confines the change to
 // the first half of the stance, before the walker passes the vertical.

@@ -296,7 +296,19 @@ void WalkEngine<Real>::control(PhaseTerms& t) {
   else
     t.side_step = scaled(km::clamp(t.side_step, -outward, p_.gyro_step_max), gate_);
   t.landing = -a;
-  if (p_.step_length_control) t.landing = symmetric_swing_angle(scaled(p_.step_gain, gate_), -a, theta_s, theta_ref);
+  if (p_.step_length_control) {
+    if (p_.step_energy) {
+      // Fig. 7.11: the stance's pendulum energy from theta_s and its rate
+      // against the pattern's own at this phase (theta_ref, 2 A / T), its
+      // low-passed error sets the step (7.5.3's first variant).
+      const Real omega2 = Real(9.81) * inverse_length_;  // g / l
+      energy_.sample(pendulum_energy(omega2, theta_s, theta_rate_), pendulum_energy(omega2, theta_ref, ref_rate_),
+                     p_.energy_smoothing);
+      t.landing = -a + scaled(energy_.landing_change(p_.energy_gain, p_.energy_max), gate_);
+    } else {
+      t.landing = symmetric_swing_angle(scaled(p_.step_gain, gate_), -a, theta_s, theta_ref);  // eq. 7.29
+    }
+  }
   if (p_.capture_step && p_.capture_pitch != 0) {
     // The capture point's offset, (theta_s rate) / omega_0, as an angle:
     // running faster than the reference, the foot lands further forward.

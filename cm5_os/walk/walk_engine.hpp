@@ -64,6 +64,13 @@ struct WalkParameters {
   Real ankle_kp = Real(1.068);       // rad of foot pitch per rad of error (the servo turns it into torque)
   bool step_length_control = true;
   Real step_gain = Real(0.365);      // 1 = eq. 7.29 in full
+  // 7.5.3's first variant (fig. 7.11), off by default: the step length from
+  // the estimated energy's error (walk_controllers.hpp's
+  // EnergyStepControl) instead of eq. 7.29; `--walk-set step_control=energy`.
+  bool step_energy = false;
+  Real energy_gain = Real(0.1);        // rad of landing per rad^2/s^2 of energy error
+  Real energy_smoothing = Real(0.05);  // the low-pass's share a cycle (about a step's average)
+  Real energy_max = Real(0.15);        // rad either way
   bool stance_length_control = true;
   Real stance_ke = Real(0.029);     // m per rad
   Real stance_ktheta = Real(20);    // 1/rad
@@ -143,6 +150,9 @@ class WalkEngine {
   void set_command(const WalkCommand<Real>& c);
   WalkParameters<Real>& parameters() { return p_; }
   const WalkState<Real>& state() const { return state_; }
+  // Fig. 7.11's low-passed energy error (rad^2/s^2), for logs; updated only
+  // with step_energy.
+  Real energy_error() const { return energy_.filtered; }
   void step(const WalkInput<Real>& in, WalkOutput<Real>& out);
 
  private:
@@ -209,6 +219,7 @@ class WalkEngine {
   LegPik<Real> from_[2], last_[2];
   LinearPredictor<Real> sagittal_[2], frontal_[2];
   FrontalEnergyLimiter<Real> frontal_limiter_;
+  EnergyStepControl<Real> energy_;  // fig. 7.11's filter: one Real
 };
 
 }  // namespace walk

@@ -53,7 +53,8 @@ const char* const kWalkColumns[] = {"walk_phase", "walk_stance_left", "walk_thet
                                     "walk_beta_deg", "walk_ankle_offset_deg", "walk_stance_change_mm",
                                     "walk_swing_landing_deg", "walk_clearance_deg", "walk_vx_mps",
                                     "left_foot_x_m", "left_foot_y_m", "right_foot_x_m", "right_foot_y_m",
-                                    "com_along_m", "left_foot_along_m", "right_foot_along_m"};
+                                    "com_along_m", "left_foot_along_m", "right_foot_along_m",
+                                    "walk_energy_error", "walk_step_length_m"};
 
 const char* const kPlayColumns[] = {"ekf_x_m",  "ekf_y_m",       "ekf_theta_deg", "ball_x_m",     "ball_y_m",
                                     "ball_known", "model_ball_x_m", "model_ball_y_m", "role",        "behaviour",
@@ -185,6 +186,8 @@ int run_robot(const Options& options, RobotRunResult* result) {
   double pose_error_sum = 0;
   for (int i = 0; i < 3; ++i) r.start[i] = o.start[i];
   for (int i = 0; i < 2; ++i) r.ball_start[i] = o.ball[i];
+  uint32_t steps_seen = 0;
+  double step_length = 0;
   script.run(o.duration_s, [&](double t, const RobotReading& reading) {
     world::Pose trunk = robot.trunk_pose();
     if (player) {
@@ -234,6 +237,26 @@ int run_robot(const Options& options, RobotRunResult* result) {
     for (RobotRunResult::PushResult& p : r.pushes)
       if (t >= p.time_s && t <= p.time_s + 2.0) p.max_tilt_deg = std::max(p.max_tilt_deg, tilt);
     uint8_t contacts = robot.foot_contact_bits();
+    if (walker && walker->state().steps != steps_seen) {
+      // An exchange of the legs this period: the step just made (fig. 7.13).
+      const walk::WalkState<double>& w = walker->state();
+      steps_seen = w.steps;
+      const int landed = w.stance == walk::Side::kLeft ? 0 : 1;
+      // Along the trunk's heading now (the walk turns a little: along the
+      // start's heading the feet's lateral spread would show as an
+      // asymmetry of the steps).
+      const double hx = trunk.rotation[0], hy = trunk.rotation[3], hn = std::hypot(hx, hy);
+      double along[2];
+      for (int foot = 0; foot < 2; ++foot) {
+        world::Pose f = robot.body_pose(static_cast<std::size_t>(model.feet[foot].body));
+        along[foot] = hn > 0 ? (f.position[0] * hx + f.position[1] * hy) / hn : 0.0;
+      }
+      step_length = along[landed] - along[1 - landed];
+      if (t >= kMeasureFromS && !r.fell && w.gate >= 1) {
+        r.step_lengths.push_back(step_length);
+        if (((contacts >> (4 * landed)) & 0x0F) == 0) ++r.steps_unlanded;
+      }
+    }
     if (reading.imu_answered && t >= 0.5 && !r.fell) {
       r.max_imu_error_deg = std::max(r.max_imu_error_deg, std::fabs(reading.imu_pitch_deg - pitch * kDeg));
       r.max_imu_error_deg = std::max(r.max_imu_error_deg, std::fabs(reading.imu_roll_deg - roll * kDeg));
@@ -272,6 +295,8 @@ int run_robot(const Options& options, RobotRunResult* result) {
           along[1 + foot] = ahead(f.position);
         }
         for (double a : along) row.push_back(a);
+        row.push_back(walker->energy_error());
+        row.push_back(step_length);
       }
       if (player) {
         const ::world::WorldModel& w = player->world_model();
@@ -376,6 +401,11 @@ int run_robot(const Options& options, RobotRunResult* result) {
                        {{w + 2, "theta_s"}, {w + 3, "theta_ref"}, {w + 5, "ankle offset"}, {w + 7, "swing landing"}}});
       plots.push_back({"walk_leg_length", "stance leg length change (eq. 7.31, fig. 7.14a) and clearance", "mm, deg",
                        {{w + 6, "stance change (mm)"}, {w + 8, "clearance (deg)"}, {w + 4, "beta (deg)"}}});
+      // Fig. 7.11's energy error and the landing it sets; fig. 7.13's steps.
+      plots.push_back({"walk_energy", "energy error (fig. 7.11, rad^2/s^2), swing landing and theta_s (deg)", "rad^2/s^2, deg",
+                       {{w + 7, "swing landing (deg)"}, {w + 17, "energy error"}, {w + 2, "theta_s (deg)"}}});
+      plots.push_back({"walk_steps", "each step's length at the exchange (fig. 7.13), feet along the walk", "m",
+                       {{w + 18, "step length"}, {w + 15, "left foot"}, {w + 16, "right foot"}}});
     }
     if (!plot_csv(csv, o.plot_dir, plots, error))
       std::fprintf(stderr, "robot_sim: --plot: %s\n", error.c_str());
@@ -406,6 +436,24 @@ int run_robot(const Options& options, RobotRunResult* result) {
     s.number("mean_lateral_speed_mps", r.mean_lateral_speed_mps);
     s.number("mean_yaw_rate_rps", r.mean_yaw_rate_rps);
     s.number("walk_steps", r.steps);
+    if (walker) {
+      // Fig. 7.13: the steps' mean length, their asymmetry (the mean change
+      // from one step to the next), the steps under half the mean (not a
+      // full step), the exchanges with the new stance foot in the air.
+      double sum = 0, change = 0;
+      uint32_t shortened = 0;
+      for (std::size_t i = 0; i < r.step_lengths.size(); ++i) {
+        sum += r.step_lengths[i];
+        if (i > 0) change += std::fabs(r.step_lengths[i] - r.step_lengths[i - 1]);
+      }
+      const double mean = r.step_lengths.empty() ? 0.0 : sum / r.step_lengths.size();
+      for (double l : r.step_lengths) shortened += l < 0.5 * mean;
+      s.number("steps_measured", static_cast<double>(r.step_lengths.size()));
+      s.number("step_length_mean_m", mean);
+      s.number("step_length_change_mean_m", r.step_lengths.size() > 1 ? change / (r.step_lengths.size() - 1) : 0.0);
+      s.number("steps_short", shortened);
+      s.number("steps_unlanded", r.steps_unlanded);
+    }
     if (player) {
       s.boolean("scored", r.scored);
       s.number("time_to_score_s", r.scored ? r.time_to_score_s : NAN);

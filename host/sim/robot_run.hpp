@@ -30,6 +30,13 @@ struct RobotRunResult {
   };
   std::vector<PushResult> pushes;
   uint32_t steps = 0;            // the walking engine's steps
+  // --controller walk: each step's length from kMeasureFromS to the fall, m
+  // along the trunk's heading from the old stance foot to the new one (the
+  // swing foot that just came down) at the exchange of the legs; and the
+  // exchanges at which that foot was not on the ground (ODE's contacts):
+  // fig. 7.13's two deficiencies (docs/walking.md).
+  std::vector<double> step_lengths;
+  uint32_t steps_unlanded = 0;
   // --controller attacker (docs/playing.md).
   bool scored = false;           // the ball wholly in the yellow goal (goal_detector.hpp)
   bool own_goal = false;         // ... or in the blue one

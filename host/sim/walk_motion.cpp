@@ -44,6 +44,10 @@ const NamedParameter kNamed[] = {
     {"upright", &walk::WalkParameters<double>::upright},
     {"push_tilt", &walk::WalkParameters<double>::push_tilt},
     {"step_gain", &walk::WalkParameters<double>::step_gain},
+    {"step_control", nullptr},  // energy (fig. 7.11) or angle (eq. 7.29)
+    {"energy_gain", &walk::WalkParameters<double>::energy_gain},
+    {"energy_smoothing", &walk::WalkParameters<double>::energy_smoothing},
+    {"energy_max", &walk::WalkParameters<double>::energy_max},
     {"stance_ke", &walk::WalkParameters<double>::stance_ke},
     {"stance_ktheta", &walk::WalkParameters<double>::stance_ktheta},
     {"frontal_gain", &walk::WalkParameters<double>::frontal_gain},
@@ -137,6 +141,14 @@ bool walk_parameters(const std::string& off, const std::string& set, walk::WalkP
       return false;
     }
     std::string text = item.substr(eq + 1);
+    if (name == "step_control") {
+      if (text != "energy" && text != "angle") {
+        error = "--walk-set '" + item + "': step_control is energy (fig. 7.11) or angle (eq. 7.29)";
+        return false;
+      }
+      p.step_energy = text == "energy";
+      continue;
+    }
     errno = 0;
     char* end = nullptr;
     double v = std::strtod(text.c_str(), &end);

@@ -18,6 +18,7 @@ class WalkMotion : public Motion {
 
   void set_command(const walk::WalkCommand<double>& c) { engine_.set_command(c); }
   const walk::WalkState<double>& state() const { return engine_.state(); }
+  double energy_error() const { return engine_.energy_error(); }
   const std::vector<uint8_t>& watched_servos() const override { return watched_; }
   void goals(double t, const RobotReading& last, std::vector<double>& angles) override;
 
