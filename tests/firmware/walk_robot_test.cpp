@@ -5,6 +5,7 @@
 // and the command line's errors.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 #include "host/sim/options.hpp"
@@ -36,6 +37,44 @@ TEST(WalkRobot, WalksForwardAtTheCommandedPaceWithoutFalling) {
   EXPECT_LT(std::abs(r.mean_yaw_rate_rps), 0.15);
   EXPECT_GT(r.steps, 20u);
   EXPECT_EQ(r.failed_transactions, 0u);  // every READ of a present position answered
+}
+
+TEST(WalkRobot, WalksWithTheEnergyFeedbackStepLengthControl) {
+  // Thesis 7.5.3's first variant (fig. 7.11) instead of eq. 7.29: 10 s at
+  // 0.3 m/s, no fall, even steps (measured 0.323 m/s, steps 0.103 m, 6 mm
+  // from one to the next), and the energy error really moves the landing.
+  host::Options o = walk(0.3, 0, 0, 10.0);
+  o.walk_set = "step_control=energy";
+  host::RobotRunResult r;
+  ASSERT_EQ(host::run_robot(o, &r), 0);
+  EXPECT_FALSE(r.fell) << "at " << r.fell_at_s << " s";
+  EXPECT_GT(r.mean_speed_mps, 0.2);
+  EXPECT_LT(r.mean_speed_mps, 0.4);
+  ASSERT_GT(r.step_lengths.size(), 20u);
+  double change = 0;
+  for (std::size_t i = 1; i < r.step_lengths.size(); ++i) change += std::fabs(r.step_lengths[i] - r.step_lengths[i - 1]);
+  EXPECT_LT(change / (r.step_lengths.size() - 1), 0.015);
+  EXPECT_EQ(r.steps_unlanded, 0u);
+}
+
+TEST(WalkRobot, WithAConstantStepTimeTheLegsExchangeBeforeTheSwingFootIsDown) {
+  // Fig. 7.13's first deficiency: eq. 7.29 in full with the step time
+  // constant (no contact sync) does not guarantee a full step: the legs
+  // exchange at phase 1 with the swing foot still in the air (measured 14
+  // of 28 steps; 12 and 17 on seeds 2 and 3). With the sync (7.5.1) every
+  // exchange is at a strike. (The second, uneven steps, is not reliably
+  // reproduced: docs/walking.md's walk_const_step.)
+  host::Options open = walk(0.3, 0, 0, 10.0), synced = open;
+  open.walk_off = "sync";
+  open.walk_set = synced.walk_set = "step_gain=1";
+  host::RobotRunResult a, b;
+  ASSERT_EQ(host::run_robot(open, &a), 0);
+  ASSERT_EQ(host::run_robot(synced, &b), 0);
+  EXPECT_FALSE(a.fell);
+  EXPECT_FALSE(b.fell);
+  ASSERT_GT(a.step_lengths.size(), 20u);
+  EXPECT_GT(a.steps_unlanded, 8u);
+  EXPECT_EQ(b.steps_unlanded, 0u);
 }
 
 TEST(WalkRobot, WalksSidewaysToTheLeftAndToTheRight) {

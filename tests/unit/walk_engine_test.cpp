@@ -243,6 +243,75 @@ TEST(WalkControllers, TheThesisRules) {
   EXPECT_DOUBLE_EQ(f.clearance(0.1, 0.1, 0.5), 0.1);
 }
 
+TEST(WalkControllers, EnergyFeedbackStepLengthOfFig711) {
+  // Eqs. 7.11-7.12 (l' = 0, the angle from the vertical, cos to second
+  // order): 1/2 (theta'^2 - omega_0^2 theta^2).
+  const double omega2 = 9.81 / 0.19;
+  EXPECT_DOUBLE_EQ(walk::pendulum_energy(omega2, 0.0, 2.0), 2.0);
+  EXPECT_DOUBLE_EQ(walk::pendulum_energy(omega2, 0.1, 0.0), -0.5 * omega2 * 0.01);
+  // Swinging through the vertical at the same energy: what the pendulum
+  // loses in rate it gains in height (conserved, as 7.4 assumes).
+  const double e0 = walk::pendulum_energy(omega2, 0.0, 1.5);
+  const double rate_at = std::sqrt(1.5 * 1.5 + omega2 * 0.2 * 0.2);
+  EXPECT_NEAR(walk::pendulum_energy(omega2, 0.2, rate_at), e0, 1e-12);
+  // The controller: more energy than the reference, a longer step (the
+  // landing further forward, negative as eq. 7.29's), in proportion;
+  // less, a shorter one; clamped either way.
+  walk::EnergyStepControl<double> more, less, same;
+  for (int k = 0; k < 200; ++k) {
+    more.sample(e0 + 0.5, e0, 0.05);
+    less.sample(e0 - 0.5, e0, 0.05);
+    same.sample(e0, e0, 0.05);
+  }
+  EXPECT_NEAR(more.filtered, 0.5, 1e-3);
+  EXPECT_NEAR(more.landing_change(0.1, 0.15), -0.05, 1e-4);
+  EXPECT_NEAR(less.landing_change(0.1, 0.15), 0.05, 1e-4);
+  EXPECT_DOUBLE_EQ(same.landing_change(0.1, 0.15), 0.0);
+  EXPECT_DOUBLE_EQ(more.landing_change(1.0, 0.15), -0.15);
+  EXPECT_DOUBLE_EQ(less.landing_change(1.0, 0.15), 0.15);
+  // The low-pass: one sample moves it by `smoothing` of the error only.
+  walk::EnergyStepControl<double> once;
+  once.sample(e0 + 1.0, e0, 0.05);
+  EXPECT_DOUBLE_EQ(once.filtered, 0.05);
+}
+
+TEST(WalkEngine, EnergyStepControlLandsALaggingBodyShorterThanALeadingOne) {
+  // The engine with step_control=energy on perfect servos: a stance angle
+  // leading the reference (faster, more energy) lands the swing leg further
+  // forward than eq. 7.29 off would; one lagging lands it shorter.
+  auto landing = [](double theta_offset) {
+    walk::WalkParameters<double> p = open_loop();
+    p.step_length_control = p.step_energy = true;
+    p.stance_from_imu = false;
+    walk::WalkEngine<double> engine(p);
+    engine.set_command({0.3, 0, 0});
+    walk::WalkInput<double> in;
+    walk::WalkOutput<double> o{};
+    double sum = 0;
+    int n = 0;
+    for (int k = 0; k < 600; ++k) {
+      if (k > 0) {
+        in.joints_valid = true;
+        for (int side = 0; side < 2; ++side)
+          for (int j = 0; j < walk::kLegServos; ++j) in.joints[side][j] = o.joints[side][j];
+        // The stance leg's pitch servo (2) and so its angle run ahead by a
+        // rate in proportion to the phase: faster than the pattern.
+        const int st = engine.state().stance == Side::kLeft ? 0 : 1;
+        in.joints[st][2] += theta_offset * engine.state().phase;
+        in.joints[st][5] -= theta_offset * engine.state().phase;
+      }
+      engine.step(in, o);
+      if (k * kDt > 4.0) sum += engine.state().swing_landing, ++n;
+    }
+    return std::make_pair(sum / n, engine.energy_error());
+  };
+  const auto lead = landing(0.08), lag = landing(-0.08), even = landing(0.0);
+  EXPECT_GT(lead.second, even.second + 0.1);
+  EXPECT_LT(lag.second, even.second - 0.1);
+  EXPECT_LT(lead.first, even.first - 0.01);  // further forward: a longer step
+  EXPECT_GT(lag.first, even.first + 0.01);
+}
+
 TEST(StanceAngle, PartialKinematicsGivesTheLegsLeanFromTheSole) {
   // PIK leg angles in, the hip's angle over the sole back. For equal upper
   // and lower halves (single knee) and the ankle on the sole the hip-ankle
