@@ -150,4 +150,28 @@ TEST(WalkFix16, TheEngineInFix16FollowsTheDoubleEngineWithin2Mrad) {
   EXPECT_LT(worst, 2e-3) << "rad, the largest difference of any goal in any cycle";
 }
 
+TEST(WalkFix16, TheEnergyStepControlInFix16FollowsTheDoubleOne) {
+  // Fig. 7.11's variant (step_control=energy) on the ATmega128's type: its
+  // energy error (rate squared less omega_0^2 theta^2, in Q15.16) and the
+  // goals it leads to stay with the double engine's (measured: the error
+  // within 0.0067 of its 0.69 at most, the goals within 1.2 mrad).
+  Loop<Fix16> fixed;
+  Loop<double> exact;
+  fixed.engine.parameters().step_energy = exact.engine.parameters().step_energy = true;
+  double worst = 0, worst_energy = 0, largest_energy = 0;
+  for (int k = 0; k < 800; ++k) {
+    fixed.step(k, 0.4, 0, 0);
+    exact.step(k, 0.4, 0, 0);
+    ASSERT_EQ(fixed.engine.state().steps, exact.engine.state().steps) << "cycle " << k;
+    for (int s = 0; s < 2; ++s)
+      for (int j = 0; j < walk::kLegServos; ++j)
+        worst = std::max(worst, std::fabs(d(fixed.out.joints[s][j]) - exact.out.joints[s][j]));
+    worst_energy = std::max(worst_energy, std::fabs(d(fixed.engine.energy_error()) - exact.engine.energy_error()));
+    largest_energy = std::max(largest_energy, std::fabs(exact.engine.energy_error()));
+  }
+  EXPECT_GT(largest_energy, 0.05) << "the energy error moved";
+  EXPECT_LT(worst_energy, 0.02) << "rad^2/s^2";
+  EXPECT_LT(worst, 3e-3) << "rad, the largest difference of any goal in any cycle";
+}
+
 }  // namespace
