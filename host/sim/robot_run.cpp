@@ -54,7 +54,7 @@ const char* const kWalkColumns[] = {"walk_phase", "walk_stance_left", "walk_thet
                                     "walk_swing_landing_deg", "walk_clearance_deg", "walk_vx_mps",
                                     "left_foot_x_m", "left_foot_y_m", "right_foot_x_m", "right_foot_y_m",
                                     "com_along_m", "left_foot_along_m", "right_foot_along_m",
-                                    "walk_energy_error", "walk_step_length_m"};
+                                    "walk_energy_error", "walk_step_length_m", "walk_step_foot_height_m"};
 
 const char* const kPlayColumns[] = {"ekf_x_m",  "ekf_y_m",       "ekf_theta_deg", "ball_x_m",     "ball_y_m",
                                     "ball_known", "model_ball_x_m", "model_ball_y_m", "role",        "behaviour",
@@ -187,7 +187,10 @@ int run_robot(const Options& options, RobotRunResult* result) {
   for (int i = 0; i < 3; ++i) r.start[i] = o.start[i];
   for (int i = 0; i < 2; ++i) r.ball_start[i] = o.ball[i];
   uint32_t steps_seen = 0;
-  double step_length = 0;
+  double step_length = 0, step_foot_height = 0;  // the last step's, and its new stance foot's height then
+  double foot_rest_z[2] = {0, 0};                // each foot body's height standing at the start
+  for (int foot = 0; foot < 2; ++foot)
+    foot_rest_z[foot] = robot.body_pose(static_cast<std::size_t>(model.feet[foot].body)).position[2];
   script.run(o.duration_s, [&](double t, const RobotReading& reading) {
     world::Pose trunk = robot.trunk_pose();
     if (player) {
@@ -250,6 +253,7 @@ int run_robot(const Options& options, RobotRunResult* result) {
       for (int foot = 0; foot < 2; ++foot) {
         world::Pose f = robot.body_pose(static_cast<std::size_t>(model.feet[foot].body));
         along[foot] = hn > 0 ? (f.position[0] * hx + f.position[1] * hy) / hn : 0.0;
+        if (foot == landed) step_foot_height = f.position[2] - foot_rest_z[foot];
       }
       step_length = along[landed] - along[1 - landed];
       if (t >= kMeasureFromS && !r.fell && w.gate >= 1) {
@@ -297,6 +301,7 @@ int run_robot(const Options& options, RobotRunResult* result) {
         for (double a : along) row.push_back(a);
         row.push_back(walker->energy_error());
         row.push_back(step_length);
+        row.push_back(step_foot_height);
       }
       if (player) {
         const ::world::WorldModel& w = player->world_model();
@@ -402,10 +407,10 @@ int run_robot(const Options& options, RobotRunResult* result) {
       plots.push_back({"walk_leg_length", "stance leg length change (eq. 7.31, fig. 7.14a) and clearance", "mm, deg",
                        {{w + 6, "stance change (mm)"}, {w + 8, "clearance (deg)"}, {w + 4, "beta (deg)"}}});
       // Fig. 7.11's energy error and the landing it sets; fig. 7.13's steps.
-      plots.push_back({"walk_energy", "energy error (fig. 7.11, rad^2/s^2), swing landing and theta_s (deg)", "rad^2/s^2, deg",
-                       {{w + 7, "swing landing (deg)"}, {w + 17, "energy error"}, {w + 2, "theta_s (deg)"}}});
-      plots.push_back({"walk_steps", "each step's length at the exchange (fig. 7.13), feet along the walk", "m",
-                       {{w + 18, "step length"}, {w + 15, "left foot"}, {w + 16, "right foot"}}});
+      plots.push_back({"walk_energy", "low-passed energy error of the stance (fig. 7.11)", "rad^2/s^2",
+                       {{w + 17, "energy error"}}});
+      plots.push_back({"walk_steps", "each step at the exchange (fig. 7.13): its length, the new stance foot's height", "m",
+                       {{w + 18, "step length"}, {w + 19, "landing foot above its rest"}}});
     }
     if (!plot_csv(csv, o.plot_dir, plots, error))
       std::fprintf(stderr, "robot_sim: --plot: %s\n", error.c_str());
