@@ -12,7 +12,8 @@
 //   stance leg  leg angle from -A to +A linearly (the body moves on at a
 //               constant speed), shortening at the crouch (+ eq. 7.31),
 //               foot pitch + the ankle torque of eq. 7.28
-//   swing leg   leg angle to -A (+ eq. 7.29), shortening + the clearance
+//   swing leg   leg angle to -A (+ eq. 7.29, or fig. 7.11's energy
+//               feedback with step_energy), shortening + the clearance
 //               (8.3.2), smooth in and out, done by swing_end: a rapid
 //               swing, then the step waits for the strike (7.5.1)
 //   both        leg roll +- the lateral COM shift; sideways steps and turns

@@ -31,7 +31,8 @@ class WalkMotion : public Motion {
 };
 
 // The engine's parameters from robot_sim's options: --walk-off NAMES (sync,
-// ankle, step, stance, frontal, all) and --walk-set NAME=V,... False with
+// ankle, step, stance, frontal, all) and --walk-set NAME=V,... (numbers;
+// step_control=energy|angle picks 7.5.3's variant) False with
 // `error` on an unknown name or a bad value.
 bool walk_parameters(const std::string& off, const std::string& set, walk::WalkParameters<double>& out,
                      std::string& error);

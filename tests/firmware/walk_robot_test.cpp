@@ -181,6 +181,10 @@ TEST(WalkRobot, BadWalkOptionsAreRefusedClearly) {
   testing::internal::CaptureStderr();
   EXPECT_EQ(host::run_robot(o), 1);
   EXPECT_NE(testing::internal::GetCapturedStderr().find("step_period=abc"), std::string::npos);
+  o.walk_set = "step_control=1";  // energy or angle
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(host::run_robot(o), 1);
+  EXPECT_NE(testing::internal::GetCapturedStderr().find("step_control is energy"), std::string::npos);
   o.walk_set.clear();
   o.robot = "bioloid2007";  // 6 servos a leg
   testing::internal::CaptureStderr();
