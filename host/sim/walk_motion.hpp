@@ -18,6 +18,7 @@ class WalkMotion : public Motion {
 
   void set_command(const walk::WalkCommand<double>& c) { engine_.set_command(c); }
   const walk::WalkState<double>& state() const { return engine_.state(); }
+  double energy_error() const { return engine_.energy_error(); }
   const std::vector<uint8_t>& watched_servos() const override { return watched_; }
   void goals(double t, const RobotReading& last, std::vector<double>& angles) override;
 
@@ -30,7 +31,8 @@ class WalkMotion : public Motion {
 };
 
 // The engine's parameters from robot_sim's options: --walk-off NAMES (sync,
-// ankle, step, stance, frontal, all) and --walk-set NAME=V,... False with
+// ankle, step, stance, frontal, all) and --walk-set NAME=V,... (numbers;
+// step_control=energy|angle picks 7.5.3's variant) False with
 // `error` on an unknown name or a bad value.
 bool walk_parameters(const std::string& off, const std::string& set, walk::WalkParameters<double>& out,
                      std::string& error);
