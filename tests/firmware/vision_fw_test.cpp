@@ -16,39 +16,22 @@
 #include "host/vision/frame_regions.hpp"
 #include "mcu/host/mcu.hpp"
 #include "support/region_keys.hpp"
-#include "support/device_on_bus.hpp"
+#include "support/vision_module_on_bus.hpp"
 #include "support/packets.hpp"
 #include "vision_fw/colour_lut.hpp"
 #include "vision_fw/control_table.hpp"
-
-extern const mcu::host::Firmware vision_fw_firmware;
 
 namespace test {
 namespace {
 
 using mcu::host::kMs;
 namespace reg = vision_fw::reg;
-constexpr uint8_t kId = 200;  // the factory id cm5_os looks for
 
 using region_keys::key;
 using region_keys::sorted;
 
-class VisionModule : public DeviceOnBus {
+class VisionModule : public VisionModuleOnBus {
  protected:
-  // Frames at the simulated camera's rate (8.2 a second): the list is read
-  // between two.
-  VisionModule() : frame(host::vision::busy_field_frame(1)), feed(frame.stream, scheduler, 122 * kMs), scoped(feed) {}
-  void SetUp() override {
-    module = std::make_unique<mcu::host::Mcu>(scheduler, vision_fw_firmware, "vision", 512);
-    module->attach(bus);
-    module->power_on();
-    run_for(5 * kMs);
-  }
-  uint8_t read_byte(uint8_t address) {
-    uint8_t v = 0xEE;
-    EXPECT_EQ(master.read(kId, address, 1, &v), dxl::Result::kOk) << "address " << int(address);
-    return v;
-  }
   void expect_regions(uint16_t min_pixels) {
     auto expected = sorted(host::vision::frame_regions(frame, vision_fw::kDefaultLut, min_pixels));
     vision_fw::camera::set_feed(&feed);  // frame_regions used the process's one camera feed
@@ -59,11 +42,6 @@ class VisionModule : public DeviceOnBus {
     ASSERT_EQ(regions.size(), expected.size()) << "min_pixels " << min_pixels;
     for (size_t i = 0; i < regions.size(); ++i) EXPECT_EQ(key(regions[i]), key(expected[i])) << "region " << i;
   }
-
-  host::world::CameraFrame frame;
-  host::vision::PacedFeed feed;
-  host::vision::ScopedFeed scoped;
-  std::unique_ptr<mcu::host::Mcu> module;
 };
 
 TEST_F(VisionModule, AnswersPingAndReadsItsModelNumberByteForByte) {

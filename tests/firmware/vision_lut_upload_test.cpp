@@ -24,14 +24,12 @@
 #include "mcu/host/mcu.hpp"
 #include "support/region_keys.hpp"
 #include "support/child_process.hpp"
-#include "support/device_on_bus.hpp"
+#include "support/vision_module_on_bus.hpp"
 #include "support/packets.hpp"
 #include "vision_fw/colour_lut.hpp"
 #include "vision_fw/control_table.hpp"
 #include "vision_fw/lut_checksum.hpp"
 #include "vision_fw/lut_upload.hpp"
-
-extern const mcu::host::Firmware vision_fw_firmware;
 
 namespace test {
 namespace {
@@ -39,7 +37,6 @@ namespace {
 using mcu::host::kMs;
 using std::chrono::milliseconds;
 namespace reg = vision_fw::reg;
-constexpr uint8_t kId = 200;
 
 using region_keys::key;
 using region_keys::sorted;
@@ -55,20 +52,8 @@ vision_fw::Lut no_field() {
 
 std::string temp_path(const std::string& name) { return std::string(::testing::TempDir()) + "vision_lut_upload_" + name; }
 
-class VisionLutUpload : public DeviceOnBus {
+class VisionLutUpload : public VisionModuleOnBus {
  protected:
-  VisionLutUpload() : frame(host::vision::busy_field_frame(1)), feed(frame.stream, scheduler, 122 * kMs), scoped(feed) {}
-  void SetUp() override {
-    module = std::make_unique<mcu::host::Mcu>(scheduler, vision_fw_firmware, "vision", 512);
-    module->attach(bus);
-    module->power_on();
-    run_for(5 * kMs);
-  }
-  uint8_t read_byte(uint8_t address) {
-    uint8_t v = 0xEE;
-    EXPECT_EQ(master.read(kId, address, 1, &v), dxl::Result::kOk) << "address " << int(address);
-    return v;
-  }
   void reset() {
     module->power_off();
     module->power_on();
@@ -87,10 +72,6 @@ class VisionLutUpload : public DeviceOnBus {
   }
   std::vector<uint8_t> table(const vision_fw::FlashLut& lut) { return {lut.entry, lut.entry + vision_fw::kFlashLutSize}; }
 
-  host::world::CameraFrame frame;
-  host::vision::PacedFeed feed;
-  host::vision::ScopedFeed scoped;
-  std::unique_ptr<mcu::host::Mcu> module;
 };
 
 TEST_F(VisionLutUpload, AWholeUploadChangesTheRegionsAndSurvivesAReset) {
