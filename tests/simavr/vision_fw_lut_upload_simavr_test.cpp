@@ -26,6 +26,7 @@
 #include "host/vision/lut_upload.hpp"
 #include "host/vision/simavr_frames.hpp"
 #include "support/region_keys.hpp"
+#include "support/simavr_vision_on_bus.hpp"
 #include "support/isp_target.hpp"
 #include "support/packets.hpp"
 #include "vision_fw/colour_lut.hpp"
@@ -37,7 +38,6 @@ namespace {
 
 using mcu::host::kMs;
 namespace reg = vision_fw::reg;
-constexpr uint8_t kId = 200;
 // The memory map (mk/avr.mk, docs/vision_fw.md).
 constexpr uint16_t kBlockStart = 0x1700, kBlockEnd = 0x1F00, kFlashSize = 0x2000;
 
@@ -72,26 +72,8 @@ std::vector<uint8_t> hex_flash() {
   return image;
 }
 
-class SimavrVisionLutUpload : public ::testing::Test {
+class SimavrVisionLutUpload : public SimavrVisionOnBus {
  protected:
-  SimavrVisionLutUpload() : bus(scheduler), master_port(scheduler, bus), master(master_port), frame(host::vision::busy_field_frame(1)) {
-    chip = std::make_unique<host::simavr::AvrChip>(scheduler, host::vision::vision_fw_elf(), "vision");
-    host::simavr::CameraTiming timing;
-    timing.line_cycles = 16000;  // as the bus test: a master during the frame costs the lines cycles
-    camera = std::make_unique<host::simavr::CameraPart>(*chip, timing);
-    camera->set_frame(frame.stream);
-    chip->attach(bus);
-    chip->power_on();
-    master.timeout_us = 2000;  // the module answers between camera lines (the bus test's)
-    master.retries = 80;
-    run_for(5 * kMs);
-  }
-  void run_for(mcu::host::Time t) { scheduler.run_until(scheduler.now() + t); }
-  uint8_t read_byte(uint8_t address) {
-    uint8_t v = 0xEE;
-    EXPECT_EQ(master.read(kId, address, 1, &v), dxl::Result::kOk) << "address " << int(address);
-    return v;
-  }
   void reset() {
     chip->power_off();
     chip->power_on();
@@ -126,14 +108,6 @@ class SimavrVisionLutUpload : public ::testing::Test {
     ADD_FAILURE() << "no read in a blanking interval";
     return {};
   }
-
-  mcu::host::Scheduler scheduler;
-  host::Bus bus;
-  host::BusMaster master_port;
-  host::Master master;
-  host::world::CameraFrame frame;
-  std::unique_ptr<host::simavr::AvrChip> chip;
-  std::unique_ptr<host::simavr::CameraPart> camera;
 };
 
 TEST_F(SimavrVisionLutUpload, TheImageBootsWithTheBuiltInTableValidAndItsChecksum) {
