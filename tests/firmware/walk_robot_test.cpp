@@ -26,6 +26,16 @@ host::Options walk(double vx, double vy, double vyaw, double duration) {
   return o;
 }
 
+// A push to the robot's left (+) or right (-) along its own y at time_s
+// (--push T:0,Y,0:robot).
+void push_sideways(host::Options& o, double time_s, double impulse_ns) {
+  host::PushSpec push;
+  push.time_s = time_s;
+  push.impulse[1] = impulse_ns;
+  push.robot_frame = true;
+  o.pushes.push_back(push);
+}
+
 TEST(WalkRobot, WalksForwardAtTheCommandedPaceWithoutFalling) {
   host::RobotRunResult r;
   ASSERT_EQ(host::run_robot(walk(0.3, 0, 0, 8.0), &r), 0);
@@ -110,11 +120,7 @@ TEST(WalkRobot, SurvivesASidePushAlongItsOwnHeading) {
   // --push T:F:robot: 2 N s to the robot's right (its own y, not the
   // field's) at 5 s, in a left stance: the right swing foot catches it.
   host::Options o = walk(0.3, 0, 0, 7.0);
-  host::PushSpec push;
-  push.time_s = 5.0;
-  push.impulse[1] = -2.0;
-  push.robot_frame = true;
-  o.pushes.push_back(push);
+  push_sideways(o, 5.0, -2.0);
   host::RobotRunResult r;
   ASSERT_EQ(host::run_robot(o, &r), 0);
   ASSERT_EQ(r.pushes.size(), 1u);
@@ -128,11 +134,7 @@ TEST(WalkRobot, TheUprightLandingCatchesASidePushFromTheRight) {
   // 8 deg, the swing foot lands upright by the IMU's tilt and holds it.
   host::Options o = walk(0.3, 0, 0, 7.5);
   o.walk_set = "upright=0.5,push_tilt=0.14";
-  host::PushSpec push;
-  push.time_s = 5.4;
-  push.impulse[1] = 2.0;
-  push.robot_frame = true;
-  o.pushes.push_back(push);
+  push_sideways(o, 5.4, 2.0);
   host::RobotRunResult r;
   ASSERT_EQ(host::run_robot(o, &r), 0);
   ASSERT_EQ(r.pushes.size(), 1u);
