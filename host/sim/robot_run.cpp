@@ -27,7 +27,7 @@ namespace {
 
 constexpr double kDeg = 180.0 / 3.14159265358979323846;
 
-double heading(const world::Pose& p) { return std::atan2(p.rotation[3], p.rotation[0]); }
+using world::heading;
 
 // The trunk's displacement in its own heading, integrated per period (a
 // turning robot's forward speed is along where it faces).
@@ -276,7 +276,7 @@ int run_robot(const Options& options, RobotRunResult* result) {
       scene.write(t, robot, ball);
     }
     if (log.is_open()) {
-      double yaw = std::atan2(trunk.rotation[3], trunk.rotation[0]) * kDeg;
+      double yaw = heading(trunk) * kDeg;
       std::vector<double> row = {t,   trunk.position[0], trunk.position[1], trunk.position[2], pitch * kDeg,
                                  roll * kDeg, yaw, com[0], com[1], com[2], double(contacts),
                                  reading.imu_pitch_deg, reading.imu_roll_deg, double(reading.feet_contact)};

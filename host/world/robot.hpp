@@ -14,6 +14,7 @@
 #pragma once
 #include <ode/ode.h>
 #include <array>
+#include <cmath>
 #include <memory>
 #include <vector>
 #include "host/models/imu_model.hpp"
@@ -29,6 +30,8 @@ struct Pose {
   double position[3];
   double rotation[9];  // row-major, world from body
 };
+// The body's x axis's direction on the carpet, rad about +z (its yaw).
+inline double heading(const Pose& p) { return std::atan2(p.rotation[3], p.rotation[0]); }
 
 class Robot {
  public:

@@ -47,8 +47,7 @@ void RobotWorld::step() {
       Robot& robot = *robots_[p.robot];
       double impulse[3] = {p.impulse[0], p.impulse[1], p.impulse[2]};
       if (p.robot_frame) {
-        const Pose trunk = robot.trunk_pose();
-        const double yaw = std::atan2(trunk.rotation[3], trunk.rotation[0]);
+        const double yaw = heading(robot.trunk_pose());
         impulse[0] = std::cos(yaw) * p.impulse[0] - std::sin(yaw) * p.impulse[1];
         impulse[1] = std::sin(yaw) * p.impulse[0] + std::cos(yaw) * p.impulse[1];
       }
