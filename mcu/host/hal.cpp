@@ -7,6 +7,7 @@
 #include "../hal/pwm.hpp"
 #include "../hal/self_program.hpp"
 #include "../hal/system.hpp"
+#include "../hal/twi.hpp"
 #include "../hal/uart.hpp"
 #include "../hal/watchdog.hpp"
 #include "mcu.hpp"
@@ -98,6 +99,17 @@ uint8_t read(uint16_t address) { return Mcu::current().eeprom(address); }
 bool busy() { return Mcu::current().eeprom_busy(); }
 void write(uint16_t address, uint8_t value) { Mcu::current().eeprom_write(address, value); }
 }  // namespace eeprom
+
+namespace twi {
+void init() {}
+Result write(uint8_t device, const uint8_t* data, uint8_t count) {
+  return static_cast<Result>(
+      Mcu::current().twi_transfer(static_cast<uint8_t>(device << 1), const_cast<uint8_t*>(data), count));
+}
+Result read(uint8_t device, uint8_t* data, uint8_t count) {
+  return static_cast<Result>(Mcu::current().twi_transfer(static_cast<uint8_t>(device << 1 | 1), data, count));
+}
+}  // namespace twi
 
 namespace watchdog {
 void enable() { Mcu::current().watchdog_enable(); }

@@ -12,6 +12,7 @@
 #include "gpio_port.hpp"
 #include "port.hpp"
 #include "scheduler.hpp"
+#include "twi_slave.hpp"
 
 namespace mcu {
 namespace host {
@@ -138,6 +139,12 @@ class Mcu final : public Chip, public SerialEndpoint {
   void eeprom_write(uint16_t address, uint8_t value);
   uint16_t eeprom_size() const { return static_cast<uint16_t>(eeprom_.size()); }
   void watchdog_enable();
+  // The device on the TWI bus (mcu/hal/twi.hpp; nullptr: none, every
+  // address unacknowledged). Kept across resets, as the board's wiring is.
+  void attach_twi(TwiSlave* slave) { twi_slave_ = slave; }
+  uint8_t twi_transfer(uint8_t address_byte, uint8_t* data, uint8_t count) {
+    return host::twi_transfer(twi_slave_, address_byte, data, count);
+  }
   void watchdog_kick() { watchdog_kicked_at_ = scheduler_.now(); }
   bool watchdog_caused_reset() const { return last_reset_by_watchdog_; }
   void* state(int slot, std::size_t size);
@@ -236,6 +243,7 @@ class Mcu final : public Chip, public SerialEndpoint {
   bool last_reset_by_watchdog_ = false;
   uint32_t watchdog_resets_ = 0;
   uint64_t frames_dropped_ = 0;
+  TwiSlave* twi_slave_ = nullptr;
   bool woken_ = false;
   struct Slot {
     std::unique_ptr<unsigned char[]> bytes;
