@@ -49,6 +49,7 @@ uint8_t CameraPart::port_bits(uint64_t cycle) {
   uint64_t frame = cycle / timing_.frame_cycles();
   if (frame != current_frame_) {  // the stream is latched at each frame's start
     current_ = pending_;
+    if (filter_) filter_(current_);
     current_frame_ = frame;
   }
   uint64_t in_frame = cycle % timing_.frame_cycles();

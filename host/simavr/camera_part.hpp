@@ -11,6 +11,7 @@
 // them.
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "host/simavr/avr_chip.hpp"
@@ -56,6 +57,9 @@ class CameraPart {
   // The stream every frame from the next VSYNC on: 120 x 320 nibbles (0..15)
   // in the sensor's order; throws std::invalid_argument on another size.
   void set_frame(const std::vector<uint8_t>& stream);
+  // Applied to each frame's stream as it is latched at VSYNC: the camera's
+  // registers acting on the image (CameraRegisters::apply). Empty: none.
+  void set_frame_filter(std::function<void(std::vector<uint8_t>&)> filter) { filter_ = std::move(filter); }
   const CameraTiming& timing() const { return timing_; }
   // The cycle (since the chip's reset) at which frame `n`'s VSYNC rises.
   uint64_t frame_start_cycle(uint64_t n) const { return n * timing_.frame_cycles(); }
@@ -67,6 +71,7 @@ class CameraPart {
   AvrChip& chip_;
   CameraTiming timing_;
   std::vector<uint8_t> pending_, current_;
+  std::function<void(std::vector<uint8_t>&)> filter_;
   uint64_t current_frame_ = UINT64_MAX;
   void* saved_read_ = nullptr;  // simavr's own PIND handler
   void* saved_param_ = nullptr;

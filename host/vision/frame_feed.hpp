@@ -2,6 +2,7 @@
 // camera_feed.hpp): every frame the same stream, until another is set.
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "host/world/camera.hpp"
@@ -13,16 +14,24 @@ namespace vision {
 
 class FrameFeed final : public vision_fw::camera::Feed {
  public:
-  explicit FrameFeed(std::vector<uint8_t> stream) : stream_(std::move(stream)) {}
-  void next_frame() override { ++frames_; }
+  explicit FrameFeed(std::vector<uint8_t> stream) : stream_(std::move(stream)), latched_(stream_) {}
+  // Applied to the stream at each frame's start, as simavr's camera part
+  // does (the camera's registers acting on the image). Empty: none.
+  void set_frame_filter(std::function<void(std::vector<uint8_t>&)> filter) { filter_ = std::move(filter); }
+  void next_frame() override {
+    ++frames_;
+    latched_ = stream_;
+    if (filter_) filter_(latched_);
+  }
   const uint8_t* line(uint8_t index) override {
     size_t offset = static_cast<size_t>(index) * 320;
-    return offset + 320 <= stream_.size() ? &stream_[offset] : nullptr;
+    return offset + 320 <= latched_.size() ? &latched_[offset] : nullptr;
   }
   uint64_t frames() const { return frames_; }
 
  private:
-  std::vector<uint8_t> stream_;
+  std::vector<uint8_t> stream_, latched_;
+  std::function<void(std::vector<uint8_t>&)> filter_;
   uint64_t frames_ = 0;
 };
 
@@ -40,6 +49,9 @@ class PacedFeed final : public vision_fw::camera::Feed {
   bool frame_ready() override { return scheduler_.now() >= next_at_; }
   const uint8_t* line(uint8_t index) override { return frames_.line(index); }
   uint64_t frames() const { return frames_.frames(); }
+  void set_frame_filter(std::function<void(std::vector<uint8_t>&)> filter) {
+    frames_.set_frame_filter(std::move(filter));
+  }
 
  private:
   FrameFeed frames_;

@@ -1,0 +1,52 @@
+// A TWI device on the real image's bus in simavr: simavr 1.6's TWI master
+// (avr_twi.h) speaks in IRQ messages (START with the address, WRITE, READ,
+// STOP, and the ACK the device answers at once, as simavr's i2c_eeprom
+// part does); this part turns them into mcu::host::TwiSlave calls, so the
+// host build's model of the device (host/vision/camera_registers.hpp)
+// serves the chip too.
+//
+// A device that holds SCL low (TwiSlave::holds_clock_low) is modelled at
+// TWCR: while it does, the part takes the firmware's writes of TWCR in
+// place of simavr's TWI, so no step starts and TWINT never rises, as on a
+// chip whose bus is held (docs/simavr.md).
+//
+// simavr's TWI times a byte as 9 TWI clock periods (the bit rate of TWBR
+// in newer versions, 1 us a period in 1.6): the tests assert orders and
+// values, not the transfer's duration.
+#pragma once
+#include <cstdint>
+
+#include "host/simavr/avr_chip.hpp"
+#include "mcu/host/twi_slave.hpp"
+
+struct avr_irq_t;
+
+namespace host {
+namespace simavr {
+
+class TwiPart {
+ public:
+  // Throws std::invalid_argument when the chip has no TWI.
+  TwiPart(AvrChip& chip, mcu::host::TwiSlave& slave);
+  ~TwiPart();
+  TwiPart(const TwiPart&) = delete;
+  TwiPart& operator=(const TwiPart&) = delete;
+
+  uint64_t messages() const { return messages_; }  // IRQ messages from the master
+
+ private:
+  static void on_output(avr_irq_t* irq, uint32_t value, void* param);
+  static void write_twcr(avr_t* avr, uint16_t addr, uint8_t v, void* param);
+  void answer(uint8_t msg, uint8_t addr, uint8_t data);
+  AvrChip& chip_;
+  mcu::host::TwiSlave& slave_;
+  avr_irq_t* input_ = nullptr;
+  avr_irq_t* output_ = nullptr;
+  bool selected_ = false;
+  uint64_t messages_ = 0;
+  void* saved_write_ = nullptr;  // simavr's TWCR handler
+  void* saved_param_ = nullptr;
+};
+
+}  // namespace simavr
+}  // namespace host
