@@ -68,6 +68,7 @@ const Row kRows[] = {
 }  // namespace io
 namespace vision {
 using namespace dxl::def;
+using vision_fw::kCameraLastRegister;
 using vision_fw::kFirmwareVersion;
 using vision_fw::kModelNumber;
 using vision_fw::kRegions;

@@ -283,6 +283,9 @@ const std::map<std::string, std::string>& vision_meanings() {
       {"lut_data", "LUT upload: entries offset, offset+1 of the WRITE at lut_offset."},
       {"lut_data_2", "LUT upload: entries offset+2, offset+3 of the WRITE at lut_offset."},
       {"lut_checksum", "LUT upload: writing it checks the whole LUT's CRC-16/MCRF4XX against it: status 1 (stored, valid after a reset) or 3. At reset: the LUT's checksum."},
+      {"camera_register", "The camera's register (OV6620, 0x00-0x4F) camera_value shows; writing it reads that register over SCCB at the next frame's end (camera_status 1, then 0)."},
+      {"camera_value", "The camera register's value as last read; writing it (alone, or with camera_register in one WRITE) writes the register at the next frame's end and reads it back (camera_status 2, then 0)."},
+      {"camera_status", "The camera's registers: 0 done, 1 a read waiting, 2 a write waiting (0x81, 0x82 while under way), 3 the camera did not acknowledge, 4 the bus is stuck (SCL held low). At reset the start-up table's outcome."},
       {"results", "Window: regions result_index.. of the last frame, 9 bytes each: object, pixels (low, high), centroid x, y, x_min, x_max, y_min, y_max; zeros past the last."},
   };
   return m;

@@ -16,7 +16,21 @@ constexpr uint16_t kModelNumber = 0x5102;
 // a range error (docs/vision_fw.md).
 enum Algorithm : uint8_t { kRegions = 0, kGrid = 1, kEdges = 2 };
 
-// reg::results == 32, ...
+// The camera's registers (camera_config.hpp): an OV6620's file ends at
+// 0x4F, camera_register's range. camera_status's values: a request waits
+// for the next frame's end (1 read, 2 write: the bit 0x80 while its
+// transfer is under way), or the last one's outcome.
+constexpr uint8_t kCameraLastRegister = 0x4F;
+enum CameraStatus : uint8_t {
+  kCameraDone = 0,          // camera_value holds the camera register's value
+  kCameraReadWaiting = 1,   // camera_register was written: it is read at the next frame's end
+  kCameraWriteWaiting = 2,  // camera_value was written: it goes to the camera, then is read back
+  kCameraNoAnswer = 3,      // the camera did not acknowledge (mcu::twi::kNoAcknowledge + 2)
+  kCameraBusStuck = 4,      // a step timed out: SCL held low (mcu::twi::kTimeout + 2)
+  kCameraUnderWay = 0x80,   // with 1 or 2: its transfer runs now
+};
+
+// reg::results == 36, ...
 namespace reg {
 enum : uint8_t {
 #define DXL_REGISTER(address, name, size, access, area, initial, min, max) name = address,

@@ -2,6 +2,7 @@
 
 #include "boards/camera/board.hpp"
 #include "camera.hpp"
+#include "camera_config.hpp"
 #include "mcu/hal/clock.hpp"
 #include "mcu/hal/system.hpp"
 #include "mcu/hal/uart.hpp"
@@ -64,16 +65,22 @@ void ControlTable::read_into(const uint8_t* regs, uint8_t address, uint8_t count
 
 // Every rule is a register's range (algorithm's too: region growing is
 // the only one in this image, docs/vision_fw.md), but the LUT upload's,
-// whose writes go into flash here, before the answer (lut_upload.hpp).
+// whose writes go into flash here, before the answer (lut_upload.hpp). A
+// WRITE taken that covers the camera's registers is a request for the
+// main loop (camera_config.hpp).
 uint8_t ControlTable::check_write(const uint8_t*, uint8_t address, const uint8_t* data, uint8_t count) {
-  if (address < reg::lut_page || address > reg::lut_checksum) return 0;
-  return lut_write(state().lut, slave().registers(), address, data, count);
+  uint8_t* regs = slave().registers();
+  uint8_t errors = 0;
+  if (address >= reg::lut_page && address <= reg::lut_checksum) errors = lut_write(state().lut, regs, address, data, count);
+  if (!(errors & dxl::kRangeError)) camera_request(regs, address, count);
+  return errors;
 }
 
 void App::init() {
   Slave& bus = slave();
   bus.init();
   lut_init(bus.registers());
+  camera_init(bus.registers());  // the start-up table over TWI, interrupts still off
   mcu::clock::init();  // the parser's inter-byte timeout
   mcu::uart::init(bus.byte(reg::baud_rate));
   board::FrameDone::clear();
@@ -93,6 +100,7 @@ void App::poll() {
   Slave& bus = slave();
   bus.service();  // a new baud rate, once the answer that set it is out
   lut_service(s.lut, bus.registers());
+  camera_service(bus.registers());  // between frames: in the vertical blanking
   if (bus.byte(reg::lut_status) != kLutValid) return;
   if (!camera::frame_ready()) return;  // the host build: the next tick asks again
   uint8_t late = bus.byte(reg::late_lines);

@@ -83,7 +83,7 @@ TEST(Regmap, VisionFwListsItsRegistersAndTheWindow) {
   EXPECT_NE(out.find("| 0-1 | `model_number` | 2 | R | EEPROM | 0x5102 |"), std::string::npos);
   EXPECT_NE(out.find("| 3 | `id` | 1 | RW | EEPROM | 200 | 0 | 253 |"), std::string::npos);
   EXPECT_NE(out.find("| 17 | `algorithm` | 1 | RW | RAM | 0 | 0 | 0 |"), std::string::npos);
-  EXPECT_NE(out.find("| 33-59 | `results` | 27 | R | RAM |"), std::string::npos);
+  EXPECT_NE(out.find("| 36-62 | `results` | 27 | R | RAM |"), std::string::npos);
   EXPECT_NE(out.find("Reserved (read as 0, writes are range errors): 6-15."), std::string::npos);
   EXPECT_EQ(regmap::vision::kRowCount, vision_fw::ControlTable::kRegisterCount);
   const devtab::Device* d = devtab::find_device(vision_fw::kModelNumber);
