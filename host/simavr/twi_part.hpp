@@ -10,9 +10,12 @@
 // place of simavr's TWI, so no step starts and TWINT never rises, as on a
 // chip whose bus is held (docs/simavr.md).
 //
-// simavr's TWI times a byte as 9 TWI clock periods (the bit rate of TWBR
-// in newer versions, 1 us a period in 1.6): the tests assert orders and
-// values, not the transfer's duration.
+// simavr 1.6's TWI, as found (docs/simavr.md): a write of 1 to TWINT does
+// not clear it, and SLA+W's acknowledge reads as a data byte's status
+// (0x28/0x30 for 0x18/0x20); the part corrects both at TWCR and TWSR, so
+// the image's polled driver runs as on the chip. It times a byte as 9 us
+// whatever TWBR says (the chip at 100 kHz: 90 us): the tests assert
+// orders and values, not the transfer's duration.
 #pragma once
 #include <cstdint>
 
@@ -37,12 +40,14 @@ class TwiPart {
  private:
   static void on_output(avr_irq_t* irq, uint32_t value, void* param);
   static void write_twcr(avr_t* avr, uint16_t addr, uint8_t v, void* param);
+  static uint8_t read_twsr(avr_t* avr, uint16_t addr, void* param);
   void answer(uint8_t msg, uint8_t addr, uint8_t data);
   AvrChip& chip_;
   mcu::host::TwiSlave& slave_;
   avr_irq_t* input_ = nullptr;
   avr_irq_t* output_ = nullptr;
   bool selected_ = false;
+  bool write_address_sent_ = false;  // SLA+W went out in the step under way
   uint64_t messages_ = 0;
   void* saved_write_ = nullptr;  // simavr's TWCR handler
   void* saved_param_ = nullptr;
