@@ -22,9 +22,8 @@ constexpr uint8_t kStartup[] MCU_FLASH = {
     0x1A, 0x86,  // VEND: 0x06 + 12 + 120
 };
 
-uint8_t status_of(mcu::twi::Result result) {
-  return static_cast<uint8_t>(result == mcu::twi::kOk ? kCameraDone + 0 : result + 2);
-}
+// kCameraDone, kCameraNoAnswer or kCameraBusStuck.
+uint8_t status_of(mcu::twi::Result result) { return result ? static_cast<uint8_t>(result + 2) : 0; }
 
 }  // namespace
 

@@ -26,7 +26,7 @@ constexpr uint16_t kWaitTurns = 2300;
 uint8_t step(uint8_t bits) {
   TWCR = static_cast<uint8_t>(bits | (1 << TWINT) | (1 << TWEN));
   for (uint16_t n = kWaitTurns; n != 0; --n)
-    if (TWCR & (1 << TWINT)) return static_cast<uint8_t>(TWSR & 0xF8);
+    if (TWCR & (1 << TWINT)) return TWSR;  // TWPS = 0: the prescaler bits read 0
   return kNoStatus;
 }
 
@@ -40,7 +40,7 @@ Result transfer(uint8_t address_byte, uint8_t* data, uint8_t count) {
     if (status == (reading ? kReadAddressAcked : kWriteAddressAcked)) {
       for (; count != 0; --count, ++data) {
         if (reading) {
-          status = step(count > 1 ? (1 << TWEA) : 0);  // the last byte is not acknowledged
+          status = step(static_cast<uint8_t>((count > 1) << TWEA));  // the last byte is not acknowledged
           if (status == kNoStatus) break;
           *data = TWDR;
         } else {
@@ -60,10 +60,7 @@ Result transfer(uint8_t address_byte, uint8_t* data, uint8_t count) {
 
 }  // namespace
 
-void init() {
-  TWBR = kTwbr;
-  TWSR = 0;  // prescaler 1
-}
+void init() { TWBR = kTwbr; }  // TWPS stays at its reset value 0: prescaler 1
 
 Result write(uint8_t device, const uint8_t* data, uint8_t count) {
   return transfer(static_cast<uint8_t>(device << 1), const_cast<uint8_t*>(data), count);
