@@ -1,5 +1,5 @@
 // The camera's registers over TWI (SCCB), at start-up and on command
-// (thesis 10.1: "an I2C path connects the camera to the microcontroller,
+// (thesis 10.1, figure 10.2's I2C path: "an I2C path connects the camera to the microcontroller,
 // which is used to send configuration data such as camera parameters and
 // image format"). The camera is an OmniVision OV6620 at SCCB address
 // 0xC0/0xC1; the start-up table and its sources: docs/vision_fw.md,

@@ -18,8 +18,9 @@ constexpr uint8_t kWriteAddressAcked = 0x18;
 constexpr uint8_t kDataAcked = 0x28;
 constexpr uint8_t kReadAddressAcked = 0x40;
 constexpr uint8_t kNoStatus = 0;  // the step did not complete in time
-// Turns of the wait loop (about 7 cycles each): some 1 ms at 16 MHz, a
-// byte takes 90 us at 100 kHz.
+// Turns of the wait loop (8 cycles each: in, sbrs, rjmp, sbiw, brne):
+// 1.15 ms at 16 MHz, where a byte takes 90 us at 100 kHz. A bus error
+// (status 0x00) ends a step as a timeout does.
 constexpr uint16_t kWaitTurns = 2300;
 
 // Starts a step (TWINT cleared, with `bits`) and waits for it: TWSR's status, or kNoStatus.
