@@ -57,6 +57,7 @@ void TwiPart::on_output(avr_irq_t*, uint32_t value, void* param) {
   m.u.v = value;
   uint8_t msg = m.u.twi.msg, addr = m.u.twi.addr;
   ++self->messages_;
+  self->message_cycles_.push_back(self->chip_.core()->cycle);
   if (msg & TWI_COND_START) {
     self->write_address_sent_ = !(addr & 1);
     self->selected_ = self->slave_.start(addr);

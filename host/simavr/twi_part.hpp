@@ -18,6 +18,7 @@
 // orders and values, not the transfer's duration.
 #pragma once
 #include <cstdint>
+#include <vector>
 
 #include "host/simavr/avr_chip.hpp"
 #include "mcu/host/twi_slave.hpp"
@@ -36,6 +37,9 @@ class TwiPart {
   TwiPart& operator=(const TwiPart&) = delete;
 
   uint64_t messages() const { return messages_; }  // IRQ messages from the master
+  // The chip's cycle (since its reset) at each message, in order.
+  const std::vector<uint64_t>& message_cycles() const { return message_cycles_; }
+  void clear_message_cycles() { message_cycles_.clear(); }
 
  private:
   static void on_output(avr_irq_t* irq, uint32_t value, void* param);
@@ -49,6 +53,7 @@ class TwiPart {
   bool selected_ = false;
   bool write_address_sent_ = false;  // SLA+W went out in the step under way
   uint64_t messages_ = 0;
+  std::vector<uint64_t> message_cycles_;
   void* saved_write_ = nullptr;  // simavr's TWCR handler
   void* saved_param_ = nullptr;
 };

@@ -122,6 +122,7 @@ TEST_F(SimavrVisionCamera, SendsTheStartUpTableAtResetThenReadsCameraRegister) {
 TEST_F(SimavrVisionCamera, WritesAndReadsACameraRegisterOnCommand) {
   ASSERT_EQ(settled_status(), vision_fw::kCameraDone);
   camera.clear_log();
+  twi->clear_message_cycles();
   ASSERT_TRUE(write(reg::camera_register, {CameraRegisters::kSaturation, 0x55}));
   EXPECT_EQ(settled_status(), vision_fw::kCameraDone);
   EXPECT_EQ(camera.writes(), (std::vector<CameraRegisters::Write>{{CameraRegisters::kSaturation, 0x55}}));
@@ -131,6 +132,17 @@ TEST_F(SimavrVisionCamera, WritesAndReadsACameraRegisterOnCommand) {
   EXPECT_EQ(settled_status(), vision_fw::kCameraDone);
   EXPECT_EQ(read_byte(reg::camera_value), 0x3A);
   EXPECT_EQ(read_byte(reg::late_lines), 0) << "the transfers ran between frames";
+  // Every byte of them in the vertical blanking: after the frame's last
+  // line was read (its HREF low), before the next frame's first line
+  // (never inside READ Line, nor between two lines of a frame).
+  const host::simavr::CameraTiming& t = camera_pins->timing();
+  const uint64_t last_line_read = (t.first_active_line + 119) * t.line_cycles + 320 * t.cycles_per_byte;
+  const uint64_t first_line = t.first_active_line * t.line_cycles;
+  ASSERT_GE(twi->message_cycles().size(), 2u * 4 + 4);
+  for (uint64_t cycle : twi->message_cycles()) {
+    uint64_t in_frame = cycle % t.frame_cycles();
+    EXPECT_TRUE(in_frame >= last_line_read || in_frame < first_line) << "a TWI message at cycle " << in_frame << " of a frame";
+  }
   // Past the camera's file: refused, nothing changed.
   camera.clear_log();
   ASSERT_TRUE(write(reg::camera_register, {vision_fw::kCameraLastRegister + 1, 0x12}, dxl::kRangeError));
