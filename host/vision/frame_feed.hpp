@@ -1,5 +1,6 @@
-// A rendered camera frame as the host build's camera (vision_fw/host/
-// camera_feed.hpp): every frame the same stream, until another is set.
+// Rendered camera frames as the host build's camera (vision_fw/host/
+// camera_feed.hpp), each feed wired to one module's MCU (set_feed) or to
+// the process (ScopedFeed, for code outside of an MCU's event).
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -48,7 +49,35 @@ class PacedFeed final : public vision_fw::camera::Feed {
   mcu::host::Time next_at_ = 0;
 };
 
-// Installs a feed for a scope (the host build's camera has one for the process).
+// A robot's head camera for the host build of its module (host/sim/
+// robot_rig.hpp): a frame is due when a new render came, once. The host
+// build's frames take no simulated time, so the module's frames are the
+// renders, each read at the module's next event (its clock's tick, at most
+// 0.5 ms later). Until the first render: no frames.
+class RenderFeed final : public vision_fw::camera::Feed {
+ public:
+  void show(std::vector<uint8_t> stream) {
+    stream_ = std::move(stream);
+    due_ = true;
+  }
+  void next_frame() override {
+    due_ = false;
+    ++frames_;
+  }
+  bool frame_ready() override { return due_; }
+  const uint8_t* line(uint8_t index) override {
+    size_t offset = static_cast<size_t>(index) * 320;
+    return offset + 320 <= stream_.size() ? &stream_[offset] : nullptr;
+  }
+  uint64_t frames() const { return frames_; }
+
+ private:
+  std::vector<uint8_t> stream_;
+  bool due_ = false;
+  uint64_t frames_ = 0;
+};
+
+// Installs the process's feed for a scope (code outside of an MCU's event).
 class ScopedFeed {
  public:
   explicit ScopedFeed(vision_fw::camera::Feed& feed) { vision_fw::camera::set_feed(&feed); }

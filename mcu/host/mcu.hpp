@@ -157,6 +157,12 @@ class Mcu final : public Chip, public SerialEndpoint {
     return *static_cast<T*>(state(port::state_slot<T>(), sizeof(T)));
   }
   PortRegisters& port(char name);
+  // A part outside the chip that the firmware's host backend reads (the
+  // vision module's camera feed, vision_fw/host/camera_feed.hpp): one an
+  // MCU, wired by its owner and kept across resets and power cycles, as a
+  // board's wiring is (RAM, the state slots, is not). nullptr: none.
+  void set_external_part(void* part) { external_part_ = part; }
+  void* external_part() const { return external_part_; }
   void wake() { woken_ = true; }
   // A timer interrupt `delay` from now: runs isr(arg) as this MCU's
   // interrupt, then poll() if it called wake(); dropped at a reset.
@@ -237,6 +243,7 @@ class Mcu final : public Chip, public SerialEndpoint {
   uint32_t watchdog_resets_ = 0;
   uint64_t frames_dropped_ = 0;
   bool woken_ = false;
+  void* external_part_ = nullptr;
   struct Slot {
     std::unique_ptr<unsigned char[]> bytes;
     std::size_t size = 0;

@@ -34,7 +34,6 @@ class VisionModule : public VisionModuleOnBus {
  protected:
   void expect_regions(uint16_t min_pixels) {
     auto expected = sorted(host::vision::frame_regions(frame, vision_fw::kDefaultLut, min_pixels));
-    vision_fw::camera::set_feed(&feed);  // frame_regions used the process's one camera feed
     host::vision::BusRegions got = host::vision::read_bus_regions(master, kId);
     ASSERT_EQ(got.result, dxl::Result::kOk);
     EXPECT_FALSE(got.torn);

@@ -60,7 +60,6 @@ class VisionLutUpload : public VisionModuleOnBus {
     run_for(5 * kMs);
   }
   std::vector<vision_fw::RegionResult> next_frames_regions() {
-    vision_fw::camera::set_feed(&feed);  // frame_regions used the process's one camera feed
     for (int frames = 0; frames < 2; ++frames) {  // the next frame begun after the feed is back, whole
       uint8_t start = read_byte(reg::frame_counter);
       for (int i = 0; i < 100 && read_byte(reg::frame_counter) == start; ++i) run_for(5 * kMs);

@@ -20,9 +20,10 @@ class VisionModuleOnBus : public DeviceOnBus {
   static constexpr uint8_t kId = 200;  // the module's factory ID
 
   VisionModuleOnBus()
-      : frame(host::vision::busy_field_frame(1)), feed(frame.stream, scheduler, 122 * mcu::host::kMs), scoped(feed) {}
+      : frame(host::vision::busy_field_frame(1)), feed(frame.stream, scheduler, 122 * mcu::host::kMs) {}
   void SetUp() override {
     module = std::make_unique<mcu::host::Mcu>(scheduler, vision_fw_firmware, "vision", 512);
+    vision_fw::camera::set_feed(*module, &feed);  // the module's own camera
     module->attach(bus);
     module->power_on();
     run_for(5 * mcu::host::kMs);
@@ -35,7 +36,6 @@ class VisionModuleOnBus : public DeviceOnBus {
 
   host::world::CameraFrame frame;
   host::vision::PacedFeed feed;
-  host::vision::ScopedFeed scoped;
   std::unique_ptr<mcu::host::Mcu> module;
 };
 

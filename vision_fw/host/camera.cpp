@@ -1,6 +1,7 @@
 // READ Line on the host: the same look-ups as vision_fw/avr/camera.cpp
 // (pixel 2i: Y0 with the pair's Cr and Cb; pixel 2i+1: Y1 with them) on the
-// stream of a Feed, with no timing: a line is never late.
+// stream of a Feed, with no timing: a line is never late. Each host MCU
+// reads its own feed (camera_feed.hpp).
 #include "camera.hpp"
 
 #include "camera_feed.hpp"
@@ -8,12 +9,23 @@
 
 #include "colour_lut.hpp"
 #include "lut_upload.hpp"
+#include "mcu/host/mcu.hpp"
 
 namespace vision_fw {
 namespace camera {
+
+struct FeedCursor {
+  static uint8_t& next_line(Feed& feed) { return feed.next_line_; }
+};
+
 namespace {
-Feed* g_feed = nullptr;
-uint8_t g_next_line = 0;
+Feed* g_outside_feed = nullptr;  // outside of any MCU's event (host tools)
+
+// The camera of the MCU whose event runs (its wiring), else the process's.
+Feed* current_feed() {
+  mcu::host::Mcu* mcu = mcu::host::Mcu::current_or_null();
+  return mcu != nullptr ? static_cast<Feed*>(mcu->external_part()) : g_outside_feed;
+}
 }  // namespace
 
 // The MCU's LUT block (lut_upload.hpp) unfolded to 4096 entries for
@@ -32,21 +44,36 @@ const uint8_t* module_lut() {
 }
 uint8_t module_class(uint16_t code) { return flash_lut_class(lut_block(), code); }
 
-void set_feed(Feed* feed) {
-  g_feed = feed;
-  g_next_line = 0;
+void set_feed(mcu::host::Mcu& mcu, Feed* feed) {
+  if (feed) FeedCursor::next_line(*feed) = 0;
+  mcu.set_external_part(feed);
 }
 
-bool frame_ready() { return g_feed == nullptr || g_feed->frame_ready(); }
+void set_feed(Feed* feed) {
+  if (feed) FeedCursor::next_line(*feed) = 0;
+  g_outside_feed = feed;
+}
+
+bool frame_ready() {
+  Feed* feed = current_feed();
+  return feed == nullptr || feed->frame_ready();
+}
 
 void wait_frame() {
-  if (g_feed) g_feed->next_frame();
-  g_next_line = 0;
+  Feed* feed = current_feed();
+  if (!feed) return;
+  feed->next_frame();
+  FeedCursor::next_line(*feed) = 0;
 }
 
 bool read_line(uint8_t* classes, const uint8_t* lut) {
-  const uint8_t* bytes = g_feed ? g_feed->line(g_next_line) : nullptr;
-  if (g_next_line < kImageHeight) ++g_next_line;
+  Feed* feed = current_feed();
+  const uint8_t* bytes = nullptr;
+  if (feed) {
+    uint8_t& next = FeedCursor::next_line(*feed);
+    bytes = feed->line(next);
+    if (next < kImageHeight) ++next;
+  }
   for (uint8_t pair = 0; pair < kImageWidth / 2; ++pair) {
     const uint8_t* b = bytes ? bytes + 4 * pair : nullptr;
     uint8_t cb = b ? b[0] : 0, y0 = b ? b[1] : 0, cr = b ? b[2] : 0, y1 = b ? b[3] : 0;
