@@ -1,14 +1,19 @@
 #include "robot_rig.hpp"
 
 #include <stdexcept>
+#include <utility>
 #include <string>
 
 #include "host/sim/provision.hpp"
 #include "host/sim/servo_images.hpp"
 #include "host/simavr/avr_chip.hpp"
+#include "host/simavr/camera_part.hpp"
+#include "host/vision/frame_feed.hpp"
 #include "mcu/host/mcu.hpp"
+#include "vision_fw/host/camera_feed.hpp"
 
 extern const mcu::host::Firmware io_fw_firmware;
+extern const mcu::host::Firmware vision_fw_firmware;
 
 namespace host {
 
@@ -32,6 +37,18 @@ std::unique_ptr<mcu::host::Chip> make_chip(const Options& o, const Device& d, Sc
   if (o.backend == Backend::kSimavr)
     return simavr::make_avr_chip(scheduler, o.avr_dir + "/" + d.firmware->name + ".elf", d.name, phase);
   return std::make_unique<mcu::host::Mcu>(scheduler, *d.firmware, d.name, 512, phase);
+}
+
+// The vision module's camera in simavr: lines of 16,000 cycles (7.1
+// frames/s, 140 ms a frame), not the part's default 14,000 - the busy
+// view's worst line needs 9,300 alone, and the robot's bus (a third of its
+// time taken, every byte an interrupt the module hears) costs the module
+// cycles during a frame (docs/vision_fw.md, "The bus and the camera"), as
+// tests/support/simavr_vision_on_bus.hpp's master does.
+simavr::CameraTiming vision_camera() {
+  simavr::CameraTiming timing;
+  timing.line_cycles = 16000;
+  return timing;
 }
 
 // The robot's devices: its servos, the IMU board, the feet board (all 8
@@ -79,7 +96,7 @@ world::StartPose start_of(const Options& o) {
 
 RobotRig::RobotRig(const Options& o) : RobotRig(o, {start_of(o)}) {}
 
-RobotRig::RobotRig(const Options& o, const std::vector<world::StartPose>& starts) {
+RobotRig::RobotRig(const Options& o, const std::vector<world::StartPose>& starts) : backend_(o.backend) {
   if (starts.empty()) throw std::runtime_error("no robot to start");
   world::RobotModel model;
   if (!world::robot_model(o.robot, model)) throw std::runtime_error("no robot '" + o.robot + "'");
@@ -128,7 +145,50 @@ void RobotRig::add_devices(const Options& o, std::size_t k) {
     }
     chip.power_on();
   }
+  add_vision(o, k, devices.size());
 }
+
+// Robot k's vision module (thesis 10: a slave on the servo bus) and its
+// camera. The module keeps its factory settings (its EEPROM area is not
+// read: docs/vision_fw.md), so the master sets what it needs at start-up.
+void RobotRig::add_vision(const Options& o, std::size_t k, std::size_t index) {
+  Member& member = *members_[k];
+  const std::string name = (k > 0 ? "r" + std::to_string(k + 1) + "." : std::string()) + "vision";
+  const Time phase = static_cast<Time>(index) * 37 * kUs + static_cast<Time>(k) * 11 * kUs;
+  if (o.backend == Backend::kSimavr) {
+    auto chip = std::make_unique<simavr::AvrChip>(scheduler_, o.avr_dir + "/vision_fw.elf", name, phase);
+    member.camera = std::make_unique<simavr::CameraPart>(*chip, vision_camera());
+    member.chips.push_back(std::move(chip));
+  } else {
+    member.feed = std::make_unique<vision::RenderFeed>();
+    auto chip = std::make_unique<mcu::host::Mcu>(scheduler_, vision_fw_firmware, name, 512, phase);
+    vision_fw::camera::set_feed(*chip, member.feed.get());
+    member.chips.push_back(std::move(chip));
+  }
+  member.ids.push_back(kVisionId);
+  mcu::host::Chip& chip = *member.chips.back();
+  chip.attach(member.bus);
+  chip.power_on();
+}
+
+void RobotRig::show_camera(const std::vector<uint8_t>& stream, std::size_t k) {
+  Member& member = *members_[k];
+  if (member.camera) {
+    member.camera->set_frame(stream);
+    return;
+  }
+  if (stream.size() != static_cast<std::size_t>(simavr::kStreamLines) * simavr::kStreamBytesPerLine)
+    throw std::invalid_argument("show_camera: a stream is 120 x 320 nibbles");
+  member.feed->show(stream);
+}
+
+double RobotRig::vision_frame_s() const {
+  if (backend_ != Backend::kSimavr) return 0.0;
+  return static_cast<double>(vision_camera().frame_cycles()) / simavr::kCpuHz;
+}
+
+RobotRig::Member::Member(Scheduler& scheduler, uint8_t baud) : bus(scheduler), port(scheduler, bus, baud) {}
+RobotRig::Member::~Member() = default;
 
 RobotRig::~RobotRig() = default;
 
