@@ -178,6 +178,9 @@ int run_match(const Options& options, MatchResult* result) {
       std::fprintf(stderr, "robot_sim: %s\n", e.what());
       return 1;
     }
+    RobotRig* robots = rig.get();
+    player->set_vision([robots, k](const std::vector<uint8_t>& stream) { robots->show_camera(stream, k); },
+                       robots->vision_frame_s(), RobotRig::kVisionId);
     members.push_back(std::make_unique<Member>(rig->scheduler(), rig->port(k), rig->model(), *player));
     Member& m = *members.back();
     m.player = std::move(player);

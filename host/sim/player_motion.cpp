@@ -5,9 +5,10 @@
 #include <string>
 
 #include "host/models/servo_model.hpp"
-#include "host/vision/frame_regions.hpp"
+#include "host/vision/bus_regions.hpp"
 #include "host/world/robot_camera.hpp"
 #include "vision_fw/colour_lut.hpp"
+#include "vision_fw/control_table.hpp"
 
 namespace host {
 
@@ -42,6 +43,36 @@ double odometry_forward(double vx) {
   if (vx <= 0) return vx;
   return 0.93 * vx + 0.04 * (vx < 0.1 ? vx / 0.1 : 1.0);
 }
+
+// The vision module's transactions: a try's first status byte within 1.5
+// ms (it answers at once, return delay 0, but may pause for a camera
+// line, 1 ms, between bytes: docs/vision_fw.md), and one try a period:
+// a request that meets a line read is lost, and the next period asks
+// again. At the start, tries for longer than a camera frame (150 ms).
+constexpr uint32_t kVisionTimeoutUs = 1500;
+constexpr uint8_t kVisionStartRetries = 120;
+constexpr std::size_t kRendersKept = 4;  // a frame's render is at most two back (7 frames/s of 10 renders)
+
+// The master's timeout and retries for a scope.
+class MasterTries {
+ public:
+  MasterTries(Master& master, uint32_t timeout_us, uint8_t retries)
+      : master_(master), timeout_us_(master.timeout_us), retries_(master.retries) {
+    master.timeout_us = timeout_us;
+    master.retries = retries;
+  }
+  ~MasterTries() {
+    master_.timeout_us = timeout_us_;
+    master_.retries = retries_;
+  }
+  MasterTries(const MasterTries&) = delete;
+  MasterTries& operator=(const MasterTries&) = delete;
+
+ private:
+  Master& master_;
+  uint32_t timeout_us_;
+  uint8_t retries_;
+};
 
 double clamp(double v, double low, double high) { return v < low ? low : v > high ? high : v; }
 double toward(double from, double to, double step) {
@@ -176,12 +207,18 @@ void PlayerMotion::write_goals(void* self, const uint16_t* goals) {
   p.keyframe_written_ = true;
 }
 
-// One frame of the vision module (thesis 10.2.1's region growing, 4.2.1's
-// post-processing on the main controller): the camera where the ODE head is, the
-// ball where the ODE ball is; the regions as vision_fw finds them; the
-// world model told where the camera looked (the neck servos' read angles
-// and the IMU's pitch: what the CM5 knows).
-void PlayerMotion::see(uint32_t now_ms) {
+void PlayerMotion::set_vision(std::function<void(const std::vector<uint8_t>&)> show, double frame_s, uint8_t id) {
+  show_ = std::move(show);
+  vision_frame_s_ = frame_s;
+  vision_id_ = id;
+}
+
+// The robot's camera where the ODE head is, the ball where the ODE ball
+// is, the other robots' bodies; the render before the vision module's
+// camera, with where the camera looked (the neck servos' read angles and
+// the IMU's pitch: what the CM5 knows) kept for the frame that shows it.
+void PlayerMotion::render(uint32_t now_ms) {
+  if (!show_) return;
   world::CameraScene scene;
   scene.geometry = field_.geometry();
   field_.ball_position(scene.ball);
@@ -197,13 +234,81 @@ void PlayerMotion::see(uint32_t now_ms) {
     }
   }
   world::CameraNoise noise;
-  noise.seed = static_cast<uint32_t>(settings_.seed * 100003u + frames_);
+  noise.seed = static_cast<uint32_t>(settings_.seed * 100003u + vision_bus_.renders);
   const world::CameraFrame frame = world::render(intrinsics_, world::camera_pose_of(robot_), scene, noise);
-  const std::vector<vision_fw::RegionResult> regions = vision::frame_regions(frame, vision_fw::kDefaultLut, 4);
-  world_.camera.pan = float(read_pan_);
+  show_(frame.stream);
+  ++vision_bus_.renders;
   const double trunk_pitch = last_ && last_->imu_answered ? last_->imu_pitch_deg * kDegToRad : 0.0;
-  world_.camera.pitch_down = float(read_tilt_ + trunk_pitch);
-  ::world::world_on_regions(world_, regions.data(), static_cast<uint8_t>(regions.size()), now_ms);
+  renders_.push_back({now_ms, float(read_pan_), float(read_tilt_ + trunk_pitch)});
+  if (renders_.size() > kRendersKept) renders_.erase(renders_.begin());
+}
+
+// At the start: the module answers at once (return delay 0, as the
+// servos): its factory 500 us would cost each of its transactions that,
+// and its EEPROM area is not stored, so the master sets it at every start.
+void PlayerMotion::start(Master& master) {
+  if (!show_) return;
+  MasterTries tries(master, kVisionTimeoutUs, kVisionStartRetries);
+  vision_bus_.set_up = master.write_byte(vision_id_, vision_fw::reg::return_delay_time, 0) == dxl::Result::kOk;
+}
+
+// One poll of the module a period (frame_counter, result_count,
+// late_lines: one READ); when a frame has ended since the last one taken,
+// its regions through the window (host/vision/bus_regions), whole or not
+// at all. A list that changed meanwhile, or a frame already followed by
+// the next one's growing, is not taken (torn); a transaction lost to a
+// line read is asked again at the next period.
+void PlayerMotion::read_bus(Master& master) {
+  if (!show_) return;
+  namespace reg = vision_fw::reg;
+  MasterTries tries(master, kVisionTimeoutUs, 0);
+  ++vision_bus_.polls;
+  uint8_t head[3];
+  static_assert(reg::result_count == reg::frame_counter + 1 && reg::late_lines == reg::frame_counter + 2, "one read");
+  if (master.read(vision_id_, reg::frame_counter, 3, head) != dxl::Result::kOk) {
+    ++vision_bus_.unanswered;
+    return;
+  }
+  vision_bus_.late_lines = head[2];
+  if (counter_known_ && head[0] == counter_) return;  // no new frame
+  if (head[1] == vision_fw::kGrowing) {               // it ended, and the next one began: its list is gone
+    counter_known_ = true;
+    counter_ = head[0];
+    ++vision_bus_.torn;
+    return;
+  }
+  const vision::BusRegions got = vision::read_bus_regions(master, vision_id_);
+  if (got.result != dxl::Result::kOk) {
+    ++vision_bus_.unanswered;
+    return;
+  }
+  counter_known_ = true;
+  counter_ = got.frame;
+  if (got.torn) {
+    ++vision_bus_.torn;
+    return;
+  }
+  regions_ = got.regions;
+  regions_ready_ = true;
+  regions_read_ms_ = now_ms_;
+}
+
+// One frame of the vision module (thesis 10.2.1's region growing on the
+// module, 4.2.1's post-processing on the main controller): the regions
+// read at the last period into the world model, with the camera's angles
+// of the render that frame showed - the last one shown a frame's time
+// (RobotRig::vision_frame_s) before its results were read. A frame from
+// before the first render (the camera's black) is not used.
+void PlayerMotion::see(uint32_t now_ms) {
+  regions_ready_ = false;
+  const double started_ms = double(regions_read_ms_) - vision_frame_s_ * 1000.0;
+  const Render* shown = nullptr;
+  for (const Render& r : renders_)
+    if (double(r.ms) <= started_ms) shown = &r;
+  if (shown == nullptr) return;
+  world_.camera.pan = shown->pan;
+  world_.camera.pitch_down = shown->pitch_down;
+  ::world::world_on_regions(world_, regions_.data(), static_cast<uint8_t>(regions_.size()), now_ms);
   ++frames_;
   if (world_.last_percept.ball.seen) ++frames_with_ball_;
 }
@@ -261,7 +366,9 @@ void PlayerMotion::goals(double t, const RobotReading& last, std::vector<double>
   }
   if (last.imu_answered)
     ::world::world_on_attitude(world_, float(last.imu_pitch_deg * kDegToRad), float(last.imu_roll_deg * kDegToRad));
-  if (now_ms % settings_.frame_period_ms == 0) see(now_ms);
+  now_ms_ = now_ms;
+  if (regions_ready_) see(now_ms);
+  if (now_ms % settings_.frame_period_ms == 0) render(now_ms);
   ::world::world_tick(world_, now_ms);
   keyframe_written_ = false;
   csbp::planner_step(planner_, now_ms);

@@ -2,9 +2,14 @@
 // (docs/playing.md). Each 10 ms control period, as the CM5 would:
 //   - the IMU board's pitch and roll into the world model's posture;
 //   - at the vision rate, the robot's camera rendered from its ODE head
-//     (host/world/robot_camera), vision_fw's region growing through the
-//     built-in LUT (host/vision/frame_regions), the regions into
-//     cm5_os/world's blob post-processing and the pose EKF;
+//     (host/world/robot_camera) and shown to the robot's vision module on
+//     its bus (vision_fw, id 200: host/sim/robot_rig.hpp's show_camera);
+//   - after the period's reads, the module's frame_counter polled (one
+//     try: the module is deaf while it reads a camera line); when it
+//     moved, the frame's regions read through the results window
+//     (host/vision/bus_regions), and at the next period they go into
+//     cm5_os/world's blob post-processing and the pose EKF, with the head's
+//     angles of the render the module's frame showed;
 //   - planner_step: the four CSBP layers (thesis 4.2.3), the Strategy making
 //     this player the Attacker; the Motion layer drives the real walking
 //     engine (cm5_os/walk) through its WalkInterface, whose steps go back to
@@ -14,6 +19,7 @@
 // Every goal goes out in the master's SYNC_WRITE (robot_script.hpp).
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <vector>
 #include "cm5_os/csbp/planner.hpp"
 #include "cm5_os/walk/walk_engine.hpp"
@@ -21,6 +27,7 @@
 #include "host/world/camera.hpp"
 #include "host/world/field.hpp"
 #include "host/world/robot.hpp"
+#include "vision_fw/regions.hpp"
 
 namespace host {
 
@@ -54,15 +61,31 @@ class PlayerMotion : public Motion {
   };
   void set_others(const std::vector<Other>& others) { others_ = others; }
 
+  // The robot's vision module: `show` puts a render before its camera
+  // (RobotRig::show_camera), `frame_s` is from a frame's start on its camera
+  // to its results (RobotRig::vision_frame_s), `id` its bus ID. Without
+  // one the player sees nothing.
+  void set_vision(std::function<void(const std::vector<uint8_t>&)> show, double frame_s, uint8_t id = 200);
+
   const std::vector<uint8_t>& watched_servos() const override { return watched_; }
   void goals(double t, const RobotReading& last, std::vector<double>& angles) override;
+  void start(Master& master) override;
+  void read_bus(Master& master) override;
 
   const ::world::WorldModel& world_model() const { return world_; }
   ::world::WorldModel& world_model() { return world_; }  // the team station's (game phase, mates)
   const csbp::Planner& planner() const { return planner_; }
   const walk::WalkState<double>& walk_state() const { return engine_.state(); }
-  uint32_t frames() const { return frames_; }
+  uint32_t frames() const { return frames_; }  // the module's frames read over the bus and seen
   uint32_t frames_with_ball() const { return frames_with_ball_; }
+  // The vision module's figures on the bus: renders shown to it, polls it
+  // did not answer (a camera line read), frames whose list changed while
+  // read (torn) or did not come whole, its late_lines register last read.
+  struct VisionBusStats {
+    uint32_t renders = 0, polls = 0, unanswered = 0, torn = 0, late_lines = 0;
+    bool set_up = false;  // its return delay set to 0 at the start
+  };
+  const VisionBusStats& vision_bus() const { return vision_bus_; }
   uint32_t keyframe_cycles() const { return keyframe_cycles_; }
 
  private:
@@ -72,6 +95,7 @@ class PlayerMotion : public Motion {
   static bool take_step(void* self, ::world::Odometry& step);
   static void write_goals(void* self, const uint16_t* goals);
 
+  void render(uint32_t now_ms);
   void see(uint32_t now_ms);
   void move_head(double t);
 
@@ -103,6 +127,23 @@ class PlayerMotion : public Motion {
   double head_pan_ = 0, head_tilt_ = 0.5;     // commanded, rad (tilt + is down)
   double read_pan_ = 0, read_tilt_ = 0.5;     // the neck servos' present positions
   uint32_t frames_ = 0, frames_with_ball_ = 0, keyframe_cycles_ = 0;
+
+  // The vision module on the bus.
+  std::function<void(const std::vector<uint8_t>&)> show_;
+  double vision_frame_s_ = 0;
+  uint8_t vision_id_ = 200;
+  struct Render {
+    uint32_t ms;
+    float pan, pitch_down;  // where the camera looked, as the CM5 knows it
+  };
+  std::vector<Render> renders_;  // the last few, oldest first
+  bool counter_known_ = false;
+  uint8_t counter_ = 0;          // the module's frame_counter last taken
+  bool regions_ready_ = false;   // read this period, seen at the next
+  uint32_t regions_read_ms_ = 0;
+  uint32_t now_ms_ = 0;          // this period's
+  std::vector<vision_fw::RegionResult> regions_;
+  VisionBusStats vision_bus_;
 };
 
 }  // namespace host

@@ -156,6 +156,9 @@ int run_robot(const Options& options, RobotRunResult* result) {
       std::fprintf(stderr, "robot_sim: %s\n", e.what());
       return 1;
     }
+    RobotRig* robots = rig.get();
+    player->set_vision([robots](const std::vector<uint8_t>& stream) { robots->show_camera(stream); },
+                       robots->vision_frame_s(), RobotRig::kVisionId);
   }
   if (o.controller == "walk") {
     walk::WalkParameters<double> parameters;
@@ -339,6 +342,15 @@ int run_robot(const Options& options, RobotRunResult* result) {
     r.steps = player->walk_state().steps;
     r.frames = player->frames();
     r.frames_with_ball = player->frames_with_ball();
+    const PlayerMotion::VisionBusStats& v = player->vision_bus();
+    r.vision_renders = v.renders;
+    r.vision_unanswered = v.unanswered;
+    r.vision_torn = v.torn;
+    r.vision_late_lines = v.late_lines;
+    if (!v.set_up) {
+      std::fprintf(stderr, "robot_sim: the vision module (id %d) did not answer at the start\n", RobotRig::kVisionId);
+      ++r.failed_transactions;
+    }
     r.kick_cycles = player->keyframe_cycles();
     double ball[3];
     world.field().ball_position(ball);
@@ -363,11 +375,11 @@ int run_robot(const Options& options, RobotRunResult* result) {
                 r.mean_speed_mps, r.mean_lateral_speed_mps, r.mean_yaw_rate_rps, kMeasureFromS, r.steps);
   if (player)
     std::printf("robot_sim: attacker from (%.2f, %.2f, %.0f deg), ball from (%.2f, %.2f): %s%s%.1f s, walked %.2f m, "
-                "%u falls, %u outs, ball moved %.2f m; %u frames, the ball in %u; bus load %.1f %%\n",
+                "%u falls, %u outs, ball moved %.2f m; %u frames over the bus of %u renders, the ball in %u; bus load %.1f %%\n",
                 r.start[0], r.start[1], r.start[2], r.ball_start[0], r.ball_start[1],
                 r.scored ? "scored at " : r.own_goal ? "own goal at " : "no goal in ", "",
                 r.scored || r.own_goal ? r.sim_time_s : o.duration_s, r.distance_walked_m, r.falls, r.ball_outs, r.ball_travel_m,
-                r.frames, r.frames_with_ball, r.bus_load_pct);
+                r.frames, r.vision_renders, r.frames_with_ball, r.bus_load_pct);
   if (!csv.empty()) log.close();
   if (!o.plot_dir.empty()) {
     Plot trunk{"trunk", "trunk tilt: true and io_fw's estimate", "deg", {{5, "true pitch"}, {12, "io_fw pitch"},
@@ -475,6 +487,10 @@ int run_robot(const Options& options, RobotRunResult* result) {
       s.number("ball_end_y_m", r.ball_end[1]);
       s.number("vision_frames", r.frames);
       s.number("vision_frames_with_ball", r.frames_with_ball);
+      s.number("vision_renders", r.vision_renders);
+      s.number("vision_polls_unanswered", r.vision_unanswered);
+      s.number("vision_frames_torn", r.vision_torn);
+      s.number("vision_late_lines", r.vision_late_lines);
       s.number("keyframe_cycles", r.kick_cycles);
       s.number("mean_pose_error_m", r.pose_error_m);
     }

@@ -49,6 +49,10 @@ struct RobotRunResult {
   double ball_end[2] = {0, 0};
   double ball_travel_m = 0;      // start to end
   uint32_t frames = 0, frames_with_ball = 0, kick_cycles = 0;
+  // The vision module on the bus (PlayerMotion::VisionBusStats): renders
+  // shown to it, polls it left unanswered, frames lost to a torn read, its
+  // late_lines; `frames` above are those read over the bus and seen.
+  uint32_t vision_renders = 0, vision_unanswered = 0, vision_torn = 0, vision_late_lines = 0;
   double pose_error_m = 0;       // world model's pose against the truth, mean over the run
 };
 // Where the mean speeds start: the walking engine's crouch and start ramps.

@@ -120,6 +120,7 @@ void RobotScript::run(double end_s, const std::function<void(double, const Robot
 
 void RobotScript::begin(double end_s) {
   wait_for_devices();
+  if (motion_) motion_->start(master_);
   start_ = scheduler_.now();
   end_s_ = end_s;
   period_ = 0;
@@ -177,6 +178,7 @@ bool RobotScript::period(const std::function<void(double, const RobotReading&)>&
       r.positions_rad.push_back(models::counts_to_angle(static_cast<uint16_t>(p[0] | (p[1] << 8))));
     }
   }
+  if (motion_) motion_->read_bus(master_);
   sample(t, r);
   last_ = r;
   return !stop_;

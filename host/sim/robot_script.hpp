@@ -57,6 +57,12 @@ class Motion {
   virtual ~Motion() = default;
   virtual const std::vector<uint8_t>& watched_servos() const = 0;  // read back each period
   virtual void goals(double t, const RobotReading& last, std::vector<double>& angles) = 0;
+  // A Motion's own devices (PlayerMotion's vision module): start() once
+  // every servo and board answered, read_bus() each period after the
+  // script's reads. Their failures are the Motion's to count, not the
+  // script's (the vision module is deaf while it reads a camera line).
+  virtual void start(Master& /*master*/) {}
+  virtual void read_bus(Master& /*master*/) {}
 };
 
 class RobotScript {
