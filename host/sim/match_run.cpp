@@ -307,6 +307,12 @@ int run_match(const Options& options, MatchResult* result) {
     m.r.failed_transactions = m.script.failed_transactions();
     m.r.bus_bytes = rig->bus(k).bytes();
     m.r.bus_errors = rig->bus(k).collisions() + rig->bus(k).framing_errors();
+    const PlayerMotion::VisionBusStats& v = m.player->vision_bus();
+    m.r.vision_frames = m.player->frames();
+    m.r.vision_renders = v.renders;
+    m.r.vision_unanswered = v.unanswered;
+    m.r.vision_torn = v.torn;
+    if (!v.set_up) ++m.r.failed_transactions;  // its vision module never answered
     const world::Pose end = rig->robot(k).trunk_pose();
     m.r.end[0] = end.position[0], m.r.end[1] = end.position[1];
     if (m.periods > 0) m.r.in_goal_area_pct = 100.0 * m.in_goal_area / m.periods;
@@ -335,11 +341,11 @@ int run_match(const Options& options, MatchResult* result) {
   for (const MatchRobotResult& r : res.robots)
     std::printf("robot_sim:   %-8s team %u player %u from (%.2f, %.2f, %.0f deg): walked %.2f m, %u falls, "
                 "%u touches, %u saves, %u dives, in its goal area %.0f %%, on the ball's side %.0f %%, %llu bus bytes, "
-                "%llu failed\n",
+                "%llu failed, %u of %u renders seen over the bus\n",
                 r.name.c_str(), r.team, r.player, r.start[0], r.start[1], r.start[2], r.distance_walked_m, r.falls,
                 r.ball_touches, r.saves, r.dives, r.in_goal_area_pct, r.ball_side_pct,
                 static_cast<unsigned long long>(r.bus_bytes),
-                static_cast<unsigned long long>(r.failed_transactions + r.bus_errors));
+                static_cast<unsigned long long>(r.failed_transactions + r.bus_errors), r.vision_frames, r.vision_renders);
   if (radio)
     for (const MatchRobotResult& r : res.robots) {
       std::string roles;
@@ -408,6 +414,10 @@ int run_match(const Options& options, MatchResult* result) {
       s.number(k + "bus_bytes", static_cast<double>(r.bus_bytes));
       s.number(k + "bus_errors", static_cast<double>(r.bus_errors));
       s.number(k + "failed_transactions", static_cast<double>(r.failed_transactions));
+      s.number(k + "vision_frames", r.vision_frames);
+      s.number(k + "vision_renders", r.vision_renders);
+      s.number(k + "vision_polls_unanswered", r.vision_unanswered);
+      s.number(k + "vision_frames_torn", r.vision_torn);
       std::string roles;
       for (uint8_t role : r.roles) roles += (roles.empty() ? "" : ",") + std::to_string(role);
       s.text(k + "roles", roles);

@@ -1,6 +1,6 @@
 // robot_sim --match keeper|2v2: several robots on one field (docs/playing.md).
 // One scheduler, one Physics and Field, and per robot its own bus with its
-// 24 devices (robot_rig.hpp), its own master (robot_script.hpp) and its own
+// 25 devices, its vision module among them (robot_rig.hpp), its own master (robot_script.hpp) and its own
 // brain (player_motion.hpp: cm5_os's planner, vision and world model). The
 // masters run at once (turns.hpp: a thread each, one at a time), each
 // robot's camera sees the others (unless --match-blind).
@@ -29,6 +29,9 @@ struct MatchRobotResult {
   uint32_t saves = 0;             // touches within kSaveZoneM of its own goal line
   uint32_t dives = 0;             // the keeper's dive motions played (each a fall, counted in falls too)
   uint64_t failed_transactions = 0, bus_bytes = 0, bus_errors = 0;
+  // Its own vision module (robot_rig.hpp): frames read over its bus and
+  // seen, of the renders shown to it (PlayerMotion::VisionBusStats).
+  uint32_t vision_frames = 0, vision_renders = 0, vision_unanswered = 0, vision_torn = 0;
   double end[2] = {0, 0};
   // How it kept its goal (the keeper): the share of the periods its trunk
   // stood in its own goal area (0.3 m of slack), the largest distance from

@@ -270,10 +270,16 @@ void PlayerMotion::read_bus(Master& master) {
     return;
   }
   vision_bus_.late_lines = head[2];
-  if (counter_known_ && head[0] == counter_) return;  // no new frame
-  if (head[1] == vision_fw::kGrowing) {               // it ended, and the next one began: its list is gone
+  const bool growing = head[1] == vision_fw::kGrowing;
+  if (counter_known_ && head[0] == counter_) {  // no new frame: one under way, or none yet
+    if (!growing) last_idle_ms_ = now_ms_, growing_seen_ = false;
+    else growing_seen_ = true;
+    return;
+  }
+  if (growing) {  // it ended, and the next one began: its list is gone
     counter_known_ = true;
     counter_ = head[0];
+    growing_seen_ = false;
     ++vision_bus_.torn;
     return;
   }
@@ -291,20 +297,28 @@ void PlayerMotion::read_bus(Master& master) {
   regions_ = got.regions;
   regions_ready_ = true;
   regions_read_ms_ = now_ms_;
+  // The render the frame showed: the one before the middle of its reading,
+  // from the last poll that found no frame under way to now, if a poll
+  // found it growing (simavr's camera, whose frame of lines read may span
+  // two of the camera's: docs/vision_fw.md); else (the host build, whose
+  // frames take no time) a frame's time before now: the last render.
+  frame_started_before_ms_ =
+      growing_seen_ ? (double(last_idle_ms_) + double(now_ms_)) / 2 : double(now_ms_) - vision_frame_s_ * 1000.0;
+  growing_seen_ = false;
+  last_idle_ms_ = now_ms_;
 }
 
 // One frame of the vision module (thesis 10.2.1's region growing on the
 // module, 4.2.1's post-processing on the main controller): the regions
 // read at the last period into the world model, with the camera's angles
-// of the render that frame showed - the last one shown a frame's time
-// (RobotRig::vision_frame_s) before its results were read. A frame from
-// before the first render (the camera's black) is not used.
+// of the render that frame showed (read_bus: the last one before the
+// middle of the frame's reading). A frame from before the first render
+// (the camera's black) is not used.
 void PlayerMotion::see(uint32_t now_ms) {
   regions_ready_ = false;
-  const double started_ms = double(regions_read_ms_) - vision_frame_s_ * 1000.0;
   const Render* shown = nullptr;
   for (const Render& r : renders_)
-    if (double(r.ms) <= started_ms) shown = &r;
+    if (double(r.ms) <= frame_started_before_ms_) shown = &r;
   if (shown == nullptr) return;
   world_.camera.pan = shown->pan;
   world_.camera.pitch_down = shown->pitch_down;

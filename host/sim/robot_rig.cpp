@@ -39,15 +39,19 @@ std::unique_ptr<mcu::host::Chip> make_chip(const Options& o, const Device& d, Sc
   return std::make_unique<mcu::host::Mcu>(scheduler, *d.firmware, d.name, 512, phase);
 }
 
-// The vision module's camera in simavr: lines of 16,000 cycles (7.1
-// frames/s, 140 ms a frame), not the part's default 14,000 - the busy
-// view's worst line needs 9,300 alone, and the robot's bus (a third of its
-// time taken, every byte an interrupt the module hears) costs the module
-// cycles during a frame (docs/vision_fw.md, "The bus and the camera"), as
-// tests/support/simavr_vision_on_bus.hpp's master does.
+// The vision module's camera in simavr: lines of 16,000 cycles, not the
+// part's default 14,000 - the busy view's worst line needs 9,300 alone,
+// and the robot's bus (two fifths of its time taken, every byte an
+// interrupt the module hears) costs the module cycles during a frame
+// (docs/vision_fw.md, "The bus and the camera"), as in
+// tests/support/simavr_vision_on_bus.hpp; and 150 lines, not 140, so the
+// results stay whole for 20 ms after a frame (the blanking, to the next
+// VSYNC): a master polling once a 10 ms period finds each frame's end
+// with time left to read its list. 2.4 M cycles: 150 ms, 6.7 frames/s.
 simavr::CameraTiming vision_camera() {
   simavr::CameraTiming timing;
   timing.line_cycles = 16000;
+  timing.lines_per_frame = 150;
   return timing;
 }
 
@@ -158,6 +162,8 @@ void RobotRig::add_vision(const Options& o, std::size_t k, std::size_t index) {
   if (o.backend == Backend::kSimavr) {
     auto chip = std::make_unique<simavr::AvrChip>(scheduler_, o.avr_dir + "/vision_fw.elf", name, phase);
     member.camera = std::make_unique<simavr::CameraPart>(*chip, vision_camera());
+    // Black until the first render (the part has no frame of its own).
+    member.camera->set_frame(std::vector<uint8_t>(static_cast<std::size_t>(simavr::kStreamLines) * simavr::kStreamBytesPerLine, 0));
     member.chips.push_back(std::move(chip));
   } else {
     member.feed = std::make_unique<vision::RenderFeed>();

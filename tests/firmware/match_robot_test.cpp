@@ -61,7 +61,7 @@ TEST(MatchRobot, TwoRobotsAnswerEachOnItsOwnBus) {
   host::RobotRig rig(o, {{-1.0, 0.0, 0.0}, {1.0, 0.0, 3.14159}});
   rig.world().start();
   ASSERT_EQ(rig.robots(), 2u);
-  for (std::size_t k = 0; k < 2; ++k) EXPECT_EQ(rig.devices(k), 24u);
+  for (std::size_t k = 0; k < 2; ++k) EXPECT_EQ(rig.devices(k), 25u);  // 22 servos, 2 IO boards, the vision module
   EXPECT_NE(rig.chip(1, 0), rig.chip(1, 1));
   host::Master a(rig.port(0)), b(rig.port(1));
   rig.scheduler().run_until(mcu::host::kS / 20);  // the AVRs' start-up
