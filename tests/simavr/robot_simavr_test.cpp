@@ -5,7 +5,15 @@
 // 16-bit literal in the IMU filter): it stays.
 #include <gtest/gtest.h>
 
+#include "host/sim/robot_rig.hpp"
 #include "host/sim/robot_run.hpp"
+#include "host/vision/bus_regions.hpp"
+#include "host/vision/frame_regions.hpp"
+#include "host/world/camera.hpp"
+#include "host/world/robot_camera.hpp"
+#include "vision_fw/colour_lut.hpp"
+#include "vision_fw/control_table.hpp"
+#include "support/region_keys.hpp"
 
 namespace {
 
@@ -51,4 +59,54 @@ TEST(SimavrRobot, TheAttackerScoresWithEveryDeviceInSimavr) {
   EXPECT_LT(r.time_to_score_s, 20.0);
   EXPECT_EQ(r.failed_transactions, 0u);
   EXPECT_EQ(r.bus_errors, 0u);
+}
+
+// The real vision_fw image on the robot's bus (robot_rig.hpp), its camera
+// part showing the robot's head camera rendered with the ball 1.2 m ahead:
+// the frame after the render was latched, read over the bus through the
+// window (a master retrying across a frame: the module answers between
+// lines), equals the host region code's on that render, region for region.
+// No other traffic on the bus here: under the attacker's it loses lines
+// (docs/vision_fw.md, "On the robot's bus").
+TEST(SimavrRobot, TheVisionModuleOnTheRobotsBusSeesItsRenderAsTheHostBuildDoes) {
+  host::Options o;
+  o.world = "field";
+  o.robot = "fumanoid2009";
+  o.backend = host::Backend::kSimavr;
+  host::RobotRig rig(o);
+  rig.world().field().place_ball(1.2, 0.0);
+  host::world::CameraScene scene;
+  scene.geometry = rig.world().field().geometry();
+  rig.world().field().ball_position(scene.ball);
+  host::world::CameraNoise noise;
+  noise.seed = 3;
+  const host::world::CameraFrame frame =
+      host::world::render(host::world::pinhole_camera(), host::world::camera_pose_of(rig.robot()), scene, noise);
+  const auto expected = region_keys::sorted(host::vision::frame_regions(frame, vision_fw::kDefaultLut, 4));
+  rig.show_camera(frame.stream);
+  host::Master master(rig.port());
+  master.timeout_us = 2000;
+  master.retries = 80;
+  // Two frames end after the render: the second began after the latch.
+  uint8_t start = 0;
+  ASSERT_EQ(master.read(host::RobotRig::kVisionId, vision_fw::reg::frame_counter, 1, &start), dxl::Result::kOk);
+  uint8_t now = start;
+  for (int i = 0; i < 200 && static_cast<uint8_t>(now - start) < 2; ++i) {
+    rig.scheduler().run_until(rig.scheduler().now() + 5 * mcu::host::kMs);
+    ASSERT_EQ(master.read(host::RobotRig::kVisionId, vision_fw::reg::frame_counter, 1, &now), dxl::Result::kOk);
+  }
+  ASSERT_EQ(static_cast<uint8_t>(now - start), 2) << "two frames in a second";
+  const host::vision::BusRegions got = host::vision::read_bus_regions(master, host::RobotRig::kVisionId);
+  ASSERT_EQ(got.result, dxl::Result::kOk);
+  EXPECT_FALSE(got.torn);
+  const auto regions = region_keys::sorted(got.regions);
+  ASSERT_EQ(regions.size(), expected.size());
+  for (std::size_t i = 0; i < regions.size(); ++i)
+    EXPECT_EQ(region_keys::key(regions[i]), region_keys::key(expected[i])) << "region " << i;
+  bool ball = false;
+  for (const vision_fw::RegionResult& r : got.regions) ball = ball || r.object == vision_fw::kOrange;
+  EXPECT_TRUE(ball);
+  uint8_t late = 0xEE;
+  ASSERT_EQ(master.read(host::RobotRig::kVisionId, vision_fw::reg::late_lines, 1, &late), dxl::Result::kOk);
+  EXPECT_EQ(late, 0);
 }
