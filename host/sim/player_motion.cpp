@@ -51,7 +51,7 @@ double odometry_forward(double vx) {
 // again. At the start, tries for longer than a camera frame (150 ms).
 constexpr uint32_t kVisionTimeoutUs = 1500;
 constexpr uint8_t kVisionStartRetries = 120;
-constexpr std::size_t kRendersKept = 4;  // a frame's render is at most two back (7 frames/s of 10 renders)
+constexpr std::size_t kRendersKept = 4;  // a frame's render is at most three back (simavr's frames of 300 ms)
 
 // The master's timeout and retries for a scope.
 class MasterTries {
@@ -296,7 +296,6 @@ void PlayerMotion::read_bus(Master& master) {
   }
   regions_ = got.regions;
   regions_ready_ = true;
-  regions_read_ms_ = now_ms_;
   // The render the frame showed: the one before the middle of its reading,
   // from the last poll that found no frame under way to now, if a poll
   // found it growing (simavr's camera, whose frame of lines read may span

@@ -140,7 +140,6 @@ class PlayerMotion : public Motion {
   bool counter_known_ = false;
   uint8_t counter_ = 0;          // the module's frame_counter last taken
   bool regions_ready_ = false;   // read this period, seen at the next
-  uint32_t regions_read_ms_ = 0;
   uint32_t last_idle_ms_ = 0;    // the last poll that found no frame under way
   bool growing_seen_ = false;    // a poll found the next frame under way
   double frame_started_before_ms_ = 0;  // the frame read showed the last render before
