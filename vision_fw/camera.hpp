@@ -39,12 +39,15 @@ void wait_frame();
 // Waits for the next line (HREF rising) and reads it: the class of each of
 // its 160 pixels through the LUT at `lut` (module_lut(), on the AVR a
 // 2048-entry table at a 256-byte boundary; on the host any 4096-entry
-// table), pixel 2i and 2i+1 from the pair's Cb, Y, Cr, Y. Returns false
-// when the line had started already (the caller was late): then it waited
-// for the one after, and that one is in `classes`. Called with interrupts
-// off (an interrupt would break the cycle count), from the wait for HREF to
-// the line's last byte; they stay off.
-bool read_line(uint8_t* classes, const uint8_t* lut);
+// table), pixel 2i and 2i+1 from the pair's Cb, Y, Cr, Y. On the AVR also
+// each 4-pixel block's hint for the run encoder, hints -1 .. 40 at
+// hints[-1] .. hints[40] (run_encoder.hpp: line_hints()); the host's
+// encoder scans every pixel and its READ Line leaves `hints` alone. Returns
+// false when the line had started already (the caller was late): then it
+// waited for the one after, and that one is in `classes`. Called with
+// interrupts off (an interrupt would break the cycle count), from the wait
+// for HREF to the line's last byte; they stay off.
+bool read_line(uint8_t* classes, const uint8_t* lut, uint8_t* hints);
 
 }  // namespace camera
 }  // namespace vision_fw

@@ -2,6 +2,7 @@
 
 #include "camera.hpp"
 #include "mcu/hal/system.hpp"
+#include "run_encoder.hpp"
 
 namespace vision_fw {
 
@@ -13,7 +14,7 @@ void run_regions_frame(RegionsWork& w, uint8_t min_pixels, uint8_t& late_lines, 
     bool on_time;
     {
       mcu::CriticalSection line_read_off;  // READ Line counts cycles (camera.hpp)
-      on_time = camera::read_line(w.line, camera::module_lut());
+      on_time = camera::read_line(w.line, camera::module_lut(), line_hints(regions_next_runs(w.regions)));
       if (line_read) line_read(y);
     }
     if (!on_time && late_lines != 0xFF) ++late_lines;

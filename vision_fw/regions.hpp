@@ -76,6 +76,10 @@ struct RegionState {
 };
 
 void regions_begin_frame(RegionState& s, const RegionSettings& settings);
+// The half of the RLE buffer the next line's runs go into: free until
+// regions_add_line() encodes that line, so READ Line may leave the line's
+// block hints there (run_encoder.hpp).
+inline Run* regions_next_runs(RegionState& s) { return s.runs[s.previous ^ 1]; }
 // One line of kImageWidth classes, top to bottom; lines past kImageHeight
 // are ignored.
 void regions_add_line(RegionState& s, const uint8_t* classes);

@@ -41,7 +41,7 @@ std::vector<vision_fw::RegionResult> stream_regions(const std::vector<uint8_t>& 
   vision_fw::camera::wait_frame();
   uint8_t line[vision_fw::kImageWidth];
   for (int v = 0; v < vision_fw::kImageHeight; ++v) {
-    vision_fw::camera::read_line(line, lut.entry);
+    vision_fw::camera::read_line(line, lut.entry, nullptr);
     vision_fw::regions_add_line(*state, line);
   }
   vision_fw::regions_end_frame(*state);
@@ -59,7 +59,7 @@ std::vector<uint8_t> stream_grid(const std::vector<uint8_t>& stream, const visio
   vision_fw::camera::wait_frame();
   uint8_t line[vision_fw::kImageWidth];
   for (int v = 0; v < vision_fw::kImageHeight; ++v) {
-    vision_fw::camera::read_line(line, lut.entry);
+    vision_fw::camera::read_line(line, lut.entry, nullptr);
     vision_fw::grid_add_line(*state, line);
   }
   const uint8_t* cells = &state->cells[0][0];

@@ -1,11 +1,13 @@
 // READ Line on the ATmega8 (thesis 10.2): the camera's bytes read from PIND
 // on exact cycles after HREF, two LUT look-ups a pixel pair, no pixel clock:
-// 32 cycles a pair, the loop's floor (29 of them work).
+// 32 cycles a pair, two pairs a pass, and in the cycles the look-ups leave
+// the run encoder's hint for each block of four pixels (run_encoder.hpp).
 #include "camera.hpp"
 
 #include <avr/io.h>
 #include "boards/camera/board.hpp"
 #include "colour_lut.hpp"
+#include "run_encoder.hpp"
 
 namespace vision_fw {
 namespace camera {
@@ -13,6 +15,7 @@ namespace camera {
 static_assert(kCyclesPerByte == 8, "the loop below is scheduled for 8 cycles a byte");
 static_assert(board::kCameraDataMask == 0xF0, "the loop reads the data from PIND's upper nibble");
 static_assert(&board::Busy::Port::port == &mcu::gpio::PortB::port, "the loop sets Busy with sbi PORTB");
+static_assert(kHintBlock == 4 && kHintCount * kHintBlock == kImageWidth, "a pass reads one block of four pixels");
 
 const uint8_t* module_lut() { return kDefaultFlashLut.entry; }
 uint8_t module_class(uint16_t code) { return flash_lut_class(kDefaultFlashLut.entry, code); }
@@ -28,62 +31,117 @@ void wait_frame() {
   board::Busy::set();
 }
 
-bool read_line(uint8_t* classes, const uint8_t* lut) {
+bool read_line(uint8_t* classes, const uint8_t* lut, uint8_t* hints) {
   bool on_time = true;
   board::Busy::clear();
   while (board::CameraHref::read()) on_time = false;  // late: this line is lost, take the next
-  uint8_t pairs = kImageWidth / 2;
-  uint8_t lut_hi = static_cast<uint8_t>(reinterpret_cast<uintptr_t>(lut) >> 8);
+  // The operands in registers of their own: the loop takes Y (saved and
+  // restored around it), so no operand may be given r28 or r29.
+  register uint8_t blocks asm("r16") = kHintCount;
+  register uint8_t lut_hi asm("r17") = static_cast<uint8_t>(reinterpret_cast<uintptr_t>(lut) >> 8);
+  register uint8_t* hint asm("r24") = hints - 1;  // the first pass stores hint -1
   // A bus byte's interrupt would break the count: the caller has turned
   // interrupts off (docs/vision_fw.md: the bus and the camera).
   // Byte k of the line is on the port during cycles [8k, 8k + 8) after
   // HREF rose; the HREF poll sees the edge 0..2 cycles late, so the reads
   // land 3..5 cycles into each byte. A pair's bytes: Cb at c0, Y0 at c8,
-  // Cr at c16, Y1 at c24 (the comments' cycle of each instruction). The
-  // table is 256-byte aligned (colour_lut.cpp), so Z = lut + (Y >> 1) << 8
-  // | Cr << 4 | Cb (the 2048-entry table, colour_lut.hpp) is ZL = Cr | Cb,
-  // ZH = (Y >> 5) + hi8(lut): no carry to add. Each Y goes straight into
-  // ZH; pixel 1's look-up and store go in the next pair's first cycles
-  // (Z unchanged until its Y0 arrives), the first pair enters after them.
+  // Cr at c16, Y1 at c24 (the comments' cycle of each instruction, in a
+  // pass of two pairs, A at c0..c31 and B at c32..c63). The table is
+  // 256-byte aligned (colour_lut.cpp), so Z = lut + (Y >> 1) << 8 | Cr << 4
+  // | Cb (the 2048-entry table, colour_lut.hpp) is ZL = Cr | Cb, ZH = (Y >>
+  // 5) + hi8(lut): no carry to add. Each Y goes straight into ZH; B's pixel
+  // 1 is looked up and stored in the next pass's first cycles (Z unchanged
+  // until its Y0 arrives). 55 cycles of a pass's 64 are the look-ups, the
+  // stores and the loop; 7 of the other 9 make the run encoder's hint for
+  // the last pass's block of four pixels (run_encoder.hpp): cp, cpc, cpc,
+  // cpc leave Z set only when each pixel equals the one before it (a cpc
+  // never sets Z), and the status register is stored as the hint. r19..r22
+  // hold the block's classes (A0 A1 B0 B1), r23 the pixel before it. The
+  // first pass enters after the hint's compare and B1's store (there is
+  // none before it); its hint (-1) and the next (0, against no pixel) mean
+  // nothing.
   asm volatile(
+      "push r28\n\t"
+      "push r29\n\t"
+      "movw r28, %[hint]\n"
       "1: sbis %[pind], %[href]\n\t"
       "rjmp 1b\n\t"
       "nop\n\t"
-      "in r18, %[pind]\n\t"          // c0 Cb of pair 0
+      "in r18, %[pind]\n\t"                // c0 Cb of pair 0
       "sbi %[busy_port], %[busy_bit]\n\t"  // c1..c2 reading is work
-      "nop\n\t"                      // c3 (no pixel 1 of a pair before)
-      "rjmp 2f\n"                    // c4..c5
-      "3: in r18, %[pind]\n\t"       // c0 Cb
-      "lpm r19, Z\n\t"               // c1..c3 the last pair's pixel 1
-      "st X+, r19\n"                 // c4..c5
-      "2: swap r18\n\t"              // c6 Cb >> 4
-      "andi r18, 0x0F\n\t"           // c7
-      "in r31, %[pind]\n\t"          // c8 Y0
-      "swap r31\n\t"                 // c9
-      "andi r31, 0x0F\n\t"           // c10
-      "lsr r31\n\t"                  // c11 Y0 >> 1
-      "add r31, %[hi]\n\t"           // c12 ZH of pixel 0
-      "nop\n\t"                      // c13
-      "nop\n\t"                      // c14
-      "nop\n\t"                      // c15
-      "in r30, %[pind]\n\t"          // c16 Cr
-      "andi r30, 0xF0\n\t"           // c17
-      "or r30, r18\n\t"              // c18 ZL = Cr << 4 | Cb
-      "lpm r19, Z\n\t"               // c19..c21 pixel 0's class
-      "st X+, r19\n\t"               // c22..c23
-      "in r31, %[pind]\n\t"          // c24 Y1
-      "swap r31\n\t"                 // c25
-      "andi r31, 0x0F\n\t"           // c26
-      "lsr r31\n\t"                  // c27
-      "add r31, %[hi]\n\t"           // c28 ZH of pixel 1
-      "dec %[pairs]\n\t"             // c29
-      "brne 3b\n\t"                  // c30..c31
-      "lpm r19, Z\n\t"               // the last pair's pixel 1
-      "st X+, r19\n\t"
-      : "+x"(classes), [pairs] "+r"(pairs)
+      "rjmp .+0\n\t"                       // c3..c4
+      "rjmp .+0\n\t"                       // c5..c6
+      "nop\n\t"                            // c7
+      "in r31, %[pind]\n\t"                // c8 Y0 of pair 0
+      "nop\n\t"                            // c9
+      "rjmp 2f\n"                          // c10..c11
+      "3: in r18, %[pind]\n\t"             // c0 Cb of A
+      "lpm r22, Z\n\t"                     // c1..c3 the last pass's B1
+      "cp r19, r23\n\t"                    // c4 its block: A0 against the pixel before
+      "cpc r20, r19\n\t"                   // c5 A1 against A0
+      "cpc r21, r20\n\t"                   // c6 B0 against A1
+      "cpc r22, r21\n\t"                   // c7 B1 against B0
+      "in r31, %[pind]\n\t"                // c8 Y0 of A
+      "in r0, __SREG__\n\t"                // c9 the block's hint
+      "st X+, r22\n"                       // c10..c11
+      "2: swap r31\n\t"                    // c12
+      "andi r31, 0x0F\n\t"                 // c13
+      "lsr r31\n\t"                        // c14 Y0 >> 1
+      "add r31, %[hi]\n\t"                 // c15 ZH of A0
+      "in r30, %[pind]\n\t"                // c16 Cr of A
+      "swap r18\n\t"                       // c17 Cb >> 4
+      "andi r18, 0x0F\n\t"                 // c18
+      "andi r30, 0xF0\n\t"                 // c19
+      "or r30, r18\n\t"                    // c20 ZL = Cr << 4 | Cb
+      "lpm r19, Z\n\t"                     // c21..c23 A0
+      "in r31, %[pind]\n\t"                // c24 Y1 of A
+      "st X+, r19\n\t"                     // c25..c26
+      "swap r31\n\t"                       // c27
+      "andi r31, 0x0F\n\t"                 // c28
+      "lsr r31\n\t"                        // c29
+      "add r31, %[hi]\n\t"                 // c30 ZH of A1
+      "mov r23, r22\n\t"                   // c31 the pixel before the next block
+      "in r18, %[pind]\n\t"                // c32 Cb of B
+      "lpm r20, Z\n\t"                     // c33..c35 A1
+      "st X+, r20\n\t"                     // c36..c37
+      "swap r18\n\t"                       // c38
+      "andi r18, 0x0F\n\t"                 // c39
+      "in r31, %[pind]\n\t"                // c40 Y0 of B
+      "swap r31\n\t"                       // c41
+      "andi r31, 0x0F\n\t"                 // c42
+      "lsr r31\n\t"                        // c43
+      "add r31, %[hi]\n\t"                 // c44 ZH of B0
+      "st Y+, r0\n\t"                      // c45..c46 the hint
+      "nop\n\t"                            // c47
+      "in r30, %[pind]\n\t"                // c48 Cr of B
+      "andi r30, 0xF0\n\t"                 // c49
+      "or r30, r18\n\t"                    // c50
+      "lpm r21, Z\n\t"                     // c51..c53 B0
+      "st X+, r21\n\t"                     // c54..c55
+      "in r31, %[pind]\n\t"                // c56 Y1 of B
+      "swap r31\n\t"                       // c57
+      "andi r31, 0x0F\n\t"                 // c58
+      "lsr r31\n\t"                        // c59
+      "add r31, %[hi]\n\t"                 // c60 ZH of B1
+      "dec %[blocks]\n\t"                  // c61
+      "brne 3b\n\t"                        // c62..c63
+      "lpm r22, Z\n\t"                     // the last pixel
+      "st X+, r22\n\t"
+      "cp r19, r23\n\t"                    // the last block's hint
+      "cpc r20, r19\n\t"
+      "cpc r21, r20\n\t"
+      "cpc r22, r21\n\t"
+      "in r0, __SREG__\n\t"
+      "st Y+, r0\n\t"
+      "ldi %[blocks], %[end]\n\t"
+      "st Y, %[blocks]\n\t"                // hint 40: the line's end
+      "pop r29\n\t"
+      "pop r28\n\t"
+      : "+x"(classes), [blocks] "+d"(blocks)
       : [pind] "I"(_SFR_IO_ADDR(PIND)), [href] "I"(board::CameraHref::kBit), [hi] "r"(lut_hi),
-        [busy_port] "I"(_SFR_IO_ADDR(PORTB)), [busy_bit] "I"(board::Busy::kBit)
-      : "r18", "r19", "r30", "r31", "memory");
+        [busy_port] "I"(_SFR_IO_ADDR(PORTB)), [busy_bit] "I"(board::Busy::kBit), [hint] "r"(hint),
+        [end] "i"(kHintEnd)
+      : "r18", "r19", "r20", "r21", "r22", "r23", "r30", "r31", "memory");
   return on_time;
 }
 

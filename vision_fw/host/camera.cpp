@@ -44,7 +44,7 @@ void wait_frame() {
   g_next_line = 0;
 }
 
-bool read_line(uint8_t* classes, const uint8_t* lut) {
+bool read_line(uint8_t* classes, const uint8_t* lut, uint8_t*) {
   const uint8_t* bytes = g_feed ? g_feed->line(g_next_line) : nullptr;
   if (g_next_line < kImageHeight) ++g_next_line;
   for (uint8_t pair = 0; pair < kImageWidth / 2; ++pair) {
