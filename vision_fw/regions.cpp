@@ -125,7 +125,9 @@ void report(RegionState& s, const Region& region) {
 // is regions + 15 x index (one mul). The free FILO's head and count
 // follow the regions; the dropped counter lies past the results. The
 // line before's runs end within 160 bytes of where they start, so their
-// end is told by its low byte.
+// end is told by its low byte. Every run of the line before points at a
+// root (close_line's physical merge), so until this line's first logical
+// merge a region above is its own root: no chain is followed.
 static_assert(sizeof(Region) == 15 && offsetof(Region, father) == 0 && offsetof(Region, object) == 1 &&
                   offsetof(Region, pixels) == 2 && offsetof(Region, sum_x) == 4 && offsetof(Region, sum_y) == 7 &&
                   offsetof(Region, x_min) == 10 && offsetof(Region, x_max) == 11 && offsetof(Region, y_min) == 12 &&
@@ -178,7 +180,10 @@ __attribute__((noinline)) bool connect_runs(RegionState& s, Run* runs, uint8_t c
       "ldd %[t], Z+3\n\t"
       "cpi %[t], 0xFF\n\t"
       "breq 5f\n\t"
-      "rcall 20f\n\t"  // t = its root
+      "tst %[merged]\n\t"  // no merge in this line yet: every region is a root
+      "breq 32f\n\t"
+      "rcall 20f\n"  // t = its root
+      "32:\n\t"
       "cpi %[region], 0xFF\n\t"
       "brne 7f\n\t"
       "mov %[region], %[t]\n\t"
@@ -186,7 +191,10 @@ __attribute__((noinline)) bool connect_runs(RegionState& s, Run* runs, uint8_t c
       "7:\n\t"  // a second region: merge logically
       "mov %A[acc], %[t]\n\t"
       "mov %[t], %[region]\n\t"
-      "rcall 20f\n\t"  // t = the first one's root
+      "tst %[merged]\n\t"
+      "breq 33f\n\t"
+      "rcall 20f\n"  // t = the first one's root
+      "33:\n\t"
       "cp %[t], %A[acc]\n\t"
       "breq 5f\n\t"
       "mul %[t], %[fifteen]\n\t"

@@ -28,6 +28,7 @@ uint8_t encode_line(Run* runs, const uint8_t* classes, uint8_t& dropped) {
   register uint8_t lost asm("r17") = dropped;
   register uint8_t first_hint asm("r11") = static_cast<uint8_t>(reinterpret_cast<uintptr_t>(line_hints(runs)) + 1);
   register uint8_t none asm("r10") = kNoRegion;
+  register uint8_t width asm("r23") = kImageWidth;
   register uint8_t object asm("r18");
   register uint8_t next asm("r19");
   register uint8_t start asm("r20");
@@ -73,7 +74,8 @@ uint8_t encode_line(Run* runs, const uint8_t* classes, uint8_t& dropped) {
       "5:\n\t"  // `next` (at X - 1) differs: the run ends before it
       "mov %[x], r26\n\t"
       "sub %[x], %A[base]\n\t"
-      "dec %[x]\n\t"
+      "dec %[x]\n"
+      "6:\n\t"  // keep the run (start, x - start, object); x is where the next one starts
       "mov %[length], %[x]\n\t"
       "sub %[length], %[start]\n\t"
       "tst %[object]\n\t"
@@ -88,7 +90,7 @@ uint8_t encode_line(Run* runs, const uint8_t* classes, uint8_t& dropped) {
       "cpi %[room], %[plain_at]\n\t"
       "brne 11f\n\t"
       "set\n\t"  // the next run overwrites hints: the rest pixel by pixel
-      "ldi %[n], 160\n\t"
+      "mov %[n], %[width]\n\t"
       "sub %[n], %[x]\n\t"
       "rjmp 11f\n"
       "10:\n\t"
@@ -98,24 +100,12 @@ uint8_t encode_line(Run* runs, const uint8_t* classes, uint8_t& dropped) {
       "11:\n\t"
       "mov %[start], %[x]\n\t"
       "mov %[object], %[next]\n\t"
-      "rjmp 2b\n"
+      "cpse %[x], %[width]\n\t"
+      "rjmp 2b\n\t"
+      "rjmp 9f\n"  // that was the last run
       "7:\n\t"  // the last run, to the line's end
-      "ldi %[length], 160\n\t"
-      "sub %[length], %[start]\n\t"
-      "tst %[object]\n\t"
-      "breq 9f\n\t"
-      "tst %[room]\n\t"
-      "breq 8f\n\t"
-      "st Y+, %[start]\n\t"
-      "st Y+, %[length]\n\t"
-      "st Y+, %[object]\n\t"
-      "st Y+, %[none]\n\t"
-      "dec %[room]\n\t"
-      "rjmp 9f\n"
-      "8:\n\t"
-      "cpi %[lost], 0xFF\n\t"
-      "breq 9f\n\t"
-      "inc %[lost]\n"
+      "mov %[x], %[width]\n\t"
+      "rjmp 6b\n"
       "9:\n\t"
       "pop r29\n\t"
       "pop r28"
@@ -123,7 +113,7 @@ uint8_t encode_line(Run* runs, const uint8_t* classes, uint8_t& dropped) {
         [next] "=&r"(next), [start] "=&r"(start), [x] "=&r"(x), [length] "=&d"(length), [n] "=&d"(n),
         [h] "=&r"(h)
       : [out] "r"(out), [base] "r"(base), 
-        [first_hint] "r"(first_hint), [none] "r"(none), [plain_at] "M"(kMaxRunsPerLine - kRunsUnderHints)
+        [first_hint] "r"(first_hint), [none] "r"(none), [width] "r"(width), [plain_at] "M"(kMaxRunsPerLine - kRunsUnderHints)
       : "memory");
   dropped = lost;
   return static_cast<uint8_t>(kMaxRunsPerLine - room);
