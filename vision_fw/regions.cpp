@@ -78,11 +78,12 @@ uint8_t small_quotient(mcu::uint24 sum, uint16_t count) {
 
 // The result list keeps the kMaxResults largest regions of the frame: when
 // it is full a finished region replaces the smallest kept one if it has
-// more pixels (a tie keeps the earlier one).
-void report(RegionState& s, const Region& region) {
+// more pixels (a tie keeps the earlier one). Called for a region of at
+// least min_pixels (report(): the busy view's noise specks, two thirds of
+// the regions finished, cost no call).
+__attribute__((noinline)) void keep_result(RegionState& s, const Region& region) {
   const Region* r = in_register(&region);
   const uint16_t pixels = r->pixels;
-  if (pixels == 0 || pixels < s.min_pixels) return;
   RegionResult* out = in_register(&s.results[s.result_count]);
   if (s.result_count >= kMaxResults) {
     const RegionResult* kept = in_register(s.results);
@@ -109,6 +110,12 @@ void report(RegionState& s, const Region& region) {
   out->x_max = r->x_max;
   out->y_min = r->y_min;
   out->y_max = r->y_max;
+}
+
+// s.min_pixels is at least 1 (regions_begin_frame), so an empty region is
+// never kept either.
+inline void report(RegionState& s, const Region& region) {
+  if (region.pixels >= s.min_pixels) keep_result(s, region);
 }
 
 // Connects each run to the overlapping runs of the same object in the line
@@ -471,7 +478,7 @@ inline void close_line(RegionState& s, Run* runs, uint8_t count, const Run* abov
 
 void regions_begin_frame(RegionState& s, const RegionSettings& settings) {
   memset(&s, 0, sizeof s);
-  s.min_pixels = settings.min_pixels;
+  s.min_pixels = settings.min_pixels > 1 ? settings.min_pixels : 1;  // 0 and 1 keep every region
   // FILO: index 0 comes out first.
   for (uint8_t i = 0; i < kMaxRegions; ++i) s.regions[i].father = static_cast<uint8_t>(i + 1 < kMaxRegions ? i + 1 : kNoRegion);
   s.free_head = 0;
