@@ -47,6 +47,50 @@ void free_region(RegionState& s, uint8_t index) {
 }
 
 void absorb(Region& into_ref, const Region& from_ref) {
+#if defined(__AVR__)
+  // In assembly: avr-gcc's C took 160 B of flash (each field through a
+  // spilled pointer). The 8 bytes of pixels, sum_x and sum_y as one carry
+  // chain: no field's sum carries out of it (pixels <= 19,200, sums < 2^24).
+  static_assert(offsetof(Region, pixels) == 2 && offsetof(Region, sum_x) == 4 && offsetof(Region, sum_y) == 7 &&
+                    offsetof(Region, x_min) == 10 && offsetof(Region, flags) == 14,
+                "absorb's assembly walks a region's fields in this order");
+  Region* into = &into_ref;
+  const Region* from = &from_ref;
+  uint8_t n, a, b;
+  asm volatile(
+      "adiw r30, 2\n\t"
+      "adiw r26, 2\n\t"
+      "ldi %[n], 8\n\t"
+      "clc\n"
+      "1:\n\t"
+      "ld %[a], X+\n\t"
+      "ld %[b], Z\n\t"
+      "adc %[b], %[a]\n\t"
+      "st Z+, %[b]\n\t"
+      "dec %[n]\n\t"  // the carry stays
+      "brne 1b\n\t"
+      "ldi %[n], 0x25\n"  // x_min, x_max, y_min, y_max, flags (the later stamp): the set bits
+      "2:\n\t"             // say the least is kept, the clear ones the largest; bit 5 the end
+      "ld %[a], X+\n\t"
+      "ld %[b], Z\n\t"
+      "lsr %[n]\n\t"
+      "brcc 3f\n\t"
+      "cp %[a], %[b]\n\t"
+      "brsh 4f\n\t"
+      "st Z, %[a]\n\t"
+      "rjmp 4f\n"
+      "3:\n\t"
+      "cp %[b], %[a]\n\t"
+      "brsh 4f\n\t"
+      "st Z, %[a]\n"
+      "4:\n\t"
+      "adiw r30, 1\n\t"
+      "cpi %[n], 1\n\t"
+      "brne 2b"
+      : "+z"(into), "+x"(from), [n] "=&d"(n), [a] "=&r"(a), [b] "=&r"(b)
+      :
+      : "memory");
+#else
   Region* into = in_register(&into_ref);
   const Region* from = in_register(&from_ref);
   into->pixels = static_cast<uint16_t>(into->pixels + from->pixels);
@@ -57,6 +101,7 @@ void absorb(Region& into_ref, const Region& from_ref) {
   if (from->y_min < into->y_min) into->y_min = from->y_min;
   if (from->y_max > into->y_max) into->y_max = from->y_max;
   if (from->flags > into->flags) into->flags = from->flags;  // the later stamp: touched if either was
+#endif
 }
 
 // sum / count for a quotient below 256 (a centroid: x < 160, y < 120):
