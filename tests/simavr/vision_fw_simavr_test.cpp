@@ -126,6 +126,113 @@ TEST(SimavrVision, PatchNoiseGivesTheHostBuildsRegions) {
   }
 }
 
+// Lines built to meet every path of READ Line's block hints and the AVR
+// encoder that follows them (run_encoder.hpp): run boundaries at each
+// offset in a block (4k .. 4k + 3), in block 0 and at x 159; a line of one
+// class (only hint 40 ends it); 1 to 40 runs, unknown ones among them, so
+// lines with 9, 10, 11 and more known runs (the plain scan from the 11th
+// on) and more than 20 (dropped); a run of one pixel after a block's last
+// pixel; many short runs first, whose records overwrite the hints of blocks
+// still to come (the AVR must have left the hints by then). Each line is
+// held for 3 lines so that its runs grow regions.
+std::vector<uint8_t> block_hint_stream(uint32_t seed) {
+  uint32_t state = seed;
+  auto next = [&state](uint32_t n) {
+    state = state * 1103515245u + 12345u;
+    return ((state >> 16) & 0x7FFF) % n;
+  };
+  // (Y, Cr, Cb): two pixels of a pair share Cr and Cb, so a boundary
+  // between them (odd x) takes two codes of the grey chroma: black, an
+  // unknown grey, white. The others: green, orange, cyan, yellow, magenta.
+  const uint8_t grey[][3] = {{1, 8, 8}, {6, 8, 8}, {14, 8, 8}};
+  const uint8_t colour[][3] = {{7, 6, 6}, {9, 12, 4}, {10, 4, 12}, {12, 8, 2}, {3, 12, 12}};
+  std::vector<uint8_t> stream;
+  stream.reserve(120 * 320);
+  std::vector<int> code(160);
+  for (int y = 0; y < 120; y += 3) {
+    std::vector<int> bounds;  // x where a run starts, after 0
+    const int kind = y / 3 % 8;
+    if (kind == 0) {
+      // one class, or one boundary at 1, 2, 3, 4, 5, 158 or 159
+      const int at[] = {0, 1, 2, 3, 4, 5, 158, 159};
+      if (at[next(8)] != 0) bounds.push_back(at[next(8) % 7 + 1]);
+    } else if (kind == 1) {
+      for (int x = 4; x < 160; x += 4) bounds.push_back(x + static_cast<int>(next(4)));  // each block one, any offset
+    } else if (kind == 3) {
+      // 11 to 22 runs in the first pixels (their records reach the hints
+      // of blocks not read yet), then boundaries far right
+      const int dense = 11 + static_cast<int>(next(12));
+      for (int x = 1; x <= dense; ++x) bounds.push_back(x + (x > 6 ? x - 6 : 0));
+      for (int k = 0, far = 1 + static_cast<int>(next(4)); k < far; ++k) bounds.push_back(100 + 15 * k + static_cast<int>(next(15)));
+    } else {
+      const int runs = kind == 2 ? 10 + static_cast<int>(next(3)) : 1 + static_cast<int>(next(kind == 7 ? 40 : 24));
+      while (static_cast<int>(bounds.size()) < runs - 1) bounds.push_back(1 + static_cast<int>(next(159)));
+      std::sort(bounds.begin(), bounds.end());
+      bounds.erase(std::unique(bounds.begin(), bounds.end()), bounds.end());
+    }
+    bounds.push_back(160);
+    // A run's code: grey when one of its ends falls inside a pair; a
+    // neighbour's code differs, so every boundary is a class change.
+    int from = 0, last = -1;
+    for (int to : bounds) {
+      bool in_pair = (from % 2) == 1 || (to % 2) == 1;
+      int c;
+      do {
+        c = in_pair ? static_cast<int>(next(3)) : 3 + static_cast<int>(next(8));  // 0..2 grey, 3..7 colour, 8..10 grey
+        if (c >= 8) c -= 8;
+      } while (c == last);
+      for (int x = from; x < to; ++x) code[x] = c;
+      last = c;
+      from = to;
+    }
+    auto nibbles = [&](int x) { return code[x] < 3 ? grey[code[x]] : colour[code[x] - 3]; };
+    for (int repeat = 0; repeat < 3; ++repeat) {
+      for (int pair = 0; pair < 80; ++pair) {
+        const uint8_t* a = nibbles(2 * pair);
+        const uint8_t* b = nibbles(2 * pair + 1);
+        stream.insert(stream.end(), {a[2], a[0], a[1], b[0]});
+      }
+    }
+  }
+  return stream;
+}
+
+TEST(SimavrVision, BlockHintPathsGiveTheHostBuildsRegions) {
+  host::simavr::CameraTiming slow;
+  slow.line_cycles = 40000;
+  int fallback_lines = 0, one_class_lines = 0;
+  for (uint32_t seed : {1u, 2u, 3u, 4u}) {
+    std::vector<uint8_t> stream = block_hint_stream(seed);
+    // What the stream holds, counted on the host build's classes: lines
+    // whose 11th known run sends the AVR's encoder to its plain scan, and
+    // lines of one class.
+    std::vector<uint8_t> classes(160);
+    for (int y = 0; y < 120; ++y) {
+      for (int x = 0; x < 160; ++x) {
+        const uint8_t* b = &stream[static_cast<size_t>(y) * 320 + 4 * (x / 2)];
+        classes[x] = vision_fw::lut_class(vision_fw::kDefaultLut.entry,
+                                          vision_fw::colour_code(x % 2 ? b[3] : b[1], b[2], b[0]));
+      }
+      int known = 0, changes = 0;
+      for (int x = 0; x < 160; ++x) {
+        if (x > 0 && classes[x] != classes[x - 1]) ++changes;
+        if ((x == 0 || classes[x] != classes[x - 1]) && classes[x] != vision_fw::kUnknown) ++known;
+      }
+      if (known > 10) ++fallback_lines;
+      if (changes == 0) ++one_class_lines;
+    }
+    auto run = host::vision::run_vision_simavr(host::vision::vision_fw_elf(), stream, 1, slow);
+    ASSERT_EQ(run.frames.size(), 1u);
+    ASSERT_EQ(run.late_lines, 0);
+    auto expected = sorted(host::vision::stream_regions(stream, vision_fw::kDefaultLut, 4));
+    auto got = sorted(run.frames[0].results);
+    ASSERT_EQ(got.size(), expected.size()) << "seed " << seed;
+    for (size_t i = 0; i < got.size(); ++i) EXPECT_EQ(key(got[i]), key(expected[i])) << "seed " << seed << " result " << i;
+  }
+  EXPECT_GT(fallback_lines, 40) << "lines with more than 10 known runs";
+  EXPECT_GT(one_class_lines, 10) << "lines of one class";
+}
+
 // READ Line samples each byte 3..5 cycles into its 8 (the HREF poll's 0..2
 // cycles of lag): data up to 3 cycles late or 2 early against HREF still
 // reads right; 4 cycles late the first read lands before its byte, 3 early
