@@ -189,16 +189,32 @@ static_assert(offsetof(RegionState, free_head) == offsetof(RegionState, regions)
                   offsetof(RegionState, free_count) == offsetof(RegionState, free_head) + 1,
               "connect_runs' assembly finds the free FILO right after the regions");
 static_assert(kInUse == 1 && kNoRegion == 0xFF && kMaxRegions == 20, "the assembly's constants");
-__attribute__((noinline)) bool connect_runs(RegionState& s, Run* runs, uint8_t count, const Run* above,
-                                            uint8_t above_count) {
-  if (count == 0) return false;
-  const Run* first_above = above;
-  const Run* const above_end = above + above_count;
-  Region* const regions = s.regions;
-  uint8_t merged = 0;
-  uint8_t start, last, object, region, t, u;
-  uint16_t acc;
+inline __attribute__((always_inline)) bool connect_runs(RegionState& s, Run* runs, uint8_t count_in, const Run* above,
+                                                         uint8_t above_count) {
+  if (count_in == 0) return false;
+  // Every operand in a register of its own, so that the assembly can sit in
+  // the frame loop (no call, no saving of ten registers a line): the runs
+  // go through Y, saved and restored in the assembly, so no operand may be
+  // given r28 or r29.
+  register uint8_t count asm("r19") = count_in;
+  register const Run* first_above asm("r20") = above;
+  register uint8_t above_end asm("r4") = static_cast<uint8_t>(reinterpret_cast<uintptr_t>(above + above_count));
+  register Region* regions asm("r6") = s.regions;
+  register uint8_t merged asm("r22") = 0;
+  register uint8_t y asm("r5") = s.line;
+  register uint8_t stamp asm("r8") = region_stamp(s.line);
+  register uint8_t fifteen asm("r9") = 15;
+  register Run* chain asm("r26") = runs;
+  register uint8_t start asm("r23");
+  register uint8_t last asm("r24");
+  register uint8_t object asm("r25");
+  register uint8_t region asm("r16");
+  register uint8_t t asm("r17");
+  register uint8_t u asm("r18");
+  register uint16_t acc asm("r2");
   asm volatile(
+      "push r28\n\t"
+      "push r29\n\t"
       "movw r28, r26\n"  // the runs: Y
       "1:\n\t"  // ---- a run: Y
       "ld %[start], Y\n\t"
@@ -388,14 +404,16 @@ __attribute__((noinline)) bool connect_runs(RegionState& s, Run* runs, uint8_t c
       "22:\n\t"
       "clr r1\n\t"
       "ret\n"
-      "99:"
+      "99:\n\t"
+      "pop r29\n\t"
+      "pop r28"
       : [count] "+r"(count), [first] "+r"(first_above), [merged] "+r"(merged), [start] "=&r"(start),
         [last] "=&r"(last), [object] "=&r"(object), [region] "=&d"(region), [t] "=&d"(t), [u] "=&d"(u),
-        [acc] "=&r"(acc), [chain] "+x"(runs)
-      : [above_end] "r"(static_cast<uint8_t>(reinterpret_cast<uintptr_t>(above_end))), [regions] "r"(regions), [y] "r"(s.line), [stamp] "r"(region_stamp(s.line)), [fifteen] "r"(static_cast<uint8_t>(15)),
+        [acc] "=&r"(acc), [chain] "+x"(chain)
+      : [above_end] "r"(above_end), [regions] "r"(regions), [y] "r"(y), [stamp] "r"(stamp), [fifteen] "r"(fifteen),
         [free_head] "i"(offsetof(RegionState, free_head) - offsetof(RegionState, regions)),
         [dropped] "i"(offsetof(RegionState, dropped_regions) - offsetof(RegionState, free_head))
-      : "r28", "r29", "r30", "r31", "memory");
+      : "r30", "r31", "memory");
   return merged != 0;
 }
 #else
