@@ -109,6 +109,30 @@ void absorb(Region& into_ref, const Region& from_ref) {
 // libgcc's 32-bit division takes about 600, twice a region finished; a
 // line where a few noise specks end took 9,000 cycles with it.
 uint8_t small_quotient(mcu::uint24 sum, uint16_t count) {
+#if defined(__AVR__)
+  // The same quotient by shifting the sum into a 16-bit remainder (below
+  // count, so 2 x count < 2^16 never overflows it): 11 cycles a bit, not 16.
+  uint8_t quotient = static_cast<uint8_t>(sum);
+  uint16_t rest = static_cast<uint16_t>(sum >> 8);  // < count: the quotient is below 256
+  uint8_t bits;
+  asm("ldi %[bits], 8\n"
+      "1:\n\t"
+      "lsl %[q]\n\t"
+      "rol %A[rest]\n\t"
+      "rol %B[rest]\n\t"
+      "cp %A[rest], %A[count]\n\t"
+      "cpc %B[rest], %B[count]\n\t"
+      "brlo 2f\n\t"
+      "sub %A[rest], %A[count]\n\t"
+      "sbc %B[rest], %B[count]\n\t"
+      "ori %[q], 1\n"
+      "2:\n\t"
+      "dec %[bits]\n\t"
+      "brne 1b"
+      : [q] "+d"(quotient), [rest] "+r"(rest), [bits] "=&d"(bits)
+      : [count] "r"(count));
+  return quotient;
+#else
   mcu::uint24 step = static_cast<mcu::uint24>(count) << 8;  // count < 19,200: below 2^24
   uint8_t quotient = 0;
   for (uint8_t bit = 0x80; bit != 0; bit = static_cast<uint8_t>(bit >> 1)) {
@@ -119,6 +143,7 @@ uint8_t small_quotient(mcu::uint24 sum, uint16_t count) {
     }
   }
   return quotient;
+#endif
 }
 
 // The result list keeps the kMaxResults largest regions of the frame: when
@@ -131,9 +156,33 @@ __attribute__((noinline)) void keep_result(RegionState& s, const Region& region)
   const uint16_t pixels = r->pixels;
   RegionResult* out = in_register(&s.results[s.result_count]);
   if (s.result_count >= kMaxResults) {
-    const RegionResult* kept = in_register(s.results);
     out = s.results;
-    uint16_t smallest = kept->pixels;
+    uint16_t smallest = out->pixels;
+#if defined(__AVR__)
+    // In assembly, 12 cycles a kept region (avr-gcc's C: 20).
+    static_assert(sizeof(RegionResult) == 9 && offsetof(RegionResult, pixels) == 1, "the search's offsets");
+    const RegionResult* kept = s.results;
+    uint8_t left, low, high;
+    asm("ldi %[left], %[others]\n"
+        "1:\n\t"
+        "adiw r30, 9\n\t"
+        "ldd %[low], Z+1\n\t"
+        "ldd %[high], Z+2\n\t"
+        "cp %[low], %A[smallest]\n\t"
+        "cpc %[high], %B[smallest]\n\t"
+        "brsh 2f\n\t"  // a tie keeps the earlier
+        "mov %A[smallest], %[low]\n\t"
+        "mov %B[smallest], %[high]\n\t"
+        "movw %[out], r30\n"
+        "2:\n\t"
+        "dec %[left]\n\t"
+        "brne 1b"
+        : [out] "+r"(out), [smallest] "+r"(smallest), "+z"(kept), [left] "=&d"(left), [low] "=&r"(low),
+          [high] "=&r"(high)
+        : [others] "M"(kMaxResults - 1)
+        : "memory");
+#else
+    const RegionResult* kept = in_register(s.results);
     for (uint8_t i = 1; i < kMaxResults; ++i) {
       ++kept;
       if (kept->pixels < smallest) {
@@ -141,6 +190,7 @@ __attribute__((noinline)) void keep_result(RegionState& s, const Region& region)
         out = s.results + i;
       }
     }
+#endif
     if (pixels <= smallest) return;
     out = in_register(out);
   } else {
