@@ -387,9 +387,11 @@ inline __attribute__((always_inline)) bool connect_runs(RegionState& s, Run* run
       "ldd %[u], Z+2\n\t"
       "add %[u], %[t]\n\t"
       "std Z+2, %[u]\n\t"
+      "brcc 14f\n\t"  // a high byte only when carried into (rarely)
       "ldd %[u], Z+3\n\t"
-      "adc %[u], __zero_reg__\n\t"
-      "std Z+3, %[u]\n\t"  // pixels
+      "inc %[u]\n\t"
+      "std Z+3, %[u]\n"  // pixels
+      "14:\n\t"
       "mov %[u], %[t]\n\t"
       "dec %[u]\n\t"
       "mul %[u], %[t]\n\t"
@@ -406,9 +408,11 @@ inline __attribute__((always_inline)) bool connect_runs(RegionState& s, Run* run
       "ldd %[u], Z+5\n\t"
       "adc %[u], %B[acc]\n\t"
       "std Z+5, %[u]\n\t"
+      "brcc 15f\n\t"
       "ldd %[u], Z+6\n\t"
-      "adc %[u], __zero_reg__\n\t"
-      "std Z+6, %[u]\n\t"  // sum_x
+      "inc %[u]\n\t"
+      "std Z+6, %[u]\n"  // sum_x
+      "15:\n\t"
       "mul %[t], %[y]\n\t"
       "ldd %[u], Z+7\n\t"
       "add %[u], r0\n\t"
@@ -417,9 +421,11 @@ inline __attribute__((always_inline)) bool connect_runs(RegionState& s, Run* run
       "adc %[u], r1\n\t"
       "std Z+8, %[u]\n\t"
       "clr r1\n\t"  // eor: the carry stays
+      "brcc 16f\n\t"
       "ldd %[u], Z+9\n\t"
-      "adc %[u], __zero_reg__\n\t"
-      "std Z+9, %[u]\n\t"  // sum_y
+      "inc %[u]\n\t"
+      "std Z+9, %[u]\n"  // sum_y
+      "16:\n\t"
       "ldd %[u], Z+10\n\t"
       "cp %[start], %[u]\n\t"
       "brsh 12f\n\t"
