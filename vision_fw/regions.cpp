@@ -326,6 +326,17 @@ inline __attribute__((always_inline)) bool connect_runs(RegionState& s, Run* run
       "adiw r30, 4\n\t"
       "rjmp 4b\n"
       "6:\n\t"
+      "ldd %[t], Y+1\n\t"  // length
+      "mov %[u], %[t]\n\t"
+      "dec %[u]\n\t"
+      "mul %[u], %[t]\n\t"
+      "movw %[acc], r0\n\t"
+      "lsr %B[acc]\n\t"
+      "ror %A[acc]\n\t"  // length (length - 1) / 2
+      "mul %[t], %[start]\n\t"
+      "add %A[acc], r0\n\t"
+      "adc %B[acc], r1\n\t"  // + length x start: the sum of x over the run
+      "clr r1\n\t"
       "cpi %[region], 0xFF\n\t"
       "breq 30f\n\t"
       "rjmp 8f\n"
@@ -342,29 +353,32 @@ inline __attribute__((always_inline)) bool connect_runs(RegionState& s, Run* run
       "add r26, %A[regions]\n\t"
       "adc r27, %B[regions]\n\t"
       "clr r1\n\t"
-      "ld %[t], X\n\t"
-      "st Z, %[t]\n\t"  // the head: the next free one
-      "ldd %[t], Z+1\n\t"
-      "dec %[t]\n\t"
-      "std Z+1, %[t]\n\t"
+      "ld %[u], X\n\t"
+      "st Z, %[u]\n\t"  // the head: the next free one
+      "ldd %[u], Z+1\n\t"
+      "dec %[u]\n\t"
+      "std Z+1, %[u]\n\t"
       "movw r30, r26\n\t"
-      "st Z, %[region]\n\t"  // a root of its own
+      // a root of its own with this run's statistics (no sums to add to)
+      "st Z, %[region]\n\t"
       "std Z+1, %[object]\n\t"
-      "std Z+2, __zero_reg__\n\t"
-      "std Z+3, __zero_reg__\n\t"
-      "std Z+4, __zero_reg__\n\t"
-      "std Z+5, __zero_reg__\n\t"
-      "std Z+6, __zero_reg__\n\t"
-      "std Z+7, __zero_reg__\n\t"
-      "std Z+8, __zero_reg__\n\t"
-      "std Z+9, __zero_reg__\n\t"
-      "ldi %[t], 0xFF\n\t"
-      "std Z+10, %[t]\n\t"
-      "std Z+11, __zero_reg__\n\t"
-      "std Z+12, %[y]\n\t"  // y_min: its first line is this one
-      "ldi %[t], 1\n\t"
-      "std Z+14, %[t]\n\t"  // in use
-      "rjmp 10f\n"
+      "std Y+3, %[region]\n\t"
+      "std Z+2, %[t]\n\t"
+      "std Z+3, __zero_reg__\n\t"  // pixels
+      "std Z+4, %A[acc]\n\t"
+      "std Z+5, %B[acc]\n\t"
+      "std Z+6, __zero_reg__\n\t"  // sum_x
+      "mul %[t], %[y]\n\t"
+      "std Z+7, r0\n\t"
+      "std Z+8, r1\n\t"
+      "clr r1\n\t"
+      "std Z+9, __zero_reg__\n\t"  // sum_y
+      "std Z+10, %[start]\n\t"
+      "std Z+11, %[last]\n\t"
+      "std Z+12, %[y]\n\t"
+      "std Z+13, %[y]\n\t"
+      "std Z+14, %[stamp]\n\t"
+      "rjmp 11f\n"
       "9:\n\t"  // none free: the run is counted, in no region
       "subi r30, lo8(-(%[dropped]))\n\t"
       "sbci r31, hi8(-(%[dropped]))\n\t"
@@ -383,7 +397,6 @@ inline __attribute__((always_inline)) bool connect_runs(RegionState& s, Run* run
       "clr r1\n"
       "10:\n\t"  // the run goes into region Z
       "std Y+3, %[region]\n\t"
-      "ldd %[t], Y+1\n\t"  // length
       "ldd %[u], Z+2\n\t"
       "add %[u], %[t]\n\t"
       "std Z+2, %[u]\n\t"
@@ -392,16 +405,6 @@ inline __attribute__((always_inline)) bool connect_runs(RegionState& s, Run* run
       "inc %[u]\n\t"
       "std Z+3, %[u]\n"  // pixels
       "14:\n\t"
-      "mov %[u], %[t]\n\t"
-      "dec %[u]\n\t"
-      "mul %[u], %[t]\n\t"
-      "movw %[acc], r0\n\t"
-      "lsr %B[acc]\n\t"
-      "ror %A[acc]\n\t"  // length (length - 1) / 2
-      "mul %[t], %[start]\n\t"
-      "add %A[acc], r0\n\t"
-      "adc %B[acc], r1\n\t"  // + length x start: the sum of x over the run
-      "clr r1\n\t"
       "ldd %[u], Z+4\n\t"
       "add %[u], %A[acc]\n\t"
       "std Z+4, %[u]\n\t"
