@@ -7,7 +7,6 @@
 #include "run_encoder.hpp"
 
 #include <stddef.h>
-#include <string.h>
 
 namespace vision_fw {
 namespace {
@@ -598,13 +597,25 @@ inline void close_line(RegionState& s, Run* runs, uint8_t count, const Run* abov
 
 }  // namespace
 
+// No memset of the 615 B (3,000 cycles on the AVR): what a frame reads is
+// set here or before it is read - a run when its line is encoded, every
+// field of a region when it is taken from the FILO, a result when kept.
 void regions_begin_frame(RegionState& s, const RegionSettings& settings) {
-  memset(&s, 0, sizeof s);
-  s.min_pixels = settings.min_pixels > 1 ? settings.min_pixels : 1;  // 0 and 1 keep every region
+  s.run_count[0] = 0;
+  s.run_count[1] = 0;
+  s.previous = 0;
+  s.line = 0;
   // FILO: index 0 comes out first.
-  for (uint8_t i = 0; i < kMaxRegions; ++i) s.regions[i].father = static_cast<uint8_t>(i + 1 < kMaxRegions ? i + 1 : kNoRegion);
+  for (uint8_t i = 0; i < kMaxRegions; ++i) {
+    s.regions[i].father = static_cast<uint8_t>(i + 1 < kMaxRegions ? i + 1 : kNoRegion);
+    s.regions[i].flags = 0;
+  }
   s.free_head = 0;
   s.free_count = kMaxRegions;
+  s.result_count = 0;
+  s.dropped_runs = 0;
+  s.dropped_regions = 0;
+  s.min_pixels = settings.min_pixels > 1 ? settings.min_pixels : 1;  // 0 and 1 keep every region
 }
 
 void regions_add_line(RegionState& s, const uint8_t* classes) {
