@@ -44,7 +44,8 @@ constexpr uint8_t kRegionInUse = 1;  // not in the free FILO
 // A region's flags once a run of line y went into it: in use, y + 1 in the
 // upper seven bits. "A run of this line belongs to it" is then one compare,
 // and nothing has to clear the mark after the line; the stamps grow with y.
-constexpr uint8_t region_stamp(uint8_t y) { return static_cast<uint8_t>(((y + 1) << 1) | kRegionInUse); }
+// (y + 1) << 1 | 1 = 2y + 3, in 8 bits (avr-gcc kept the shift in 16).
+constexpr uint8_t region_stamp(uint8_t y) { return static_cast<uint8_t>(static_cast<uint8_t>(y + y) + 2 + kRegionInUse); }
 static_assert(kImageHeight < 127, "a line's stamp fits in seven bits");
 
 // A finished region as reported: centroid rounded to the pixel.
