@@ -565,23 +565,27 @@ __attribute__((noinline, optimize("O2"))) bool connect_runs(RegionState& s, Run*
 // they can finish now: they are visited through those runs (in their
 // order, x), not by a pass over all 20 regions every line (some 400
 // cycles); a touched region carries this line's stamp (region_stamp).
-inline void close_line(RegionState& s, Run* runs, uint8_t count, const Run* above,
-                                          uint8_t above_count, bool merged) {
-  if (merged) {
-    for (uint8_t i = 0; i < kMaxRegions; ++i) {
-      if (s.regions[i].flags & kInUse) s.regions[i].father = root_of(s, i);
-    }
-    for (uint8_t i = 0; i < count; ++i) {
-      if (runs[i].region != kNoRegion) runs[i].region = s.regions[runs[i].region].father;
-    }
-    for (uint8_t i = 0; i < kMaxRegions; ++i) {
-      Region& r = s.regions[i];
-      if ((r.flags & kInUse) && r.father != i) {
-        absorb(s.regions[r.father], r);
-        free_region(s, i);
-      }
+// The physical merge, out of the frame loop (a line in ten merges: its
+// code there cost the other lines registers).
+__attribute__((noinline)) void physical_merge(RegionState& s, Run* runs, uint8_t count) {
+  for (uint8_t i = 0; i < kMaxRegions; ++i) {
+    if (s.regions[i].flags & kInUse) s.regions[i].father = root_of(s, i);
+  }
+  for (uint8_t i = 0; i < count; ++i) {
+    if (runs[i].region != kNoRegion) runs[i].region = s.regions[runs[i].region].father;
+  }
+  for (uint8_t i = 0; i < kMaxRegions; ++i) {
+    Region& r = s.regions[i];
+    if ((r.flags & kInUse) && r.father != i) {
+      absorb(s.regions[r.father], r);
+      free_region(s, i);
     }
   }
+}
+
+inline void close_line(RegionState& s, Run* runs, uint8_t count, const Run* above,
+                                          uint8_t above_count, bool merged) {
+  if (merged) physical_merge(s, runs, count);
   const uint8_t stamp = region_stamp(s.line);
   for (const Run* k = above; k != above + above_count; ++k) {
     const uint8_t i = k->region;
