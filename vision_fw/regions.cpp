@@ -222,7 +222,7 @@ inline void report(RegionState& s, const Region& region) {
 // On the AVR in assembly (the C below, for the host, is the same steps):
 // avr-gcc's own took some 240 cycles a run, spilling its pointers; here
 // Y walks the runs, Z the line before's (then the region a run goes into,
-// added to with ldd/std), X the father chains, some 110 a run. A region
+// added to with ldd/std), X the father chains, some 150 a run. A region
 // is regions + 15 x index (one mul). The free FILO's head and count
 // follow the regions; the dropped counter lies past the results. The
 // line before's runs end within 160 bytes of where they start, so their

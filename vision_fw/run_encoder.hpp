@@ -33,7 +33,8 @@ constexpr uint8_t kHintCount = kImageWidth / kHintBlock;  // blocks 0..39
 constexpr uint8_t kHintEnd = 0x80;                        // Z clear, I set: no status register reads so
 constexpr uint8_t kHintsOffset = 39;
 constexpr uint8_t kRunsUnderHints = kHintsOffset / sizeof(Run) + 1;  // runs 0..9 end at or before byte 39
-static_assert(kHintsOffset + kHintCount + 1 <= sizeof(Run) * kMaxRunsPerLine, "hints -1 .. 40 fit the run buffer");
+static_assert(kHintsOffset >= 1 && kHintsOffset + kHintCount + 1 <= sizeof(Run) * kMaxRunsPerLine,
+              "hints -1 .. 40 fit the run buffer");
 static_assert(kRunsUnderHints * sizeof(Run) <= kHintsOffset + 1, "runs 0..9 write no hint the encoder reads");
 inline uint8_t* line_hints(Run* runs) { return reinterpret_cast<uint8_t*>(runs) + kHintsOffset; }
 
