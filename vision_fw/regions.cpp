@@ -565,6 +565,51 @@ __attribute__((noinline, optimize("O2"))) bool connect_runs(RegionState& s, Run*
 // they can finish now: they are visited through those runs (in their
 // order, x), not by a pass over all 20 regions every line (some 400
 // cycles); a touched region carries this line's stamp (region_stamp).
+#if defined(__AVR__)
+// close_line's walk on the AVR: the region of the next run from `at` (a
+// run's region field; `left` runs to go) that is in use and carries no
+// stamp of this line, both moved past it; kNoRegion when none is left.
+inline uint8_t next_finished(const uint8_t*& at, uint8_t& left, const Region* regions, uint8_t stamp) {
+  static_assert(offsetof(Run, region) == 3 && offsetof(Region, flags) == 14, "next_finished's offsets");
+  const uint8_t* p = at;
+  uint8_t n = left, i, f, fifteen;
+  asm volatile(
+      "ldi %[fifteen], 15\n\t"
+      "tst %[n]\n\t"
+      "breq 3f\n"
+      "1:\n\t"
+      "ld %[i], X\n\t"
+      "adiw r26, 4\n\t"
+      "cpi %[i], 0xFF\n\t"
+      "breq 2f\n\t"  // a run in no region
+      "mul %[i], %[fifteen]\n\t"
+      "movw r30, r0\n\t"
+      "clr r1\n\t"
+      "add r30, %A[regions]\n\t"
+      "adc r31, %B[regions]\n\t"
+      "ldd %[f], Z+14\n\t"
+      "cp %[f], %[stamp]\n\t"
+      "breq 2f\n\t"  // a run of this line went into it
+      "sbrc %[f], 0\n\t"
+      "rjmp 4f\n"  // in use (a region merged away this line is free already)
+      "2:\n\t"
+      "dec %[n]\n\t"
+      "brne 1b\n"
+      "3:\n\t"
+      "ldi %[i], 0xFF\n\t"
+      "rjmp 5f\n"
+      "4:\n\t"
+      "dec %[n]\n"
+      "5:"
+      : "+x"(p), [n] "+r"(n), [i] "=&d"(i), [f] "=&r"(f), [fifteen] "=&d"(fifteen)
+      : [regions] "r"(regions), [stamp] "r"(stamp)
+      : "r30", "r31", "memory");  // reads the regions free_region() just wrote
+  at = p;
+  left = n;
+  return i;
+}
+#endif
+
 // The physical merge, out of the frame loop (a line in ten merges: its
 // code there cost the other lines registers).
 __attribute__((noinline)) void physical_merge(RegionState& s, Run* runs, uint8_t count) {
@@ -587,6 +632,16 @@ inline void close_line(RegionState& s, Run* runs, uint8_t count, const Run* abov
                                           uint8_t above_count, bool merged) {
   if (merged) physical_merge(s, runs, count);
   const uint8_t stamp = region_stamp(s.line);
+#if defined(__AVR__)
+  const uint8_t* at = &above->region;
+  uint8_t left = above_count;
+  for (;;) {
+    const uint8_t i = next_finished(at, left, s.regions, stamp);
+    if (i == kNoRegion) break;
+    report(s, s.regions[i]);
+    free_region(s, i);
+  }
+#else
   for (const Run* k = above; k != above + above_count; ++k) {
     const uint8_t i = k->region;
     if (i == kNoRegion) continue;
@@ -597,6 +652,7 @@ inline void close_line(RegionState& s, Run* runs, uint8_t count, const Run* abov
     report(s, *r);
     free_region(s, i);
   }
+#endif
 }
 
 }  // namespace
