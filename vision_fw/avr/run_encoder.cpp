@@ -1,9 +1,10 @@
 // The run encoder on the ATmega8 (thesis 10.2.1): assembly that skips the
 // 4-pixel blocks READ Line found uniform (their hints, run_encoder.hpp:
-// ld, sbrs, rjmp, two blocks a pass: 1 cycle a pixel) and scans only the blocks where a run
-// ends, pixel by pixel; each run is written where it ends. The scan before
-// read every pixel (ld, ld, cp, cpc, brne: 4 cycles a pixel with the end
-// check), the C loop before it 7 (ld, cp, brne, dec, brne).
+// ld, sbrs, rjmp, two blocks a pass, some 1.1 cycles a pixel) and scans
+// only the blocks where a run ends, pixel by pixel; each run is written
+// where it ends. The scan before read every pixel (ld, ld, cp, cpc, brne:
+// 4 cycles a pixel with the end check), the C loop before it 7 (ld, cp,
+// brne, dec, brne).
 #include "run_encoder.hpp"
 
 #include <stddef.h>
@@ -38,8 +39,8 @@ uint8_t encode_line(Run* runs, const uint8_t* classes, uint8_t& dropped) {
   register uint8_t h asm("r25");
   // X walks the line, Z the hints, Y the runs; n counts the pixels left to
   // scan one by one (a block's, or the line's once T is set: the plain scan
-  // after run 9, whose successors overwrite hints). A run of `object` from
-  // `start` goes on until a pixel differs.
+  // after the 10th run stored, whose successors overwrite hints). A run of
+  // `object` from `start` goes on until a pixel differs.
   asm volatile(
       "push r28\n\t"
       "push r29\n\t"
