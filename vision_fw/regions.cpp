@@ -107,7 +107,7 @@ void absorb(Region& into_ref, const Region& from_ref) {
 // eight steps of restoring division, in 24 bits. On the AVR some 150 cycles where
 // libgcc's 32-bit division takes about 600, twice a region finished; a
 // line where a few noise specks end took 9,000 cycles with it.
-uint8_t small_quotient(mcu::uint24 sum, uint16_t count) {
+inline __attribute__((always_inline)) uint8_t small_quotient(mcu::uint24 sum, uint16_t count) {
 #if defined(__AVR__)
   // The same quotient by shifting the sum into a 16-bit remainder (below
   // count, so 2 x count < 2^16 never overflows it): 11 cycles a bit, not 16.
