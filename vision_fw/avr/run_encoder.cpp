@@ -29,7 +29,6 @@ uint8_t encode_line(Run* runs, const uint8_t* classes, uint8_t& dropped) {
   register uint8_t lost asm("r17") = dropped;
   register uint8_t first_hint asm("r11") = static_cast<uint8_t>(reinterpret_cast<uintptr_t>(line_hints(runs)) + 1);
   register uint8_t none asm("r10") = kNoRegion;
-  register uint8_t width asm("r23") = kImageWidth;
   register uint8_t object asm("r18");
   register uint8_t next asm("r19");
   register uint8_t start asm("r20");
@@ -79,8 +78,7 @@ uint8_t encode_line(Run* runs, const uint8_t* classes, uint8_t& dropped) {
       "5:\n\t"  // `next` (at X - 1) differs: the run ends before it
       "mov %[x], r26\n\t"
       "sub %[x], %A[base]\n\t"
-      "dec %[x]\n"
-      "6:\n\t"  // keep the run (start, x - start, object); x is where the next one starts
+      "dec %[x]\n\t"
       "mov %[length], %[x]\n\t"
       "sub %[length], %[start]\n\t"
       "tst %[object]\n\t"
@@ -95,7 +93,7 @@ uint8_t encode_line(Run* runs, const uint8_t* classes, uint8_t& dropped) {
       "cpi %[room], %[plain_at]\n\t"
       "brne 11f\n\t"
       "set\n\t"  // the next run overwrites hints: the rest pixel by pixel
-      "mov %[n], %[width]\n\t"
+      "ldi %[n], 160\n\t"
       "sub %[n], %[x]\n\t"
       "rjmp 11f\n"
       "10:\n\t"
@@ -105,12 +103,24 @@ uint8_t encode_line(Run* runs, const uint8_t* classes, uint8_t& dropped) {
       "11:\n\t"
       "mov %[start], %[x]\n\t"
       "mov %[object], %[next]\n\t"
-      "cpse %[x], %[width]\n\t"
-      "rjmp 2b\n\t"
-      "rjmp 9f\n"  // that was the last run
+      "rjmp 2b\n"
       "7:\n\t"  // the last run, to the line's end
-      "mov %[x], %[width]\n\t"
-      "rjmp 6b\n"
+      "ldi %[length], 160\n\t"
+      "sub %[length], %[start]\n\t"
+      "tst %[object]\n\t"
+      "breq 9f\n\t"
+      "tst %[room]\n\t"
+      "breq 8f\n\t"
+      "st Y+, %[start]\n\t"
+      "st Y+, %[length]\n\t"
+      "st Y+, %[object]\n\t"
+      "st Y+, %[none]\n\t"
+      "dec %[room]\n\t"
+      "rjmp 9f\n"
+      "8:\n\t"
+      "cpi %[lost], 0xFF\n\t"
+      "breq 9f\n\t"
+      "inc %[lost]\n"
       "9:\n\t"
       "pop r29\n\t"
       "pop r28"
@@ -118,7 +128,7 @@ uint8_t encode_line(Run* runs, const uint8_t* classes, uint8_t& dropped) {
         [next] "=&r"(next), [start] "=&r"(start), [x] "=&r"(x), [length] "=&d"(length), [n] "=&d"(n),
         [h] "=&r"(h)
       : [out] "r"(out), [base] "r"(base), 
-        [first_hint] "r"(first_hint), [none] "r"(none), [width] "r"(width), [plain_at] "M"(kMaxRunsPerLine - kRunsUnderHints)
+        [first_hint] "r"(first_hint), [none] "r"(none), [plain_at] "M"(kMaxRunsPerLine - kRunsUnderHints)
       : "memory");
   dropped = lost;
   return static_cast<uint8_t>(kMaxRunsPerLine - room);
