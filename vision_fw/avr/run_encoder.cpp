@@ -1,6 +1,6 @@
 // The run encoder on the ATmega8 (thesis 10.2.1): assembly that skips the
 // 4-pixel blocks READ Line found uniform (their hints, run_encoder.hpp:
-// ld, sbrs, rjmp, two blocks a pass, some 1.1 cycles a pixel) and scans
+// ld, sbrs, rjmp, four blocks a pass, some 1.1 cycles a pixel) and scans
 // only the blocks where a run ends, pixel by pixel; each run is written
 // where it ends. The scan before read every pixel (ld, ld, cp, cpc, brne:
 // 4 cycles a pixel with the end check), the C loop before it 7 (ld, cp,
@@ -56,7 +56,13 @@ uint8_t encode_line(Run* runs, const uint8_t* classes, uint8_t& dropped) {
       "dec %[n]\n\t"
       "brne 1b\n\t"
       "brts 7f\n"  // the plain scan is at the line's end
-      "3:\n\t"     // skip the blocks the run goes through, two a pass
+      "3:\n\t"     // skip the blocks the run goes through, four a pass
+      "ld %[h], Z+\n\t"
+      "sbrs %[h], 1\n\t"
+      "rjmp 4f\n\t"
+      "ld %[h], Z+\n\t"
+      "sbrs %[h], 1\n\t"
+      "rjmp 4f\n\t"
       "ld %[h], Z+\n\t"
       "sbrs %[h], 1\n\t"
       "rjmp 4f\n\t"
