@@ -82,7 +82,8 @@ void regions_begin_frame(RegionState& s, const RegionSettings& settings);
 // block hints there (run_encoder.hpp).
 inline Run* regions_next_runs(RegionState& s) { return s.runs[s.previous ^ 1]; }
 // One line of kImageWidth classes, top to bottom; lines past kImageHeight
-// are ignored.
+// are ignored. On the AVR the line's block hints must be in
+// regions_next_runs(s) (READ Line leaves them there: run_encoder.hpp).
 void regions_add_line(RegionState& s, const uint8_t* classes);
 // Finishes every region still growing; the results are then complete.
 void regions_end_frame(RegionState& s);
