@@ -7,7 +7,6 @@
 #include "run_encoder.hpp"
 
 #include <stddef.h>
-#include <string.h>
 
 namespace vision_fw {
 namespace {
@@ -47,6 +46,50 @@ void free_region(RegionState& s, uint8_t index) {
 }
 
 void absorb(Region& into_ref, const Region& from_ref) {
+#if defined(__AVR__)
+  // In assembly: avr-gcc's C took 160 B of flash (each field through a
+  // spilled pointer). The 8 bytes of pixels, sum_x and sum_y as one carry
+  // chain: no field's sum carries out of it (pixels <= 19,200, sums < 2^24).
+  static_assert(offsetof(Region, pixels) == 2 && offsetof(Region, sum_x) == 4 && offsetof(Region, sum_y) == 7 &&
+                    offsetof(Region, x_min) == 10 && offsetof(Region, flags) == 14,
+                "absorb's assembly walks a region's fields in this order");
+  Region* into = &into_ref;
+  const Region* from = &from_ref;
+  uint8_t n, a, b;
+  asm volatile(
+      "adiw r30, 2\n\t"
+      "adiw r26, 2\n\t"
+      "ldi %[n], 8\n\t"
+      "clc\n"
+      "1:\n\t"
+      "ld %[a], X+\n\t"
+      "ld %[b], Z\n\t"
+      "adc %[b], %[a]\n\t"
+      "st Z+, %[b]\n\t"
+      "dec %[n]\n\t"  // the carry stays
+      "brne 1b\n\t"
+      "ldi %[n], 0x25\n"  // x_min, x_max, y_min, y_max, flags (the later stamp): the set bits
+      "2:\n\t"             // say the least is kept, the clear ones the largest; bit 5 the end
+      "ld %[a], X+\n\t"
+      "ld %[b], Z\n\t"
+      "lsr %[n]\n\t"
+      "brcc 3f\n\t"
+      "cp %[a], %[b]\n\t"
+      "brsh 4f\n\t"
+      "st Z, %[a]\n\t"
+      "rjmp 4f\n"
+      "3:\n\t"
+      "cp %[b], %[a]\n\t"
+      "brsh 4f\n\t"
+      "st Z, %[a]\n"
+      "4:\n\t"
+      "adiw r30, 1\n\t"
+      "cpi %[n], 1\n\t"
+      "brne 2b"
+      : "+z"(into), "+x"(from), [n] "=&d"(n), [a] "=&r"(a), [b] "=&r"(b)
+      :
+      : "memory");
+#else
   Region* into = in_register(&into_ref);
   const Region* from = in_register(&from_ref);
   into->pixels = static_cast<uint16_t>(into->pixels + from->pixels);
@@ -57,13 +100,38 @@ void absorb(Region& into_ref, const Region& from_ref) {
   if (from->y_min < into->y_min) into->y_min = from->y_min;
   if (from->y_max > into->y_max) into->y_max = from->y_max;
   if (from->flags > into->flags) into->flags = from->flags;  // the later stamp: touched if either was
+#endif
 }
 
 // sum / count for a quotient below 256 (a centroid: x < 160, y < 120):
 // eight steps of restoring division, in 24 bits. On the AVR some 150 cycles where
 // libgcc's 32-bit division takes about 600, twice a region finished; a
 // line where a few noise specks end took 9,000 cycles with it.
-uint8_t small_quotient(mcu::uint24 sum, uint16_t count) {
+inline __attribute__((always_inline)) uint8_t small_quotient(mcu::uint24 sum, uint16_t count) {
+#if defined(__AVR__)
+  // The same quotient by shifting the sum into a 16-bit remainder (below
+  // count, so 2 x count < 2^16 never overflows it): 11 cycles a bit, not 16.
+  uint8_t quotient = static_cast<uint8_t>(sum);
+  uint16_t rest = static_cast<uint16_t>(sum >> 8);  // < count: the quotient is below 256
+  uint8_t bits;
+  asm("ldi %[bits], 8\n"
+      "1:\n\t"
+      "lsl %[q]\n\t"
+      "rol %A[rest]\n\t"
+      "rol %B[rest]\n\t"
+      "cp %A[rest], %A[count]\n\t"
+      "cpc %B[rest], %B[count]\n\t"
+      "brlo 2f\n\t"
+      "sub %A[rest], %A[count]\n\t"
+      "sbc %B[rest], %B[count]\n\t"
+      "ori %[q], 1\n"
+      "2:\n\t"
+      "dec %[bits]\n\t"
+      "brne 1b"
+      : [q] "+d"(quotient), [rest] "+r"(rest), [bits] "=&d"(bits)
+      : [count] "r"(count));
+  return quotient;
+#else
   mcu::uint24 step = static_cast<mcu::uint24>(count) << 8;  // count < 19,200: below 2^24
   uint8_t quotient = 0;
   for (uint8_t bit = 0x80; bit != 0; bit = static_cast<uint8_t>(bit >> 1)) {
@@ -74,20 +142,46 @@ uint8_t small_quotient(mcu::uint24 sum, uint16_t count) {
     }
   }
   return quotient;
+#endif
 }
 
 // The result list keeps the kMaxResults largest regions of the frame: when
 // it is full a finished region replaces the smallest kept one if it has
-// more pixels (a tie keeps the earlier one).
-void report(RegionState& s, const Region& region) {
+// more pixels (a tie keeps the earlier one). Called for a region of at
+// least min_pixels (report(): the busy view's noise specks, two thirds of
+// the regions finished, cost no call).
+__attribute__((noinline)) void keep_result(RegionState& s, const Region& region) {
   const Region* r = in_register(&region);
   const uint16_t pixels = r->pixels;
-  if (pixels == 0 || pixels < s.min_pixels) return;
   RegionResult* out = in_register(&s.results[s.result_count]);
   if (s.result_count >= kMaxResults) {
-    const RegionResult* kept = in_register(s.results);
     out = s.results;
-    uint16_t smallest = kept->pixels;
+    uint16_t smallest = out->pixels;
+#if defined(__AVR__)
+    // In assembly, 12 cycles a kept region (avr-gcc's C: 20).
+    static_assert(sizeof(RegionResult) == 9 && offsetof(RegionResult, pixels) == 1, "the search's offsets");
+    const RegionResult* kept = s.results;
+    uint8_t left, low, high;
+    asm("ldi %[left], %[others]\n"
+        "1:\n\t"
+        "adiw r30, 9\n\t"
+        "ldd %[low], Z+1\n\t"
+        "ldd %[high], Z+2\n\t"
+        "cp %[low], %A[smallest]\n\t"
+        "cpc %[high], %B[smallest]\n\t"
+        "brsh 2f\n\t"  // a tie keeps the earlier
+        "mov %A[smallest], %[low]\n\t"
+        "mov %B[smallest], %[high]\n\t"
+        "movw %[out], r30\n"
+        "2:\n\t"
+        "dec %[left]\n\t"
+        "brne 1b"
+        : [out] "+r"(out), [smallest] "+r"(smallest), "+z"(kept), [left] "=&d"(left), [low] "=&r"(low),
+          [high] "=&r"(high)
+        : [others] "M"(kMaxResults - 1)
+        : "memory");
+#else
+    const RegionResult* kept = in_register(s.results);
     for (uint8_t i = 1; i < kMaxResults; ++i) {
       ++kept;
       if (kept->pixels < smallest) {
@@ -95,6 +189,7 @@ void report(RegionState& s, const Region& region) {
         out = s.results + i;
       }
     }
+#endif
     if (pixels <= smallest) return;
     out = in_register(out);
   } else {
@@ -111,6 +206,12 @@ void report(RegionState& s, const Region& region) {
   out->y_max = r->y_max;
 }
 
+// s.min_pixels is at least 1 (regions_begin_frame), so an empty region is
+// never kept either.
+inline void report(RegionState& s, const Region& region) {
+  if (region.pixels >= s.min_pixels) keep_result(s, region);
+}
+
 // Connects each run to the overlapping runs of the same object in the line
 // before (4-connectivity); a run touching two regions merges them
 // logically: the first one's root gets the second as its father. Returns
@@ -121,11 +222,13 @@ void report(RegionState& s, const Region& region) {
 // On the AVR in assembly (the C below, for the host, is the same steps):
 // avr-gcc's own took some 240 cycles a run, spilling its pointers; here
 // Y walks the runs, Z the line before's (then the region a run goes into,
-// added to with ldd/std), X the father chains, some 110 a run. A region
+// added to with ldd/std), X the father chains, some 150 a run. A region
 // is regions + 15 x index (one mul). The free FILO's head and count
 // follow the regions; the dropped counter lies past the results. The
 // line before's runs end within 160 bytes of where they start, so their
-// end is told by its low byte.
+// end is told by its low byte. Every run of the line before points at a
+// root (close_line's physical merge), so until this line's first logical
+// merge a region above is its own root: no chain is followed.
 static_assert(sizeof(Region) == 15 && offsetof(Region, father) == 0 && offsetof(Region, object) == 1 &&
                   offsetof(Region, pixels) == 2 && offsetof(Region, sum_x) == 4 && offsetof(Region, sum_y) == 7 &&
                   offsetof(Region, x_min) == 10 && offsetof(Region, x_max) == 11 && offsetof(Region, y_min) == 12 &&
@@ -135,16 +238,32 @@ static_assert(offsetof(RegionState, free_head) == offsetof(RegionState, regions)
                   offsetof(RegionState, free_count) == offsetof(RegionState, free_head) + 1,
               "connect_runs' assembly finds the free FILO right after the regions");
 static_assert(kInUse == 1 && kNoRegion == 0xFF && kMaxRegions == 20, "the assembly's constants");
-__attribute__((noinline)) bool connect_runs(RegionState& s, Run* runs, uint8_t count, const Run* above,
-                                            uint8_t above_count) {
-  if (count == 0) return false;
-  const Run* first_above = above;
-  const Run* const above_end = above + above_count;
-  Region* const regions = s.regions;
-  uint8_t merged = 0;
-  uint8_t start, last, object, region, t, u;
-  uint16_t acc;
+inline __attribute__((always_inline)) bool connect_runs(RegionState& s, Run* runs, uint8_t count_in, const Run* above,
+                                                         uint8_t above_count) {
+  if (count_in == 0) return false;
+  // Every operand in a register of its own, so that the assembly can sit in
+  // the frame loop (no call, no saving of ten registers a line): the runs
+  // go through Y, saved and restored in the assembly, so no operand may be
+  // given r28 or r29.
+  register uint8_t count asm("r19") = count_in;
+  register const Run* first_above asm("r20") = above;
+  register uint8_t above_end asm("r4") = static_cast<uint8_t>(reinterpret_cast<uintptr_t>(above + above_count));
+  register Region* regions asm("r6") = s.regions;
+  register uint8_t merged asm("r22") = 0;
+  register uint8_t y asm("r5") = s.line;
+  register uint8_t stamp asm("r8") = region_stamp(s.line);
+  register uint8_t fifteen asm("r9") = 15;
+  register Run* chain asm("r26") = runs;
+  register uint8_t start asm("r23");
+  register uint8_t last asm("r24");
+  register uint8_t object asm("r25");
+  register uint8_t region asm("r16");
+  register uint8_t t asm("r17");
+  register uint8_t u asm("r18");
+  register uint16_t acc asm("r2");
   asm volatile(
+      "push r28\n\t"
+      "push r29\n\t"
       "movw r28, r26\n"  // the runs: Y
       "1:\n\t"  // ---- a run: Y
       "ld %[start], Y\n\t"
@@ -178,7 +297,10 @@ __attribute__((noinline)) bool connect_runs(RegionState& s, Run* runs, uint8_t c
       "ldd %[t], Z+3\n\t"
       "cpi %[t], 0xFF\n\t"
       "breq 5f\n\t"
-      "rcall 20f\n\t"  // t = its root
+      "tst %[merged]\n\t"  // no merge in this line yet: every region is a root
+      "breq 32f\n\t"
+      "rcall 20f\n"  // t = its root
+      "32:\n\t"
       "cpi %[region], 0xFF\n\t"
       "brne 7f\n\t"
       "mov %[region], %[t]\n\t"
@@ -186,7 +308,10 @@ __attribute__((noinline)) bool connect_runs(RegionState& s, Run* runs, uint8_t c
       "7:\n\t"  // a second region: merge logically
       "mov %A[acc], %[t]\n\t"
       "mov %[t], %[region]\n\t"
-      "rcall 20f\n\t"  // t = the first one's root
+      "tst %[merged]\n\t"
+      "breq 33f\n\t"
+      "rcall 20f\n"  // t = the first one's root
+      "33:\n\t"
       "cp %[t], %A[acc]\n\t"
       "breq 5f\n\t"
       "mul %[t], %[fifteen]\n\t"
@@ -200,6 +325,17 @@ __attribute__((noinline)) bool connect_runs(RegionState& s, Run* runs, uint8_t c
       "adiw r30, 4\n\t"
       "rjmp 4b\n"
       "6:\n\t"
+      "ldd %[t], Y+1\n\t"  // length
+      "mov %[u], %[t]\n\t"
+      "dec %[u]\n\t"
+      "mul %[u], %[t]\n\t"
+      "movw %[acc], r0\n\t"
+      "lsr %B[acc]\n\t"
+      "ror %A[acc]\n\t"  // length (length - 1) / 2
+      "mul %[t], %[start]\n\t"
+      "add %A[acc], r0\n\t"
+      "adc %B[acc], r1\n\t"  // + length x start: the sum of x over the run
+      "clr r1\n\t"
       "cpi %[region], 0xFF\n\t"
       "breq 30f\n\t"
       "rjmp 8f\n"
@@ -216,29 +352,32 @@ __attribute__((noinline)) bool connect_runs(RegionState& s, Run* runs, uint8_t c
       "add r26, %A[regions]\n\t"
       "adc r27, %B[regions]\n\t"
       "clr r1\n\t"
-      "ld %[t], X\n\t"
-      "st Z, %[t]\n\t"  // the head: the next free one
-      "ldd %[t], Z+1\n\t"
-      "dec %[t]\n\t"
-      "std Z+1, %[t]\n\t"
+      "ld %[u], X\n\t"
+      "st Z, %[u]\n\t"  // the head: the next free one
+      "ldd %[u], Z+1\n\t"
+      "dec %[u]\n\t"
+      "std Z+1, %[u]\n\t"
       "movw r30, r26\n\t"
-      "st Z, %[region]\n\t"  // a root of its own
+      // a root of its own with this run's statistics (no sums to add to)
+      "st Z, %[region]\n\t"
       "std Z+1, %[object]\n\t"
-      "std Z+2, __zero_reg__\n\t"
-      "std Z+3, __zero_reg__\n\t"
-      "std Z+4, __zero_reg__\n\t"
-      "std Z+5, __zero_reg__\n\t"
-      "std Z+6, __zero_reg__\n\t"
-      "std Z+7, __zero_reg__\n\t"
-      "std Z+8, __zero_reg__\n\t"
-      "std Z+9, __zero_reg__\n\t"
-      "ldi %[t], 0xFF\n\t"
-      "std Z+10, %[t]\n\t"
-      "std Z+11, __zero_reg__\n\t"
-      "std Z+12, %[y]\n\t"  // y_min: its first line is this one
-      "ldi %[t], 1\n\t"
-      "std Z+14, %[t]\n\t"  // in use
-      "rjmp 10f\n"
+      "std Y+3, %[region]\n\t"
+      "std Z+2, %[t]\n\t"
+      "std Z+3, __zero_reg__\n\t"  // pixels
+      "std Z+4, %A[acc]\n\t"
+      "std Z+5, %B[acc]\n\t"
+      "std Z+6, __zero_reg__\n\t"  // sum_x
+      "mul %[t], %[y]\n\t"
+      "std Z+7, r0\n\t"
+      "std Z+8, r1\n\t"
+      "clr r1\n\t"
+      "std Z+9, __zero_reg__\n\t"  // sum_y
+      "std Z+10, %[start]\n\t"
+      "std Z+11, %[last]\n\t"
+      "std Z+12, %[y]\n\t"
+      "std Z+13, %[y]\n\t"
+      "std Z+14, %[stamp]\n\t"
+      "rjmp 11f\n"
       "9:\n\t"  // none free: the run is counted, in no region
       "subi r30, lo8(-(%[dropped]))\n\t"
       "sbci r31, hi8(-(%[dropped]))\n\t"
@@ -257,32 +396,25 @@ __attribute__((noinline)) bool connect_runs(RegionState& s, Run* runs, uint8_t c
       "clr r1\n"
       "10:\n\t"  // the run goes into region Z
       "std Y+3, %[region]\n\t"
-      "ldd %[t], Y+1\n\t"  // length
       "ldd %[u], Z+2\n\t"
       "add %[u], %[t]\n\t"
       "std Z+2, %[u]\n\t"
+      "brcc 14f\n\t"  // a high byte only when carried into (rarely)
       "ldd %[u], Z+3\n\t"
-      "adc %[u], __zero_reg__\n\t"
-      "std Z+3, %[u]\n\t"  // pixels
-      "mov %[u], %[t]\n\t"
-      "dec %[u]\n\t"
-      "mul %[u], %[t]\n\t"
-      "movw %[acc], r0\n\t"
-      "lsr %B[acc]\n\t"
-      "ror %A[acc]\n\t"  // length (length - 1) / 2
-      "mul %[t], %[start]\n\t"
-      "add %A[acc], r0\n\t"
-      "adc %B[acc], r1\n\t"  // + length x start: the sum of x over the run
-      "clr r1\n\t"
+      "inc %[u]\n\t"
+      "std Z+3, %[u]\n"  // pixels
+      "14:\n\t"
       "ldd %[u], Z+4\n\t"
       "add %[u], %A[acc]\n\t"
       "std Z+4, %[u]\n\t"
       "ldd %[u], Z+5\n\t"
       "adc %[u], %B[acc]\n\t"
       "std Z+5, %[u]\n\t"
+      "brcc 15f\n\t"
       "ldd %[u], Z+6\n\t"
-      "adc %[u], __zero_reg__\n\t"
-      "std Z+6, %[u]\n\t"  // sum_x
+      "inc %[u]\n\t"
+      "std Z+6, %[u]\n"  // sum_x
+      "15:\n\t"
       "mul %[t], %[y]\n\t"
       "ldd %[u], Z+7\n\t"
       "add %[u], r0\n\t"
@@ -291,9 +423,11 @@ __attribute__((noinline)) bool connect_runs(RegionState& s, Run* runs, uint8_t c
       "adc %[u], r1\n\t"
       "std Z+8, %[u]\n\t"
       "clr r1\n\t"  // eor: the carry stays
+      "brcc 16f\n\t"
       "ldd %[u], Z+9\n\t"
-      "adc %[u], __zero_reg__\n\t"
-      "std Z+9, %[u]\n\t"  // sum_y
+      "inc %[u]\n\t"
+      "std Z+9, %[u]\n"  // sum_y
+      "16:\n\t"
       "ldd %[u], Z+10\n\t"
       "cp %[start], %[u]\n\t"
       "brsh 12f\n\t"
@@ -328,14 +462,16 @@ __attribute__((noinline)) bool connect_runs(RegionState& s, Run* runs, uint8_t c
       "22:\n\t"
       "clr r1\n\t"
       "ret\n"
-      "99:"
+      "99:\n\t"
+      "pop r29\n\t"
+      "pop r28"
       : [count] "+r"(count), [first] "+r"(first_above), [merged] "+r"(merged), [start] "=&r"(start),
         [last] "=&r"(last), [object] "=&r"(object), [region] "=&d"(region), [t] "=&d"(t), [u] "=&d"(u),
-        [acc] "=&r"(acc), [chain] "+x"(runs)
-      : [above_end] "r"(static_cast<uint8_t>(reinterpret_cast<uintptr_t>(above_end))), [regions] "r"(regions), [y] "r"(s.line), [stamp] "r"(region_stamp(s.line)), [fifteen] "r"(static_cast<uint8_t>(15)),
+        [acc] "=&r"(acc), [chain] "+x"(chain)
+      : [above_end] "r"(above_end), [regions] "r"(regions), [y] "r"(y), [stamp] "r"(stamp), [fifteen] "r"(fifteen),
         [free_head] "i"(offsetof(RegionState, free_head) - offsetof(RegionState, regions)),
         [dropped] "i"(offsetof(RegionState, dropped_regions) - offsetof(RegionState, free_head))
-      : "r28", "r29", "r30", "r31", "memory");
+      : "r30", "r31", "memory");
   return merged != 0;
 }
 #else
@@ -429,24 +565,83 @@ __attribute__((noinline, optimize("O2"))) bool connect_runs(RegionState& s, Run*
 // they can finish now: they are visited through those runs (in their
 // order, x), not by a pass over all 20 regions every line (some 400
 // cycles); a touched region carries this line's stamp (region_stamp).
-inline void close_line(RegionState& s, Run* runs, uint8_t count, const Run* above,
-                                          uint8_t above_count, bool merged) {
-  if (merged) {
-    for (uint8_t i = 0; i < kMaxRegions; ++i) {
-      if (s.regions[i].flags & kInUse) s.regions[i].father = root_of(s, i);
-    }
-    for (uint8_t i = 0; i < count; ++i) {
-      if (runs[i].region != kNoRegion) runs[i].region = s.regions[runs[i].region].father;
-    }
-    for (uint8_t i = 0; i < kMaxRegions; ++i) {
-      Region& r = s.regions[i];
-      if ((r.flags & kInUse) && r.father != i) {
-        absorb(s.regions[r.father], r);
-        free_region(s, i);
-      }
+#if defined(__AVR__)
+// close_line's walk on the AVR: the region of the next run from `at` (a
+// run's region field; `left` runs to go) that is in use and carries no
+// stamp of this line, both moved past it; kNoRegion when none is left.
+inline uint8_t next_finished(const uint8_t*& at, uint8_t& left, const Region* regions, uint8_t stamp) {
+  static_assert(offsetof(Run, region) == 3 && offsetof(Region, flags) == 14, "next_finished's offsets");
+  const uint8_t* p = at;
+  uint8_t n = left, i, f, fifteen;
+  asm volatile(
+      "ldi %[fifteen], 15\n\t"
+      "tst %[n]\n\t"
+      "breq 3f\n"
+      "1:\n\t"
+      "ld %[i], X\n\t"
+      "adiw r26, 4\n\t"
+      "cpi %[i], 0xFF\n\t"
+      "breq 2f\n\t"  // a run in no region
+      "mul %[i], %[fifteen]\n\t"
+      "movw r30, r0\n\t"
+      "clr r1\n\t"
+      "add r30, %A[regions]\n\t"
+      "adc r31, %B[regions]\n\t"
+      "ldd %[f], Z+14\n\t"
+      "cp %[f], %[stamp]\n\t"
+      "breq 2f\n\t"  // a run of this line went into it
+      "sbrc %[f], 0\n\t"
+      "rjmp 4f\n"  // in use (a region merged away this line is free already)
+      "2:\n\t"
+      "dec %[n]\n\t"
+      "brne 1b\n"
+      "3:\n\t"
+      "ldi %[i], 0xFF\n\t"
+      "rjmp 5f\n"
+      "4:\n\t"
+      "dec %[n]\n"
+      "5:"
+      : "+x"(p), [n] "+r"(n), [i] "=&d"(i), [f] "=&r"(f), [fifteen] "=&d"(fifteen)
+      : [regions] "r"(regions), [stamp] "r"(stamp)
+      : "r30", "r31", "memory");  // reads the regions free_region() just wrote
+  at = p;
+  left = n;
+  return i;
+}
+#endif
+
+// The physical merge, out of the frame loop (a line in ten merges: its
+// code there cost the other lines registers).
+__attribute__((noinline)) void physical_merge(RegionState& s, Run* runs, uint8_t count) {
+  for (uint8_t i = 0; i < kMaxRegions; ++i) {
+    if (s.regions[i].flags & kInUse) s.regions[i].father = root_of(s, i);
+  }
+  for (uint8_t i = 0; i < count; ++i) {
+    if (runs[i].region != kNoRegion) runs[i].region = s.regions[runs[i].region].father;
+  }
+  for (uint8_t i = 0; i < kMaxRegions; ++i) {
+    Region& r = s.regions[i];
+    if ((r.flags & kInUse) && r.father != i) {
+      absorb(s.regions[r.father], r);
+      free_region(s, i);
     }
   }
+}
+
+inline void close_line(RegionState& s, Run* runs, uint8_t count, const Run* above,
+                                          uint8_t above_count, bool merged) {
+  if (merged) physical_merge(s, runs, count);
   const uint8_t stamp = region_stamp(s.line);
+#if defined(__AVR__)
+  const uint8_t* at = &above->region;
+  uint8_t left = above_count;
+  for (;;) {
+    const uint8_t i = next_finished(at, left, s.regions, stamp);
+    if (i == kNoRegion) break;
+    report(s, s.regions[i]);
+    free_region(s, i);
+  }
+#else
   for (const Run* k = above; k != above + above_count; ++k) {
     const uint8_t i = k->region;
     if (i == kNoRegion) continue;
@@ -457,17 +652,30 @@ inline void close_line(RegionState& s, Run* runs, uint8_t count, const Run* abov
     report(s, *r);
     free_region(s, i);
   }
+#endif
 }
 
 }  // namespace
 
+// No memset of the 615 B (3,000 cycles on the AVR): what a frame reads is
+// set here or before it is read - a run when its line is encoded, every
+// field of a region when it is taken from the FILO, a result when kept.
 void regions_begin_frame(RegionState& s, const RegionSettings& settings) {
-  memset(&s, 0, sizeof s);
-  s.min_pixels = settings.min_pixels;
+  s.run_count[0] = 0;
+  s.run_count[1] = 0;
+  s.previous = 0;
+  s.line = 0;
   // FILO: index 0 comes out first.
-  for (uint8_t i = 0; i < kMaxRegions; ++i) s.regions[i].father = static_cast<uint8_t>(i + 1 < kMaxRegions ? i + 1 : kNoRegion);
+  for (uint8_t i = 0; i < kMaxRegions; ++i) {
+    s.regions[i].father = static_cast<uint8_t>(i + 1 < kMaxRegions ? i + 1 : kNoRegion);
+    s.regions[i].flags = 0;
+  }
   s.free_head = 0;
   s.free_count = kMaxRegions;
+  s.result_count = 0;
+  s.dropped_runs = 0;
+  s.dropped_regions = 0;
+  s.min_pixels = settings.min_pixels > 1 ? settings.min_pixels : 1;  // 0 and 1 keep every region
 }
 
 void regions_add_line(RegionState& s, const uint8_t* classes) {

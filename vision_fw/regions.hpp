@@ -44,7 +44,8 @@ constexpr uint8_t kRegionInUse = 1;  // not in the free FILO
 // A region's flags once a run of line y went into it: in use, y + 1 in the
 // upper seven bits. "A run of this line belongs to it" is then one compare,
 // and nothing has to clear the mark after the line; the stamps grow with y.
-constexpr uint8_t region_stamp(uint8_t y) { return static_cast<uint8_t>(((y + 1) << 1) | kRegionInUse); }
+// (y + 1) << 1 | 1 = 2y + 3, in 8 bits (avr-gcc kept the shift in 16).
+constexpr uint8_t region_stamp(uint8_t y) { return static_cast<uint8_t>(static_cast<uint8_t>(y + y) + 2 + kRegionInUse); }
 static_assert(kImageHeight < 127, "a line's stamp fits in seven bits");
 
 // A finished region as reported: centroid rounded to the pixel.
@@ -76,8 +77,13 @@ struct RegionState {
 };
 
 void regions_begin_frame(RegionState& s, const RegionSettings& settings);
+// The half of the RLE buffer the next line's runs go into: free until
+// regions_add_line() encodes that line, so READ Line may leave the line's
+// block hints there (run_encoder.hpp).
+inline Run* regions_next_runs(RegionState& s) { return s.runs[s.previous ^ 1]; }
 // One line of kImageWidth classes, top to bottom; lines past kImageHeight
-// are ignored.
+// are ignored. On the AVR the line's block hints must be in
+// regions_next_runs(s) (READ Line leaves them there: run_encoder.hpp).
 void regions_add_line(RegionState& s, const uint8_t* classes);
 // Finishes every region still growing; the results are then complete.
 void regions_end_frame(RegionState& s);

@@ -66,7 +66,7 @@ void wait_frame() {
   FeedCursor::next_line(*feed) = 0;
 }
 
-bool read_line(uint8_t* classes, const uint8_t* lut) {
+bool read_line(uint8_t* classes, const uint8_t* lut, uint8_t*) {
   Feed* feed = current_feed();
   const uint8_t* bytes = nullptr;
   if (feed) {
