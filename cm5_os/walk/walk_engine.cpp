@@ -110,6 +110,11 @@ struct BumpTable<Fix16> {
   static Fix16 sine(Fix16 u) { return sin_pi_unit(u); }
 };
 
+// The lateral catch's flags (WalkEngine::caught_).
+constexpr uint8_t kCatchStance = 1;   // this step: pushed towards the stance side
+constexpr uint8_t kCatchSwing = 2;    // this step: pushed towards the swing side
+constexpr uint8_t kCatchOutward = 4;  // this step: the swing leg steps out after a stance-side catch
+
 inline Side other(Side s) { return s == Side::kLeft ? Side::kRight : Side::kLeft; }
 inline uint8_t index(Side s) { return s == Side::kLeft ? 0 : 1; }
 
@@ -117,7 +122,7 @@ inline uint8_t index(Side s) { return s == Side::kLeft ? 0 : 1; }
 
 template <typename Real>
 WalkEngine<Real>::WalkEngine(const WalkParameters<Real>& p)
-    : p_(p), v_{0, 0, 0}, gate_(0), crouched_(0), waited_(0), last_corners_(0), pushed_(0), tilt_{0, 0}, rate_{0, 0}, theta_rate_(0),
+    : p_(p), v_{0, 0, 0}, gate_(0), crouched_(0), waited_(0), last_corners_(0), pushed_(0), caught_(0), tilt_{0, 0}, rate_{0, 0}, theta_rate_(0),
       ref_rate_(0), phase_for_{-1, -1, -1, -1, -1}, per_dt_(0), per_period_(0), per_swing_end_(1), phase_step_(0),
       crouch_step_(0), gate_step_(0), from_{}, last_{} {
   bump_.start();
@@ -214,6 +219,7 @@ void WalkEngine<Real>::exchange_legs(const WalkInput<Real>& in) {
   last_corners_ = 0;
   ++state_.steps;
   if (pushed_ != 0) --pushed_;
+  caught_ = (caught_ & kCatchStance) ? kCatchOutward : 0;
   if (state_.stance == Side::kLeft) frontal_limiter_.end_cycle(p_.frontal_smoothing);
 }
 
@@ -274,6 +280,7 @@ void WalkEngine<Real>::control(PhaseTerms& t) {
     t.stance_shortening = scaled(dl * shortening_per_m_, in);
   }
   t.side_step = 0;
+  t.reach = 0;
   if (p_.gyro_damping) {
     // Falling forward (pitch rate +): the toes down push the body back;
     // falling right (roll rate +): the sole's right edge down pushes it left.
@@ -327,6 +334,21 @@ void WalkEngine<Real>::control(PhaseTerms& t) {
   state_.swing_landing = t.landing;
   Real clearance = p_.clearance;
   if (p_.frontal_limit) clearance = frontal_limiter_.clearance(p_.frontal_gain, p_.clearance_min, p_.clearance_max);
+  if (p_.catch_tilt > 0 && gate_ >= 1) {
+    // The lateral catch: the roll ahead towards the stance side (rolled
+    // left is roll -, the left swing leg goes out with leg roll +).
+    const bool stance_left = state_.stance == Side::kLeft;
+    const Real ahead = tilt_[1] + p_.catch_lead * rate_[1];
+    const Real toward = stance_left ? -ahead : ahead;
+    if (toward > p_.catch_tilt) caught_ |= kCatchStance;
+    if (toward < -p_.catch_tilt) caught_ |= kCatchSwing;
+    if (caught_ & kCatchStance) {
+      clearance = 0;  // the swing foot straight down
+      t.reach = p_.catch_reach;
+      t.shift += stance_left ? p_.catch_shift : -p_.catch_shift;
+    }
+    if (caught_ & (kCatchSwing | kCatchOutward)) t.side_step += stance_left ? -p_.catch_step : p_.catch_step;
+  }
   t.clearance = scaled(clearance, gate_);
   state_.clearance = t.clearance;
 }
@@ -353,7 +375,7 @@ void WalkEngine<Real>::leg_pattern(Side side, const PhaseTerms& t) {
     q.foot_roll = scaled(f.foot_roll, t.rest_s) + t.stance_foot_roll;
   } else {
     q.leg_pitch = mix(f.leg_pitch, t.landing, swing_s);
-    q.shortening = mix(f.shortening, t.crouch, swing_s) + scaled(t.clearance, t.lift);
+    q.shortening = mix(f.shortening, t.crouch, swing_s) + scaled(t.clearance, t.lift) - t.reach;
     if (p_.swing_level != 0) {
       // Levelled: the pelvis is tilted by the trunk's pitch (about +y) and
       // roll (lean right = about +x); the sole turns back by as much.
@@ -416,7 +438,9 @@ void WalkEngine<Real>::step(const WalkInput<Real>& in, WalkOutput<Real>& out) {
     bump_.stop();
     waited_ += in.dt;
   }
-  if (step_ends(p_.contact_sync && gate_ > 0, p_.sync, state_.phase, waited_, swing_contact)) exchange_legs(in);
+  // A caught step (the lateral catch) ends at the strike whatever the phase.
+  const bool caught = (caught_ & (kCatchStance | kCatchSwing)) != 0 && swing_contact;
+  if (caught || step_ends(p_.contact_sync && gate_ > 0, p_.sync, state_.phase, waited_, swing_contact)) exchange_legs(in);
   walk_part_done(WalkPart::kControllers);  // 7.5.1
   PhaseTerms terms;
   phase_terms(terms);

@@ -106,6 +106,19 @@ struct WalkParameters {
   // push_tilt 0 = always (that costs the walk's speed).
   Real upright = Real(0);
   Real push_tilt = Real(0);
+  // Beyond the thesis: the lateral catch (docs/walking.md). A trunk whose
+  // roll catch_lead s ahead (roll + catch_lead x its rate) is past
+  // catch_tilt (rad, beyond the walk's own rocking) is pushed:
+  // towards the stance side the swing foot comes straight down (no
+  // clearance, 8.3.1: the shortened swing leg bounds the frontal fall) and
+  // its strike ends the step at any phase, the next swing leg steps out by
+  // catch_step (rad of leg roll) to where the body goes; towards the swing
+  // side that foot lands out by catch_step. 0 = off.
+  Real catch_tilt = Real(0);
+  Real catch_lead = Real(0.1);
+  Real catch_step = Real(0.2);
+  Real catch_reach = Real(0);  // rad less shortening of the caught swing leg: its foot reaches down
+  Real catch_shift = Real(0);  // rad of leg roll: the hips back from the stance foot while caught
   bool frontal_limit = true;
   Real frontal_gain = Real(1.551);    // rad of clearance per rad of peak-to-peak
   Real frontal_smoothing = Real(0.3);
@@ -168,7 +181,7 @@ class WalkEngine {
     Real roll_step, yaw_step, crouch, lean, shift;  // shift: the lateral COM shift's leg roll now
     // The controllers' (control()).
     Real stance_foot_pitch, stance_foot_roll, stance_shortening;  // rad on the stance leg
-    Real landing, side_step, clearance;                           // rad for the swing leg
+    Real landing, side_step, clearance, reach;                    // rad for the swing leg
   };
   void phase_terms(PhaseTerms& t);
   void control(PhaseTerms& t);
@@ -183,6 +196,7 @@ class WalkEngine {
   Real waited_;        // s at phase 1 waiting for the strike
   uint8_t last_corners_;  // swing sole corners down in the last reading
   uint8_t pushed_;        // steps left of the push reflex (push_tilt), in last_corners_'s padding
+  uint8_t caught_;        // the lateral catch's flags (kCatch*), in the same padding
   Real leg_length_;    // m, hip to ankle at the crouch
   Real inverse_length_;  // 1 / m
   Real tilt_[2];       // the last trunk pitch and roll from the IMU (rad)

@@ -54,7 +54,8 @@ const char* const kWalkColumns[] = {"walk_phase", "walk_stance_left", "walk_thet
                                     "walk_swing_landing_deg", "walk_clearance_deg", "walk_vx_mps",
                                     "left_foot_x_m", "left_foot_y_m", "right_foot_x_m", "right_foot_y_m",
                                     "com_along_m", "left_foot_along_m", "right_foot_along_m",
-                                    "walk_energy_error", "walk_step_length_m", "walk_step_foot_height_m"};
+                                    "walk_energy_error", "walk_step_length_m", "walk_step_foot_height_m",
+                                    "imu_pitch_rate_dps", "imu_roll_rate_dps"};
 
 const char* const kPlayColumns[] = {"ekf_x_m",  "ekf_y_m",       "ekf_theta_deg", "ball_x_m",     "ball_y_m",
                                     "ball_known", "model_ball_x_m", "model_ball_y_m", "role",        "behaviour",
@@ -302,6 +303,8 @@ int run_robot(const Options& options, RobotRunResult* result) {
         row.push_back(walker->energy_error());
         row.push_back(step_length);
         row.push_back(step_foot_height);
+        row.push_back(reading.imu_pitch_rate_dps);
+        row.push_back(reading.imu_roll_rate_dps);
       }
       if (player) {
         const ::world::WorldModel& w = player->world_model();

@@ -43,6 +43,11 @@ const NamedParameter kNamed[] = {
     {"capture_roll_max", &walk::WalkParameters<double>::capture_roll_max},
     {"upright", &walk::WalkParameters<double>::upright},
     {"push_tilt", &walk::WalkParameters<double>::push_tilt},
+    {"catch_tilt", &walk::WalkParameters<double>::catch_tilt},
+    {"catch_lead", &walk::WalkParameters<double>::catch_lead},
+    {"catch_step", &walk::WalkParameters<double>::catch_step},
+    {"catch_reach", &walk::WalkParameters<double>::catch_reach},
+    {"catch_shift", &walk::WalkParameters<double>::catch_shift},
     {"step_gain", &walk::WalkParameters<double>::step_gain},
     {"step_control", nullptr},  // energy (fig. 7.11) or angle (eq. 7.29)
     {"energy_gain", &walk::WalkParameters<double>::energy_gain},
