@@ -14,6 +14,7 @@
 #include "host/sim/robot_rig.hpp"
 #include "host/sim/robot_run.hpp"
 #include "host/sim/robot_script.hpp"
+#include "host/world/robot_world.hpp"
 #include "mcu/dxl/protocol.hpp"
 
 namespace {
@@ -45,6 +46,46 @@ TEST(Robot, Fumanoid2009StandsThirtySecondsWithTorqueOnThroughAPush) {
   EXPECT_LT(r.trunk_distance_m, 0.02);  // it did not walk or slide away
   EXPECT_EQ(r.bus_errors, 0u);
   EXPECT_EQ(r.failed_transactions, 0u);
+}
+
+// --push T:FX,FY,FZ[:robot] is what it says: 2 N s is 2 N s of the whole
+// robot's momentum (0.45 m/s of its 4.4 kg's centre of mass, thesis table
+// 2.6), given in the one physics step at T, along the robot's own heading
+// with :robot. The COM's velocity step by step (0.5 ms) around the push.
+TEST(Robot, APushGivesTheWholeRobotItsImpulseAlongItsHeading) {
+  mcu::host::Scheduler scheduler;
+  host::world::RobotModel model;
+  ASSERT_TRUE(host::world::robot_model("fumanoid2009", model));
+  const double yaw = 0.6;  // rad: the robot's x is the field's (0.83, 0.56)
+  host::world::RobotWorld world(scheduler, model, 1, host::world::Physics::kDefaultStep, {}, {0.0, 0.0, yaw});
+  host::world::Push push{0.0200, {0.0, 2.0, 0.0}};  // to the robot's left
+  push.robot_frame = true;
+  world.add_push(push);
+  world.start();
+  const double h = host::world::Physics::kDefaultStep, mass = model.total_mass();
+  double com[60][3];
+  for (int k = 0; k < 60; ++k) {  // 10 ms to 40 ms
+    scheduler.run_until(mcu::host::kS / 100 + static_cast<mcu::host::Time>(k) * mcu::host::kS / 2000);
+    world.robot().centre_of_mass(com[k]);
+  }
+  int at = -1;
+  double jump[3] = {0, 0, 0}, largest = 0;
+  for (int k = 1; k + 2 < 60; ++k) {
+    double d[3], size = 0;
+    for (int i = 0; i < 3; ++i) {
+      d[i] = ((com[k + 2][i] - com[k + 1][i]) - (com[k][i] - com[k - 1][i])) / h;
+      size += d[i] * d[i];
+    }
+    if (size > largest) largest = size, at = k, jump[0] = d[0], jump[1] = d[1], jump[2] = d[2];
+  }
+  ASSERT_GE(at, 0);
+  EXPECT_NEAR(mass, 4.4, 1e-9);
+  // Momentum given: 2 N s to the left of a robot facing 0.6 rad.
+  EXPECT_NEAR(mass * jump[0], -2.0 * std::sin(yaw), 0.06);
+  EXPECT_NEAR(mass * jump[1], 2.0 * std::cos(yaw), 0.06);
+  EXPECT_NEAR(mass * jump[2], 0.0, 0.06);
+  // In one step, at 20 ms: the velocity before and after it are the steps'.
+  EXPECT_NEAR(10.0 + at * 0.5, 20.0, 1.01) << "ms";
 }
 
 TEST(Robot, Fumanoid2009FallsWithTorqueOffUnderTheSamePush) {
