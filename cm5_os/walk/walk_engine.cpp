@@ -139,7 +139,7 @@ WalkEngine<Real>::WalkEngine(const WalkParameters<Real>& p)
   inverse_length_ = 1 / leg_length_;
   stance_kin_ = converted<Real>(stance_kinematics(crouch, p_.geometry));
   angle_for_[0] = angle_for_[1] = angle_for_[2] = -1;  // no speed yet: taken at the first step
-  a_ = b_ = 0;
+  a_ = b_ = width_now_ = 0;
 }
 
 template <typename Real>
@@ -240,6 +240,11 @@ void WalkEngine<Real>::phase_terms(PhaseTerms& t) {
     if (v_[0] != angle_for_[0] || T != angle_for_[2]) {
       a_ = atan_small(v_[0] * T * Real(0.5) * inverse_length_);
       ref_rate_ = 2 * a_ * per_period_;  // 2 A / T
+      width_now_ = 0;
+      if (p_.width != 0) {
+        const Real over = km::fabs(v_[0]) - p_.width_vx;
+        width_now_ = over <= 0 ? p_.width : p_.width * km::clamp(Real(1) - p_.width_fade * over, Real(0), Real(1));
+      }
     }
     if (v_[1] != angle_for_[1] || T != angle_for_[2]) b_ = atan_small(v_[1] * T * inverse_length_);
     angle_for_[0] = v_[0];
@@ -280,7 +285,6 @@ void WalkEngine<Real>::control(PhaseTerms& t) {
     t.stance_shortening = scaled(dl * shortening_per_m_, in);
   }
   t.side_step = 0;
-  t.reach = 0;
   if (p_.gyro_damping) {
     // Falling forward (pitch rate +): the toes down push the body back;
     // falling right (roll rate +): the sole's right edge down pushes it left.
@@ -340,13 +344,11 @@ void WalkEngine<Real>::control(PhaseTerms& t) {
     const bool stance_left = state_.stance == Side::kLeft;
     const Real ahead = tilt_[1] + p_.catch_lead * rate_[1];
     const Real toward = stance_left ? -ahead : ahead;
-    if (toward > p_.catch_tilt) caught_ |= kCatchStance;
-    if (toward < -p_.catch_tilt) caught_ |= kCatchSwing;
-    if (caught_ & kCatchStance) {
-      clearance = 0;  // the swing foot straight down
-      t.reach = p_.catch_reach;
-      t.shift += stance_left ? p_.catch_shift : -p_.catch_shift;
-    }
+    // Walking sideways the body rocks further by the side step's angle.
+    const Real level = p_.catch_tilt + km::fabs(b_);
+    if (toward > level && !(caught_ & kCatchOutward)) caught_ |= kCatchStance;
+    if (toward < -level) caught_ |= kCatchSwing;
+    if (caught_ & kCatchStance) clearance = 0;  // the swing foot straight down
     if (caught_ & (kCatchSwing | kCatchOutward)) t.side_step += stance_left ? -p_.catch_step : p_.catch_step;
   }
   t.clearance = scaled(clearance, gate_);
@@ -375,7 +377,7 @@ void WalkEngine<Real>::leg_pattern(Side side, const PhaseTerms& t) {
     q.foot_roll = scaled(f.foot_roll, t.rest_s) + t.stance_foot_roll;
   } else {
     q.leg_pitch = mix(f.leg_pitch, t.landing, swing_s);
-    q.shortening = mix(f.shortening, t.crouch, swing_s) + scaled(t.clearance, t.lift) - t.reach;
+    q.shortening = mix(f.shortening, t.crouch, swing_s) + scaled(t.clearance, t.lift);
     if (p_.swing_level != 0) {
       // Levelled: the pelvis is tilted by the trunk's pitch (about +y) and
       // roll (lean right = about +x); the sole turns back by as much.
@@ -457,11 +459,14 @@ void WalkEngine<Real>::step(const WalkInput<Real>& in, WalkOutput<Real>& out) {
     Real* servo = out.joints[s];
     servo[0] = p.hip_yaw;
     servo[1] = p.leg_roll;
+    // The feet apart by `width` (the left leg out with roll +), in with
+    // the crouch; the sole stays parallel to the pelvis.
+    if (width_now_ != 0) servo[1] += s == 0 ? scaled(width_now_, crouched_) : -scaled(width_now_, crouched_);
     servo[2] = p.leg_pitch - p.shortening;
     if (terms.lean != 0) servo[2] -= terms.lean;
     servo[3] = servo[4] = p.shortening;
     servo[5] = p.foot_pitch - p.leg_pitch - p.shortening;
-    servo[6] = p.foot_roll - p.leg_roll;
+    servo[6] = p.foot_roll - servo[1];
     out.shoulder_pitch[s] = -p_.arm_swing * p.leg_pitch;
   }
   walk_part_done(WalkPart::kJoints);

@@ -106,19 +106,28 @@ struct WalkParameters {
   // push_tilt 0 = always (that costs the walk's speed).
   Real upright = Real(0);
   Real push_tilt = Real(0);
+  // The feet apart (thesis 8.1, fig. 8.1: the frontal model's leg opening
+  // angle alpha): both leg rolls out by `width` (rad) at the crouch, the
+  // soles kept parallel to the pelvis. A wider opening loses more of the
+  // frontal energy at each strike (eq. 7.7's cos^2 alpha in the frontal
+  // plane) and puts the stance foot's outer edge further from the COM:
+  // what a push towards the stance side has to get over (docs/walking.md).
+  // Past width_vx (m/s) it narrows by width_fade per m/s (the wider stance
+  // rocks further at speed: at 0.6 m/s it is gone).
+  Real width = Real(0);
+  Real width_vx = Real(0.3), width_fade = Real(3.33);
   // Beyond the thesis: the lateral catch (docs/walking.md). A trunk whose
   // roll catch_lead s ahead (roll + catch_lead x its rate) is past
-  // catch_tilt (rad, beyond the walk's own rocking) is pushed:
-  // towards the stance side the swing foot comes straight down (no
-  // clearance, 8.3.1: the shortened swing leg bounds the frontal fall) and
-  // its strike ends the step at any phase, the next swing leg steps out by
-  // catch_step (rad of leg roll) to where the body goes; towards the swing
-  // side that foot lands out by catch_step. 0 = off.
+  // catch_tilt (rad; walking sideways plus the side step's angle: the
+  // walk's own rocking stays below it) is pushed. Towards the stance side
+  // the swing foot comes straight down (no clearance: 8.3.1's shortened
+  // swing leg bounds the frontal fall) and its strike ends the step at any
+  // phase; the next swing leg, on the side the body goes, steps out by
+  // catch_step (rad of leg roll). Towards the swing side that foot lands
+  // out by catch_step and its strike ends the step. catch_tilt 0 = off.
   Real catch_tilt = Real(0);
-  Real catch_lead = Real(0.1);
-  Real catch_step = Real(0.2);
-  Real catch_reach = Real(0);  // rad less shortening of the caught swing leg: its foot reaches down
-  Real catch_shift = Real(0);  // rad of leg roll: the hips back from the stance foot while caught
+  Real catch_lead = Real(0.15);  // s
+  Real catch_step = Real(0.3);   // rad
   bool frontal_limit = true;
   Real frontal_gain = Real(1.551);    // rad of clearance per rad of peak-to-peak
   Real frontal_smoothing = Real(0.3);
@@ -181,7 +190,7 @@ class WalkEngine {
     Real roll_step, yaw_step, crouch, lean, shift;  // shift: the lateral COM shift's leg roll now
     // The controllers' (control()).
     Real stance_foot_pitch, stance_foot_roll, stance_shortening;  // rad on the stance leg
-    Real landing, side_step, clearance, reach;                    // rad for the swing leg
+    Real landing, side_step, clearance;                           // rad for the swing leg
   };
   void phase_terms(PhaseTerms& t);
   void control(PhaseTerms& t);
@@ -209,6 +218,7 @@ class WalkEngine {
   // The step's half angle A and sideways angle b (atan2) for the ramped
   // speeds they were last taken for: taken again only when these change.
   Real angle_for_[3], a_, b_;
+  Real width_now_;  // rad, `width` at this speed (taken with A)
   // 1 / dt, 1 / T, 1 / swing_end, the phase's step dt / T and the crouch's
   // and the gate's ramp steps, taken again only when dt, T, swing_end,
   // crouch_time or start_time change.

@@ -43,11 +43,12 @@ const NamedParameter kNamed[] = {
     {"capture_roll_max", &walk::WalkParameters<double>::capture_roll_max},
     {"upright", &walk::WalkParameters<double>::upright},
     {"push_tilt", &walk::WalkParameters<double>::push_tilt},
+    {"width", &walk::WalkParameters<double>::width},
+    {"width_vx", &walk::WalkParameters<double>::width_vx},
+    {"width_fade", &walk::WalkParameters<double>::width_fade},
     {"catch_tilt", &walk::WalkParameters<double>::catch_tilt},
     {"catch_lead", &walk::WalkParameters<double>::catch_lead},
     {"catch_step", &walk::WalkParameters<double>::catch_step},
-    {"catch_reach", &walk::WalkParameters<double>::catch_reach},
-    {"catch_shift", &walk::WalkParameters<double>::catch_shift},
     {"step_gain", &walk::WalkParameters<double>::step_gain},
     {"step_control", nullptr},  // energy (fig. 7.11) or angle (eq. 7.29)
     {"energy_gain", &walk::WalkParameters<double>::energy_gain},
@@ -167,6 +168,10 @@ bool walk_parameters(const std::string& off, const std::string& set, walk::WalkP
   }
   if (!(p.step_period > 0.05) || !(p.start_time > 0) || !(p.crouch_time > 0)) {
     error = "--walk-set: step_period must be over 0.05 s and start_time positive";
+    return false;
+  }
+  if (!(p.width >= 0 && p.width <= 0.3) || !(p.width_fade >= 0) || !(p.catch_tilt >= 0) || !(p.catch_lead >= 0)) {
+    error = "--walk-set: width must be 0 to 0.3 rad, width_fade, catch_tilt and catch_lead not negative";
     return false;
   }
   return true;

@@ -142,6 +142,34 @@ TEST(WalkRobot, TheUprightLandingCatchesASidePushFromTheRight) {
   EXPECT_GT(r.pushes[0].max_tilt_deg, 8.0);  // past push_tilt: the reflex was on
 }
 
+// The push-ready settings (--walk-set width=0.15,catch_tilt=0.26, off by
+// default: docs/walking.md): the feet apart and the lateral catch. 2 N s to
+// the robot's left in a left stance (towards the stance foot: the defaults'
+// hardest side) and to its right, at 0.3 m/s; the defaults fall under both.
+host::RobotRunResult pushed_sideways(const std::string& walk_set, double time_s, double impulse_ns) {
+  host::Options o = walk(0.3, 0, 0, 7.5);
+  o.walk_set = walk_set;
+  push_sideways(o, time_s, impulse_ns);
+  host::RobotRunResult r;
+  EXPECT_EQ(host::run_robot(o, &r), 0);
+  EXPECT_EQ(r.pushes.size(), 1u);
+  return r;
+}
+
+TEST(WalkRobot, TheWideStanceAndTheLateralCatchSurviveSidePushesTheDefaultsDoNot) {
+  const char* ready = "width=0.15,catch_tilt=0.26";
+  for (double impulse : {2.0, -2.0}) {
+    const double t = impulse > 0 ? 5.05 : 5.15;  // both in the left stance from 5.0 s
+    host::RobotRunResult defaults = pushed_sideways("", t, impulse);
+    EXPECT_TRUE(defaults.fell) << impulse << " N s: the defaults fall";
+    EXPECT_GE(defaults.fell_at_s, t);
+    host::RobotRunResult r = pushed_sideways(ready, t, impulse);
+    ASSERT_EQ(r.pushes.size(), 1u);
+    EXPECT_TRUE(r.pushes[0].survived) << impulse << " N s at " << t << " s: fell at " << r.fell_at_s << " s";
+    EXPECT_GT(r.pushes[0].max_tilt_deg, 5.0);  // it was a push
+  }
+}
+
 TEST(WalkRobot, WithoutTheGyroTermsTheSameSidePushFellsIt) {
   // The walk's push rule is what saves it: with the gyro terms off the
   // walk itself holds at 0.2 m/s, but not through the same push.
@@ -187,6 +215,14 @@ TEST(WalkRobot, BadWalkOptionsAreRefusedClearly) {
   testing::internal::CaptureStderr();
   EXPECT_EQ(host::run_robot(o), 1);
   EXPECT_NE(testing::internal::GetCapturedStderr().find("step_control is energy"), std::string::npos);
+  o.walk_set = "width=0.5";  // rad: the feet 30 cm further apart
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(host::run_robot(o), 1);
+  EXPECT_NE(testing::internal::GetCapturedStderr().find("width must be 0 to 0.3 rad"), std::string::npos);
+  o.walk_set = "catch_tilt=-0.1";
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(host::run_robot(o), 1);
+  EXPECT_NE(testing::internal::GetCapturedStderr().find("catch_tilt and catch_lead not negative"), std::string::npos);
   o.walk_set.clear();
   o.robot = "bioloid2007";  // 6 servos a leg
   testing::internal::CaptureStderr();

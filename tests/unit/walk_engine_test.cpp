@@ -204,6 +204,82 @@ TEST(WalkEngine, SidewaysAndTurningStepsLeadWithTheLegOnThatSide) {
   EXPECT_NEAR(left_yaw, 0.5 * engine.parameters().step_period, 0.01);
 }
 
+// The lateral catch (catch_tilt, off by default): the trunk rolled left
+// past catch_tilt in a left stance at phase 0.3 (a push towards the stance
+// foot); the right swing foot comes down to the crouch at once, its strike
+// ends the step long before sync_min_phase, and the next swing leg, the
+// left, steps out by catch_step. Off, the same roll and strike change
+// nothing. And `width` rolls the legs apart with the soles level.
+struct Caught {
+  double knee_after;   // the right (swing) leg's knee servo 0.1 s after the roll
+  double phase_ended;  // the phase the step ended at
+  double left_roll;    // the left leg's hip roll goal at the next step's end (rad)
+};
+Caught roll_in_a_left_stance(double catch_tilt) {
+  walk::WalkParameters<double> p = open_loop();
+  p.contact_sync = true;
+  p.catch_tilt = catch_tilt;
+  walk::WalkEngine<double> engine(p);
+  engine.set_command({0.2, 0, 0});
+  walk::WalkInput<double> in;
+  in.imu_valid = true;
+  walk::WalkOutput<double> o{};
+  Caught c{0, -1, 0};
+  int phase_of_roll = -1;  // cycles since the roll
+  for (int k = 0; k < 800; ++k) {
+    const walk::WalkState<double>& st = engine.state();
+    if (phase_of_roll < 0 && k > 400 && st.stance == Side::kLeft && st.phase > 0.3 && st.phase < 0.34) phase_of_roll = 0;
+    const bool rolled = phase_of_roll >= 0 && c.phase_ended < 0;
+    in.trunk_roll = rolled ? -0.35 : 0.0;
+    in.roll_rate = rolled ? -1.0 : 0.0;
+    // The right foot down from 0.03 s after the roll (phase 0.42).
+    in.contacts = rolled && phase_of_roll >= 3 ? 0xF0 : 0;
+    const double phase = st.phase;
+    const Side stance = st.stance;
+    engine.step(in, o);
+    if (phase_of_roll >= 0) {
+      if (phase_of_roll == 10) c.knee_after = o.joints[1][3];
+      if (c.phase_ended < 0 && rolled && engine.state().stance != stance) c.phase_ended = phase;
+      if (c.phase_ended >= 0 && engine.state().stance == Side::kRight && engine.state().phase > 0.95) {
+        c.left_roll = o.joints[0][1];
+        break;
+      }
+      ++phase_of_roll;
+    }
+    if (phase_of_roll > 60 && c.phase_ended < 0) break;  // not caught
+  }
+  return c;
+}
+
+TEST(WalkEngine, TheLateralCatchPutsTheSwingFootDownAndStepsOut) {
+  walk::WalkParameters<double> p;
+  const Caught on = roll_in_a_left_stance(0.26);
+  EXPECT_NEAR(on.knee_after, p.crouch, 0.02) << "the swing foot down to the crouch, no clearance";
+  ASSERT_GE(on.phase_ended, 0.0);
+  EXPECT_LT(on.phase_ended, 0.48) << "the strike ended the step before sync_min_phase";
+  EXPECT_NEAR(on.left_roll, p.catch_step, 0.03) << "the next swing leg out by catch_step";
+  const Caught off = roll_in_a_left_stance(0.0);
+  EXPECT_GT(off.knee_after, p.crouch + 0.1) << "off: the swing leg still lifted";
+  // Off, the strike ends the step only at sync_min_phase (the phase is the
+  // one before the exchange's cycle: 0.59 + 0.037).
+  EXPECT_GT(off.phase_ended, p.sync.min_phase - 0.04) << "off: no early end";
+  // The same roll short of catch_tilt (0.35 + 0.15 x 1 rad/s ahead) is no push.
+  EXPECT_GT(roll_in_a_left_stance(0.6).phase_ended, p.sync.min_phase - 0.04);
+
+  walk::WalkParameters<double> wide = open_loop();
+  wide.width = 0.1;
+  walk::WalkEngine<double> a(open_loop()), b(wide);
+  a.set_command({0.2, 0, 0});
+  b.set_command({0.2, 0, 0});
+  std::vector<Sample> sa = run(a, 4.0), sb = run(b, 4.0);
+  for (std::size_t k = sa.size() - 50; k < sa.size(); ++k) {
+    EXPECT_NEAR(sb[k].joints[0][1] - sa[k].joints[0][1], 0.1, 1e-9);   // left out (+)
+    EXPECT_NEAR(sb[k].joints[1][1] - sa[k].joints[1][1], -0.1, 1e-9);  // right out (-)
+    for (int side = 0; side < 2; ++side)  // the soles parallel to the pelvis still
+      EXPECT_NEAR(sb[k].joints[side][1] + sb[k].joints[side][6], sa[k].joints[side][1] + sa[k].joints[side][6], 1e-9);
+  }
+}
+
 TEST(WalkEngine, StopsSmoothlyAndStandsInTheCrouch) {
   walk::WalkEngine<double> engine(open_loop());
   engine.set_command({0.3, 0, 0});
