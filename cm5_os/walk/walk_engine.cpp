@@ -140,6 +140,7 @@ WalkEngine<Real>::WalkEngine(const WalkParameters<Real>& p)
   stance_kin_ = converted<Real>(stance_kinematics(crouch, p_.geometry));
   angle_for_[0] = angle_for_[1] = angle_for_[2] = -1;  // no speed yet: taken at the first step
   a_ = b_ = width_now_ = 0;
+  width_for_[0] = width_for_[1] = -1;
 }
 
 template <typename Real>
@@ -240,16 +241,22 @@ void WalkEngine<Real>::phase_terms(PhaseTerms& t) {
     if (v_[0] != angle_for_[0] || T != angle_for_[2]) {
       a_ = atan_small(v_[0] * T * Real(0.5) * inverse_length_);
       ref_rate_ = 2 * a_ * per_period_;  // 2 A / T
-      width_now_ = 0;
-      if (p_.width != 0) {
-        const Real over = km::fabs(v_[0]) - p_.width_vx;
-        width_now_ = over <= 0 ? p_.width : p_.width * km::clamp(Real(1) - p_.width_fade * over, Real(0), Real(1));
-      }
+
     }
     if (v_[1] != angle_for_[1] || T != angle_for_[2]) b_ = atan_small(v_[1] * T * inverse_length_);
     angle_for_[0] = v_[0];
     angle_for_[1] = v_[1];
     angle_for_[2] = T;
+  }
+  if (v_[0] != width_for_[0] || v_[2] != width_for_[1]) {
+    // The stance narrows with the speed and the turn (width_vx, width_fade, width_per_yaw).
+    width_for_[0] = v_[0];
+    width_for_[1] = v_[2];
+    width_now_ = 0;
+    if (p_.width != 0) {
+      const Real over = km::fabs(v_[0]) + p_.width_per_yaw * km::fabs(v_[2]) - p_.width_vx;
+      width_now_ = over <= 0 ? p_.width : p_.width * km::clamp(Real(1) - p_.width_fade * over, Real(0), Real(1));
+    }
   }
   const Real c = v_[2] * T;
   // The lead step of a sideways step or a turn is the one whose swing leg

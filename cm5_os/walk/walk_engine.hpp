@@ -112,10 +112,11 @@ struct WalkParameters {
   // frontal energy at each strike (eq. 7.7's cos^2 alpha in the frontal
   // plane) and puts the stance foot's outer edge further from the COM:
   // what a push towards the stance side has to get over (docs/walking.md).
-  // Past width_vx (m/s) it narrows by width_fade per m/s (the wider stance
-  // rocks further at speed: at 0.6 m/s it is gone).
-  Real width = Real(0);
-  Real width_vx = Real(0.3), width_fade = Real(3.33);
+  // Past width_vx (m/s, a turn's rad/s counting width_per_yaw m/s) it
+  // narrows by width_fade per m/s (the wider stance rocks further at speed
+  // and turns badly).
+  Real width = Real(0.15);
+  Real width_vx = Real(0.3), width_fade = Real(6.67), width_per_yaw = Real(0.6);  // m/s, per m/s, m/s per rad/s
   // Beyond the thesis: the lateral catch (docs/walking.md). A trunk whose
   // roll catch_lead s ahead (roll + catch_lead x its rate) is past
   // catch_tilt (rad; walking sideways plus the side step's angle: the
@@ -125,7 +126,7 @@ struct WalkParameters {
   // phase; the next swing leg, on the side the body goes, steps out by
   // catch_step (rad of leg roll). Towards the swing side that foot lands
   // out by catch_step and its strike ends the step. catch_tilt 0 = off.
-  Real catch_tilt = Real(0);
+  Real catch_tilt = Real(0.26);
   Real catch_lead = Real(0.15);  // s
   Real catch_step = Real(0.3);   // rad
   bool frontal_limit = true;
@@ -218,7 +219,8 @@ class WalkEngine {
   // The step's half angle A and sideways angle b (atan2) for the ramped
   // speeds they were last taken for: taken again only when these change.
   Real angle_for_[3], a_, b_;
-  Real width_now_;  // rad, `width` at this speed (taken with A)
+  Real width_now_;     // rad, `width` at this speed and turn
+  Real width_for_[2];  // the vx and vyaw it was taken for
   // 1 / dt, 1 / T, 1 / swing_end, the phase's step dt / T and the crouch's
   // and the gate's ramp steps, taken again only when dt, T, swing_end,
   // crouch_time or start_time change.

@@ -46,6 +46,7 @@ const NamedParameter kNamed[] = {
     {"width", &walk::WalkParameters<double>::width},
     {"width_vx", &walk::WalkParameters<double>::width_vx},
     {"width_fade", &walk::WalkParameters<double>::width_fade},
+    {"width_per_yaw", &walk::WalkParameters<double>::width_per_yaw},
     {"catch_tilt", &walk::WalkParameters<double>::catch_tilt},
     {"catch_lead", &walk::WalkParameters<double>::catch_lead},
     {"catch_step", &walk::WalkParameters<double>::catch_step},

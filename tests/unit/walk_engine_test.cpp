@@ -204,7 +204,7 @@ TEST(WalkEngine, SidewaysAndTurningStepsLeadWithTheLegOnThatSide) {
   EXPECT_NEAR(left_yaw, 0.5 * engine.parameters().step_period, 0.01);
 }
 
-// The lateral catch (catch_tilt, off by default): the trunk rolled left
+// The lateral catch (catch_tilt): the trunk rolled left
 // past catch_tilt in a left stance at phase 0.3 (a push towards the stance
 // foot); the right swing foot comes down to the crouch at once, its strike
 // ends the step long before sync_min_phase, and the next swing leg, the
@@ -219,6 +219,7 @@ Caught roll_in_a_left_stance(double catch_tilt) {
   walk::WalkParameters<double> p = open_loop();
   p.contact_sync = true;
   p.catch_tilt = catch_tilt;
+  p.width = 0;  // the step out alone
   walk::WalkEngine<double> engine(p);
   engine.set_command({0.2, 0, 0});
   walk::WalkInput<double> in;
@@ -266,9 +267,10 @@ TEST(WalkEngine, TheLateralCatchPutsTheSwingFootDownAndStepsOut) {
   // The same roll short of catch_tilt (0.35 + 0.15 x 1 rad/s ahead) is no push.
   EXPECT_GT(roll_in_a_left_stance(0.6).phase_ended, p.sync.min_phase - 0.04);
 
-  walk::WalkParameters<double> wide = open_loop();
+  walk::WalkParameters<double> narrow = open_loop(), wide = open_loop();
+  narrow.width = 0;
   wide.width = 0.1;
-  walk::WalkEngine<double> a(open_loop()), b(wide);
+  walk::WalkEngine<double> a(narrow), b(wide);
   a.set_command({0.2, 0, 0});
   b.set_command({0.2, 0, 0});
   std::vector<Sample> sa = run(a, 4.0), sb = run(b, 4.0);
@@ -288,10 +290,11 @@ TEST(WalkEngine, StopsSmoothlyAndStandsInTheCrouch) {
   std::vector<Sample> s = run(engine, 4.0);
   EXPECT_DOUBLE_EQ(engine.state().vx, 0.0);
   EXPECT_DOUBLE_EQ(engine.state().gate, 0.0);
-  // Both legs back at the crouch, level, still.
+  // Both legs back at the crouch, level, still, the feet apart by `width`.
   const Sample& last = s.back();
   for (int side = 0; side < 2; ++side) {
-    EXPECT_NEAR(last.joints[side][1], 0.0, 1e-3);
+    EXPECT_NEAR(last.joints[side][1], side == 0 ? engine.parameters().width : -engine.parameters().width, 1e-3);
+    EXPECT_NEAR(last.joints[side][1] + last.joints[side][6], 0.0, 1e-3);  // the sole level
     EXPECT_NEAR(last.joints[side][3], engine.parameters().crouch, 1e-3);
     EXPECT_NEAR(last.joints[side][3], s[s.size() - 2].joints[side][3], 1e-6);
   }
