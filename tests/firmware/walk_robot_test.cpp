@@ -54,7 +54,7 @@ TEST(WalkRobot, WalksWithTheEnergyFeedbackStepLengthControl) {
   // 0.3 m/s, no fall, even steps (measured 0.323 m/s, steps 0.103 m, 6 mm
   // from one to the next), and the energy error really moves the landing.
   host::Options o = walk(0.3, 0, 0, 10.0);
-  o.walk_set = "step_control=energy";
+  o.walk_set = "step_control=energy,width=0,catch_tilt=0";  // the narrow walk it was tuned on
   host::RobotRunResult r;
   ASSERT_EQ(host::run_robot(o, &r), 0);
   EXPECT_FALSE(r.fell) << "at " << r.fell_at_s << " s";
@@ -76,7 +76,7 @@ TEST(WalkRobot, WithAConstantStepTimeTheLegsExchangeBeforeTheSwingFootIsDown) {
   // reproduced: docs/walking.md's walk_const_step.)
   host::Options open = walk(0.3, 0, 0, 10.0), synced = open;
   open.walk_off = "sync";
-  open.walk_set = synced.walk_set = "step_gain=1";
+  open.walk_set = synced.walk_set = "step_gain=1,width=0,catch_tilt=0";  // the narrow walk, as measured
   host::RobotRunResult a, b;
   ASSERT_EQ(host::run_robot(open, &a), 0);
   ASSERT_EQ(host::run_robot(synced, &b), 0);
