@@ -115,7 +115,7 @@ struct WalkParameters {
   // Past width_vx (m/s, a turn's rad/s counting width_per_yaw m/s) it
   // narrows by width_fade per m/s (the wider stance rocks further at speed
   // and turns badly).
-  Real width = Real(0.15);
+  Real width = Real(0);
   Real width_vx = Real(0.3), width_fade = Real(6.67), width_per_yaw = Real(0.6);  // m/s, per m/s, m/s per rad/s
   // Beyond the thesis: the lateral catch (docs/walking.md). A trunk whose
   // roll catch_lead s ahead (roll + catch_lead x its rate) is past
@@ -126,7 +126,7 @@ struct WalkParameters {
   // phase; the next swing leg, on the side the body goes, steps out by
   // catch_step (rad of leg roll). Towards the swing side that foot lands
   // out by catch_step and its strike ends the step. catch_tilt 0 = off.
-  Real catch_tilt = Real(0.26);
+  Real catch_tilt = Real(0);
   Real catch_lead = Real(0.15);  // s
   Real catch_step = Real(0.3);   // rad
   bool frontal_limit = true;

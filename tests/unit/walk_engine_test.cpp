@@ -290,11 +290,12 @@ TEST(WalkEngine, StopsSmoothlyAndStandsInTheCrouch) {
   std::vector<Sample> s = run(engine, 4.0);
   EXPECT_DOUBLE_EQ(engine.state().vx, 0.0);
   EXPECT_DOUBLE_EQ(engine.state().gate, 0.0);
-  // Both legs back at the crouch, level, still, the feet apart by `width`.
+  // Both legs back at the crouch, level, still; `width` gone with the
+  // stepping.
   const Sample& last = s.back();
   for (int side = 0; side < 2; ++side) {
-    EXPECT_NEAR(last.joints[side][1], side == 0 ? engine.parameters().width : -engine.parameters().width, 1e-3);
-    EXPECT_NEAR(last.joints[side][1] + last.joints[side][6], 0.0, 1e-3);  // the sole level
+    EXPECT_NEAR(last.joints[side][1], 0.0, 1e-3);
+    EXPECT_NEAR(last.joints[side][6], 0.0, 1e-3);
     EXPECT_NEAR(last.joints[side][3], engine.parameters().crouch, 1e-3);
     EXPECT_NEAR(last.joints[side][3], s[s.size() - 2].joints[side][3], 1e-6);
   }

@@ -104,6 +104,7 @@ struct Loop {
   walk::WalkEngine<Real> engine;
   walk::WalkInput<Real> in;
   walk::WalkOutput<Real> out{};
+  double pushed_roll = 0;  // rad on the IMU's roll (and 3 x it on its rate), both feet down
 
   void step(int k, double vx, double vy, double vyaw) {
     walk::WalkCommand<Real> c;
@@ -121,6 +122,11 @@ struct Loop {
     const uint8_t stance = engine.state().stance == walk::Side::kLeft ? 0 : 1;
     in.contacts = static_cast<uint8_t>(0x0F << (4 * stance));
     if (engine.state().phase >= Real(0.9)) in.contacts = 0xFF;
+    if (pushed_roll != 0) {
+      in.trunk_roll = in.trunk_roll + Real(pushed_roll);
+      in.roll_rate = in.roll_rate + Real(3 * pushed_roll);
+      in.contacts = 0xFF;
+    }
     engine.step(in, out);
     for (int s = 0; s < 2; ++s)
       for (int j = 0; j < walk::kLegServos; ++j) in.joints[s][j] = out.joints[s][j];
@@ -147,6 +153,38 @@ TEST(WalkFix16, TheEngineInFix16FollowsTheDoubleEngineWithin2Mrad) {
   EXPECT_GE(exact.engine.state().steps, 40u) << "it walked";
   // Measured 1.25 mrad (a sideways step's end); without ramp_step's extra
   // step the walk starts a cycle late and it is 5.0.
+  EXPECT_LT(worst, 2e-3) << "rad, the largest difference of any goal in any cycle";
+}
+
+TEST(WalkFix16, TheWideStanceAndTheLateralCatchInFix16FollowTheDoubleOnes) {
+  // --walk-set width=0.15,catch_tilt=0.26 on the ATmega128's type: the
+  // feet apart (narrowing with the speed) and two pushes' rolls, to the
+  // left and to the right, that the catch takes (the strike of the caught
+  // step ends it early), in the same cycles and within 2 mrad as in double.
+  Loop<Fix16> fixed;
+  Loop<double> exact;
+  fixed.engine.parameters().width = Fix16(0.15);
+  fixed.engine.parameters().catch_tilt = Fix16(0.26);
+  exact.engine.parameters().width = 0.15;
+  exact.engine.parameters().catch_tilt = 0.26;
+  double worst = 0;
+  int early = 0;  // exchanges before sync_min_phase: caught steps
+  for (int k = 0; k < 1000; ++k) {
+    const double vx = k < 600 ? 0.3 : 0.45;
+    const double roll = k >= 400 && k < 405 ? -0.3 : (k >= 700 && k < 705 ? 0.3 : 0.0);
+    fixed.pushed_roll = exact.pushed_roll = roll;
+    const uint32_t steps = exact.engine.state().steps;
+    const double phase = exact.engine.state().phase;
+    fixed.step(k, vx, 0, 0);
+    exact.step(k, vx, 0, 0);
+    if (exact.engine.state().steps != steps && phase < 0.55) ++early;
+    ASSERT_EQ(fixed.engine.state().steps, exact.engine.state().steps) << "cycle " << k;
+    for (int s = 0; s < 2; ++s)
+      for (int j = 0; j < walk::kLegServos; ++j)
+        worst = std::max(worst, std::fabs(d(fixed.out.joints[s][j]) - exact.out.joints[s][j]));
+  }
+  EXPECT_GE(early, 1) << "the catch took a push";
+  EXPECT_GE(exact.engine.state().steps, 25u) << "it walked";
   EXPECT_LT(worst, 2e-3) << "rad, the largest difference of any goal in any cycle";
 }
 
