@@ -54,7 +54,7 @@ TEST(WalkRobot, WalksWithTheEnergyFeedbackStepLengthControl) {
   // 0.3 m/s, no fall, even steps (measured 0.323 m/s, steps 0.103 m, 6 mm
   // from one to the next), and the energy error really moves the landing.
   host::Options o = walk(0.3, 0, 0, 10.0);
-  o.walk_set = "step_control=energy,width=0,catch_tilt=0";  // the narrow walk it was tuned on
+  o.walk_set = "step_control=energy";
   host::RobotRunResult r;
   ASSERT_EQ(host::run_robot(o, &r), 0);
   EXPECT_FALSE(r.fell) << "at " << r.fell_at_s << " s";
@@ -76,7 +76,7 @@ TEST(WalkRobot, WithAConstantStepTimeTheLegsExchangeBeforeTheSwingFootIsDown) {
   // reproduced: docs/walking.md's walk_const_step.)
   host::Options open = walk(0.3, 0, 0, 10.0), synced = open;
   open.walk_off = "sync";
-  open.walk_set = synced.walk_set = "step_gain=1,width=0,catch_tilt=0";  // the narrow walk, as measured
+  open.walk_set = synced.walk_set = "step_gain=1";
   host::RobotRunResult a, b;
   ASSERT_EQ(host::run_robot(open, &a), 0);
   ASSERT_EQ(host::run_robot(synced, &b), 0);
@@ -142,11 +142,11 @@ TEST(WalkRobot, TheUprightLandingCatchesASidePushFromTheRight) {
   EXPECT_GT(r.pushes[0].max_tilt_deg, 8.0);  // past push_tilt: the reflex was on
 }
 
-// The feet apart and the lateral catch (width 0.15, catch_tilt 0.26, the
-// defaults: docs/walking.md): 2 N s to the robot's left in a left stance
-// (towards the stance foot, the narrow walk's hardest side) and to its
-// right, at 0.3 m/s; the narrow walk without the catch (width=0,
-// catch_tilt=0, the defaults before) falls under both.
+// The push-ready settings (--walk-set width=0.15,catch_tilt=0.26, off by
+// default: docs/walking.md): the feet apart and the lateral catch. 2 N s to
+// the robot's left in a left stance (towards the stance foot: the
+// defaults' hardest side) and to its right, at 0.3 m/s; the defaults fall
+// under both.
 host::RobotRunResult pushed_sideways(const std::string& walk_set, double time_s, double impulse_ns) {
   host::Options o = walk(0.3, 0, 0, 7.5);
   o.walk_set = walk_set;
@@ -157,13 +157,13 @@ host::RobotRunResult pushed_sideways(const std::string& walk_set, double time_s,
   return r;
 }
 
-TEST(WalkRobot, TheWideStanceAndTheLateralCatchSurviveSidePushesTheNarrowWalkDoesNot) {
+TEST(WalkRobot, TheWideStanceAndTheLateralCatchSurviveSidePushesTheDefaultsDoNot) {
   for (double impulse : {2.0, -2.0}) {
-    const double t = impulse > 0 ? 5.05 : 5.15;  // both in the left stance from 5.0 s
-    host::RobotRunResult narrow = pushed_sideways("width=0,catch_tilt=0", t, impulse);
-    EXPECT_TRUE(narrow.fell) << impulse << " N s: the narrow walk falls";
-    EXPECT_GE(narrow.fell_at_s, t);
-    host::RobotRunResult r = pushed_sideways("", t, impulse);
+    const double t = 5.15;  // in the left stance from 5.0 s: the left foot's side, then the right's
+    host::RobotRunResult defaults = pushed_sideways("", t, impulse);
+    EXPECT_TRUE(defaults.fell) << impulse << " N s: the defaults fall";
+    EXPECT_GE(defaults.fell_at_s, t);
+    host::RobotRunResult r = pushed_sideways("width=0.15,catch_tilt=0.26", t, impulse);
     ASSERT_EQ(r.pushes.size(), 1u);
     EXPECT_TRUE(r.pushes[0].survived) << impulse << " N s at " << t << " s: fell at " << r.fell_at_s << " s";
     EXPECT_GT(r.pushes[0].max_tilt_deg, 5.0);  // it was a push
