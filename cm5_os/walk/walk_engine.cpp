@@ -466,11 +466,10 @@ void WalkEngine<Real>::step(const WalkInput<Real>& in, WalkOutput<Real>& out) {
     Real* servo = out.joints[s];
     servo[0] = p.hip_yaw;
     servo[1] = p.leg_roll;
-    // The feet apart by `width` (the left leg out with roll +) while
-    // stepping (in and out with the gate: standing, the motions' keyframes
-    // find the feet where they expect them); the sole stays parallel to the
-    // pelvis.
-    if (width_now_ != 0) servo[1] += s == 0 ? scaled(width_now_, gate_) : -scaled(width_now_, gate_);
+    // The feet apart by `width` (the left leg out with roll +), in with the
+    // crouch; the sole stays parallel to the pelvis. (In and out with the
+    // stepping's gate instead, the push-ready walk fell at 4 s on seed 1.)
+    if (width_now_ != 0) servo[1] += s == 0 ? scaled(width_now_, crouched_) : -scaled(width_now_, crouched_);
     servo[2] = p.leg_pitch - p.shortening;
     if (terms.lean != 0) servo[2] -= terms.lean;
     servo[3] = servo[4] = p.shortening;

@@ -159,7 +159,7 @@ host::RobotRunResult pushed_sideways(const std::string& walk_set, double time_s,
 
 TEST(WalkRobot, TheWideStanceAndTheLateralCatchSurviveSidePushesTheDefaultsDoNot) {
   for (double impulse : {2.0, -2.0}) {
-    const double t = 5.15;  // in the left stance from 5.0 s: the left foot's side, then the right's
+    const double t = impulse > 0 ? 5.05 : 5.15;  // both in the left stance from 5.0 s
     host::RobotRunResult defaults = pushed_sideways("", t, impulse);
     EXPECT_TRUE(defaults.fell) << impulse << " N s: the defaults fall";
     EXPECT_GE(defaults.fell_at_s, t);

@@ -290,8 +290,7 @@ TEST(WalkEngine, StopsSmoothlyAndStandsInTheCrouch) {
   std::vector<Sample> s = run(engine, 4.0);
   EXPECT_DOUBLE_EQ(engine.state().vx, 0.0);
   EXPECT_DOUBLE_EQ(engine.state().gate, 0.0);
-  // Both legs back at the crouch, level, still; `width` gone with the
-  // stepping.
+  // Both legs back at the crouch, level, still.
   const Sample& last = s.back();
   for (int side = 0; side < 2; ++side) {
     EXPECT_NEAR(last.joints[side][1], 0.0, 1e-3);
