@@ -241,7 +241,6 @@ void WalkEngine<Real>::phase_terms(PhaseTerms& t) {
     if (v_[0] != angle_for_[0] || T != angle_for_[2]) {
       a_ = atan_small(v_[0] * T * Real(0.5) * inverse_length_);
       ref_rate_ = 2 * a_ * per_period_;  // 2 A / T
-
     }
     if (v_[1] != angle_for_[1] || T != angle_for_[2]) b_ = atan_small(v_[1] * T * inverse_length_);
     angle_for_[0] = v_[0];
@@ -249,7 +248,8 @@ void WalkEngine<Real>::phase_terms(PhaseTerms& t) {
     angle_for_[2] = T;
   }
   if (v_[0] != width_for_[0] || v_[2] != width_for_[1]) {
-    // The stance narrows with the speed and the turn (width_vx, width_fade, width_per_yaw).
+    // The stance narrows with the speed and the turn (width_vx, width_fade,
+    // width_per_yaw); taken again only when vx or vyaw moves.
     width_for_[0] = v_[0];
     width_for_[1] = v_[2];
     width_now_ = 0;
