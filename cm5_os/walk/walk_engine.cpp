@@ -110,6 +110,11 @@ struct BumpTable<Fix16> {
   static Fix16 sine(Fix16 u) { return sin_pi_unit(u); }
 };
 
+// The lateral catch's flags (WalkEngine::caught_).
+constexpr uint8_t kCatchStance = 1;   // this step: pushed towards the stance side
+constexpr uint8_t kCatchSwing = 2;    // this step: pushed towards the swing side
+constexpr uint8_t kCatchOutward = 4;  // this step: the swing leg steps out after a stance-side catch
+
 inline Side other(Side s) { return s == Side::kLeft ? Side::kRight : Side::kLeft; }
 inline uint8_t index(Side s) { return s == Side::kLeft ? 0 : 1; }
 
@@ -117,7 +122,7 @@ inline uint8_t index(Side s) { return s == Side::kLeft ? 0 : 1; }
 
 template <typename Real>
 WalkEngine<Real>::WalkEngine(const WalkParameters<Real>& p)
-    : p_(p), v_{0, 0, 0}, gate_(0), crouched_(0), waited_(0), last_corners_(0), pushed_(0), tilt_{0, 0}, rate_{0, 0}, theta_rate_(0),
+    : p_(p), v_{0, 0, 0}, gate_(0), crouched_(0), waited_(0), last_corners_(0), pushed_(0), caught_(0), tilt_{0, 0}, rate_{0, 0}, theta_rate_(0),
       ref_rate_(0), phase_for_{-1, -1, -1, -1, -1}, per_dt_(0), per_period_(0), per_swing_end_(1), phase_step_(0),
       crouch_step_(0), gate_step_(0), from_{}, last_{} {
   bump_.start();
@@ -134,7 +139,8 @@ WalkEngine<Real>::WalkEngine(const WalkParameters<Real>& p)
   inverse_length_ = 1 / leg_length_;
   stance_kin_ = converted<Real>(stance_kinematics(crouch, p_.geometry));
   angle_for_[0] = angle_for_[1] = angle_for_[2] = -1;  // no speed yet: taken at the first step
-  a_ = b_ = 0;
+  a_ = b_ = width_now_ = 0;
+  width_for_[0] = width_for_[1] = -1;
 }
 
 template <typename Real>
@@ -214,6 +220,7 @@ void WalkEngine<Real>::exchange_legs(const WalkInput<Real>& in) {
   last_corners_ = 0;
   ++state_.steps;
   if (pushed_ != 0) --pushed_;
+  caught_ = (caught_ & kCatchStance) ? kCatchOutward : 0;
   if (state_.stance == Side::kLeft) frontal_limiter_.end_cycle(p_.frontal_smoothing);
 }
 
@@ -239,6 +246,17 @@ void WalkEngine<Real>::phase_terms(PhaseTerms& t) {
     angle_for_[0] = v_[0];
     angle_for_[1] = v_[1];
     angle_for_[2] = T;
+  }
+  if (v_[0] != width_for_[0] || v_[2] != width_for_[1]) {
+    // The stance narrows with the speed and the turn (width_vx, width_fade,
+    // width_per_yaw); taken again only when vx or vyaw moves.
+    width_for_[0] = v_[0];
+    width_for_[1] = v_[2];
+    width_now_ = 0;
+    if (p_.width != 0) {
+      const Real over = km::fabs(v_[0]) + p_.width_per_yaw * km::fabs(v_[2]) - p_.width_vx;
+      width_now_ = over <= 0 ? p_.width : p_.width * km::clamp(Real(1) - p_.width_fade * over, Real(0), Real(1));
+    }
   }
   const Real c = v_[2] * T;
   // The lead step of a sideways step or a turn is the one whose swing leg
@@ -327,6 +345,19 @@ void WalkEngine<Real>::control(PhaseTerms& t) {
   state_.swing_landing = t.landing;
   Real clearance = p_.clearance;
   if (p_.frontal_limit) clearance = frontal_limiter_.clearance(p_.frontal_gain, p_.clearance_min, p_.clearance_max);
+  if (p_.catch_tilt > 0 && gate_ >= 1) {
+    // The lateral catch: the roll ahead towards the stance side (rolled
+    // left is roll -, the left swing leg goes out with leg roll +).
+    const bool stance_left = state_.stance == Side::kLeft;
+    const Real ahead = tilt_[1] + p_.catch_lead * rate_[1];
+    const Real toward = stance_left ? -ahead : ahead;
+    // Walking sideways the body rocks further by the side step's angle.
+    const Real level = p_.catch_tilt + km::fabs(b_);
+    if (toward > level && !(caught_ & kCatchOutward)) caught_ |= kCatchStance;
+    if (toward < -level) caught_ |= kCatchSwing;
+    if (caught_ & kCatchStance) clearance = 0;  // the swing foot straight down
+    if (caught_ & (kCatchSwing | kCatchOutward)) t.side_step += stance_left ? -p_.catch_step : p_.catch_step;
+  }
   t.clearance = scaled(clearance, gate_);
   state_.clearance = t.clearance;
 }
@@ -416,7 +447,9 @@ void WalkEngine<Real>::step(const WalkInput<Real>& in, WalkOutput<Real>& out) {
     bump_.stop();
     waited_ += in.dt;
   }
-  if (step_ends(p_.contact_sync && gate_ > 0, p_.sync, state_.phase, waited_, swing_contact)) exchange_legs(in);
+  // A caught step (the lateral catch) ends at the strike whatever the phase.
+  const bool caught = (caught_ & (kCatchStance | kCatchSwing)) != 0 && swing_contact;
+  if (caught || step_ends(p_.contact_sync && gate_ > 0, p_.sync, state_.phase, waited_, swing_contact)) exchange_legs(in);
   walk_part_done(WalkPart::kControllers);  // 7.5.1
   PhaseTerms terms;
   phase_terms(terms);
@@ -433,11 +466,15 @@ void WalkEngine<Real>::step(const WalkInput<Real>& in, WalkOutput<Real>& out) {
     Real* servo = out.joints[s];
     servo[0] = p.hip_yaw;
     servo[1] = p.leg_roll;
+    // The feet apart by `width` (the left leg out with roll +), in with the
+    // crouch; the sole stays parallel to the pelvis. (In and out with the
+    // stepping's gate instead, the push-ready walk fell at 4 s on seed 1.)
+    if (width_now_ != 0) servo[1] += s == 0 ? scaled(width_now_, crouched_) : -scaled(width_now_, crouched_);
     servo[2] = p.leg_pitch - p.shortening;
     if (terms.lean != 0) servo[2] -= terms.lean;
     servo[3] = servo[4] = p.shortening;
     servo[5] = p.foot_pitch - p.leg_pitch - p.shortening;
-    servo[6] = p.foot_roll - p.leg_roll;
+    servo[6] = p.foot_roll - servo[1];
     out.shoulder_pitch[s] = -p_.arm_swing * p.leg_pitch;
   }
   walk_part_done(WalkPart::kJoints);
