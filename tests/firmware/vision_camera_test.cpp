@@ -17,6 +17,7 @@
 
 #include "host/bus/pty_bridge.hpp"
 #include "support/child_process.hpp"
+#include "support/camera_startup.hpp"
 
 #include "host/vision/bus_regions.hpp"
 #include "host/vision/camera_registers.hpp"
@@ -34,17 +35,12 @@ using host::vision::CameraRegisters;
 using mcu::host::kMs;
 namespace reg = vision_fw::reg;
 
-// The start-up table (vision_fw/camera_config.cpp, docs/vision_fw.md).
-const std::vector<CameraRegisters::Write> kStartup = {
-    {0x12, 0x80}, {0x12, 0x24}, {0x13, 0x21}, {0x14, 0x24}, {0x11, 0x01},
-    {0x17, 0x40}, {0x18, 0xE2}, {0x19, 0x11}, {0x1A, 0x86},
-};
-
 class VisionCamera : public VisionModuleOnBus {
  protected:
   void SetUp() override {
     feed.set_frame_filter([this](std::vector<uint8_t>& stream) { camera.apply(stream); });
     module = std::make_unique<mcu::host::Mcu>(scheduler, vision_fw_firmware, "vision", 512);
+    vision_fw::camera::set_feed(*module, &feed);  // the module's own camera
     module->attach(bus);
     module->attach_twi(&camera);
     module->power_on();
@@ -76,7 +72,7 @@ class VisionCamera : public VisionModuleOnBus {
 };
 
 TEST_F(VisionCamera, SendsTheStartUpTableAtPowerOnThenReadsCameraRegister) {
-  EXPECT_EQ(camera.writes(), kStartup);
+  EXPECT_EQ(camera.writes(), test::expected_camera_startup());
   EXPECT_EQ(camera.reg(CameraRegisters::kComB), 0x21);
   EXPECT_EQ(camera.reg(CameraRegisters::kComC), 0x24);
   EXPECT_EQ(camera.reg(CameraRegisters::kClock), 0x01);
@@ -89,7 +85,7 @@ TEST_F(VisionCamera, SendsTheStartUpTableAtPowerOnThenReadsCameraRegister) {
   module->power_off();
   module->power_on();
   run_for(5 * kMs);
-  EXPECT_EQ(camera.writes(), kStartup);
+  EXPECT_EQ(camera.writes(), test::expected_camera_startup());
   EXPECT_EQ(camera.reg(CameraRegisters::kBrightness), 0x80);
 }
 

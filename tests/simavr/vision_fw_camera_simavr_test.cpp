@@ -21,6 +21,7 @@
 #include "host/vision/camera_registers.hpp"
 #include "host/vision/frame_regions.hpp"
 #include "host/vision/simavr_frames.hpp"
+#include "support/camera_startup.hpp"
 #include "support/region_keys.hpp"
 #include "vision_fw/colour_lut.hpp"
 #include "vision_fw/control_table.hpp"
@@ -30,12 +31,6 @@ namespace {
 using host::vision::CameraRegisters;
 using mcu::host::kMs;
 namespace reg = vision_fw::reg;
-
-// The start-up table (vision_fw/camera_config.cpp, docs/vision_fw.md).
-const std::vector<CameraRegisters::Write> kStartup = {
-    {0x12, 0x80}, {0x12, 0x24}, {0x13, 0x21}, {0x14, 0x24}, {0x11, 0x01},
-    {0x17, 0x40}, {0x18, 0xE2}, {0x19, 0x11}, {0x1A, 0x86},
-};
 
 class SimavrVisionCamera : public ::testing::Test {
  protected:
@@ -108,7 +103,7 @@ class SimavrVisionCamera : public ::testing::Test {
 };
 
 TEST_F(SimavrVisionCamera, SendsTheStartUpTableAtResetThenReadsCameraRegister) {
-  EXPECT_EQ(camera.writes(), kStartup);
+  EXPECT_EQ(camera.writes(), test::expected_camera_startup());
   EXPECT_EQ(camera.reg(CameraRegisters::kComB), 0x21);
   EXPECT_EQ(camera.reg(CameraRegisters::kComC), 0x24);
   EXPECT_EQ(camera.reg(CameraRegisters::kClock), 0x01);
