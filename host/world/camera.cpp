@@ -133,6 +133,11 @@ CameraFrame render_truth(const CameraIntrinsics& k, const CameraPose& pose, cons
 CameraFrame render(const CameraIntrinsics& k, const CameraPose& pose, const CameraScene& scene,
                    const CameraNoise& noise) {
   CameraFrame frame = render_truth(k, pose, scene);
+  encode_stream(frame, noise);
+  return frame;
+}
+
+void encode_stream(CameraFrame& frame, const CameraNoise& noise) {
   std::mt19937 rng(noise.seed);
   std::normal_distribution<double> y_noise(0.0, noise.y_sigma), c_noise(0.0, noise.chroma_sigma);
   auto noisy = [&](double value, std::normal_distribution<double>& d) {
@@ -152,7 +157,6 @@ CameraFrame render(const CameraIntrinsics& k, const CameraPose& pose, const Came
       out[2 * u + 3] = noisy(frame.y[i + 1], y_noise);
     }
   }
-  return frame;
 }
 
 uint16_t CameraFrame::code_at(int u, int v) const {

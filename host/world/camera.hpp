@@ -76,7 +76,10 @@ struct CameraNoise {
 struct CameraFrame {
   int width = 0, height = 0;
   std::vector<uint8_t> truth;  // the true class of each pixel, row-major
-  std::vector<uint8_t> y, cr, cb;  // the nominal BT.601 YCrCb of each pixel's class, no noise
+  // The nominal BT.601 YCrCb of each pixel's class, no noise (a blurred
+  // frame, camera_blur.hpp: the mean over the exposure, and truth the class
+  // most of its sub-renders saw).
+  std::vector<uint8_t> y, cr, cb;
   // The port's stream: per line 2 x width nibbles in the sensor's order
   // Cb0 Y0 Cr0 Y1 Cb2 Y2 Cr2 Y3 ... (the 4 MSBs of the noisy 8-bit samples).
   std::vector<uint8_t> stream;
@@ -98,6 +101,9 @@ CameraFrame render_truth(const CameraIntrinsics& k, const CameraPose& pose, cons
 // The whole frame: truth, colours and the noisy 4:2:2 nibble stream.
 CameraFrame render(const CameraIntrinsics& k, const CameraPose& pose, const CameraScene& scene,
                    const CameraNoise& noise = {});
+// The noisy 4:2:2 nibble stream of a frame's y, cr and cb (render's last
+// step; camera_blur.hpp's after it averages the exposure's sub-renders).
+void encode_stream(CameraFrame& frame, const CameraNoise& noise);
 
 // The nominal RGB of each class as rendered (index: object code 0..8).
 struct Rgb {

@@ -73,6 +73,11 @@ void Field::ball_position(double out[3]) const {
   for (int i = 0; i < 3; ++i) out[i] = p[i];
 }
 
+void Field::ball_velocity(double out[3]) const {
+  const dReal* v = dBodyGetLinearVel(ball_);
+  for (int i = 0; i < 3; ++i) out[i] = v[i];
+}
+
 void Field::after_step() {
   // A tennis ball on carpet stops from 1 m/s within about 3 m: a rolling
   // resistance of about 0.02 g, applied as a decay of its spin and speed.

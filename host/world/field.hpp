@@ -46,6 +46,7 @@ class Field {
 
   const FieldGeometry& geometry() const { return geometry_; }
   void ball_position(double out[3]) const;
+  void ball_velocity(double out[3]) const;  // m/s, world
   // Puts the ball at rest on the carpet at (x, y).
   void place_ball(double x, double y);
   // Rolling resistance of the ball on carpet: ODE has none, so each step

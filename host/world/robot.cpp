@@ -241,6 +241,16 @@ Pose Robot::body_pose(std::size_t body) const {
   return p;
 }
 
+void Robot::body_velocity(std::size_t body, const double at[3], double linear[3], double angular[3]) const {
+  dVector3 v;
+  dBodyGetPointVel(bodies_[body], at[0], at[1], at[2], v);
+  const dReal* w = dBodyGetAngularVel(bodies_[body]);
+  for (int i = 0; i < 3; ++i) {
+    linear[i] = v[i];
+    angular[i] = w[i];
+  }
+}
+
 void Robot::centre_of_mass(double out[3]) const {
   double sum[3] = {0, 0, 0}, mass = 0;
   for (std::size_t i = 0; i < bodies_.size(); ++i) {

@@ -62,6 +62,9 @@ class Robot {
   uint8_t joint_servo(std::size_t body) const { return model_.bodies[body].servo_id; }
   Pose body_pose(std::size_t body) const;
   Pose trunk_pose() const { return body_pose(0); }
+  // The world velocity (m/s) of the world point `at` moving with the body,
+  // and the body's angular velocity (rad/s, world axes): ODE's.
+  void body_velocity(std::size_t body, const double at[3], double linear[3], double angular[3]) const;
   void centre_of_mass(double out[3]) const;
   // The trunk's pitch (forward lean +) and roll (lean right +), rad, as the
   // IMU board defines them: from the up vector in trunk axes.

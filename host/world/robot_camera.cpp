@@ -24,5 +24,20 @@ CameraPose camera_pose_of(const Robot& robot) {
   return camera_pose_of(robot.body_pose(static_cast<size_t>(model.head)), camera_offset_in_head(model));
 }
 
+CameraVelocity camera_velocity_of(const Robot& robot) {
+  CameraVelocity velocity;
+  const CameraPose pose = camera_pose_of(robot);
+  robot.body_velocity(static_cast<size_t>(robot.model().head), pose.position, velocity.linear, velocity.angular);
+  return velocity;
+}
+
+CameraExposure exposure_of(const Robot& robot, const Field& field, double time_s) {
+  CameraExposure exposure;
+  exposure.time_s = time_s;
+  exposure.camera = camera_velocity_of(robot);
+  field.ball_velocity(exposure.ball_velocity);
+  return exposure;
+}
+
 }  // namespace world
 }  // namespace host
