@@ -165,6 +165,7 @@ int run_match(const Options& options, MatchResult* result) {
     const Lineup& l = lineup[k];
     PlayerSettings settings;
     settings.seed = o.seed + 1000 * k;  // robot 0's camera noise is the lone attacker's
+    settings.camera_exposure_s = o.camera_exposure_ms / 1000.0;
     settings.start_x = l.start[0];
     settings.start_y = l.start[1];
     settings.start_yaw = l.start[2] / kDeg;

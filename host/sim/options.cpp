@@ -37,6 +37,8 @@ const char* usage() {
          "  --backend host|simavr     firmware compiled for the PC, or the real AVR images in simavr\n"
          "  --avr-dir DIR             where the simavr backend finds <fw>.elf (default build/avr)\n"
          "  --duration S              simulated seconds (default 10)\n"
+         "  --camera-exposure MS      the camera's exposure, 0 to 50 ms: the motion blur of its view\n"
+         "                            (attacker, match; default 0: none; docs/camera.md)\n"
          "  --seed N                  seed of every random model (default 1)\n"
          "  --baud BPS                bus rate: 2000000/(n+1) for a baud register n (default 1000000)\n"
          "  --pty                     no script: a pseudo-terminal acts as a USB2Dynamixel adapter\n"
@@ -246,6 +248,14 @@ bool parse_options(int argc, const char* const* argv, Options& o, bool& help, st
         return false;
       }
       o.duration_s = n;
+    } else if (arg == "--camera-exposure") {
+      if (!value(v)) return false;
+      if (!parse_number(v, 0, 50, n)) {
+        error = "--camera-exposure '" + v + "': milliseconds, 0 to 50";
+        return false;
+      }
+      o.camera_exposure_ms = n;
+      o.camera_exposure_given = true;
     } else if (arg == "--seed") {
       if (!value(v)) return false;
       if (!parse_number(v, 0, 4294967295.0, n) || n != static_cast<double>(static_cast<uint64_t>(n))) {
@@ -282,6 +292,10 @@ bool parse_options(int argc, const char* const* argv, Options& o, bool& help, st
       error = "unknown option '" + arg + "'";
       return false;
     }
+  }
+  if (o.camera_exposure_given && o.controller != "attacker" && o.match.empty()) {
+    error = "--camera-exposure needs --controller attacker or --match (the robots that have a camera)";
+    return false;
   }
   if (o.match_blind && o.match.empty()) {
     error = "--match-blind needs --match";

@@ -50,6 +50,10 @@ struct Options {
   Backend backend = Backend::kHost;
   std::vector<DeviceSpec> devices;
   double duration_s = 10.0;
+  // --camera-exposure MS: the camera's exposure, its motion blur
+  // (host/world/camera_blur.hpp); 0 none. The attacker's and a match's.
+  double camera_exposure_ms = 0.0;
+  bool camera_exposure_given = false;
   uint64_t seed = 1;
   bool pty = false;
   uint8_t baud_register = 1;       // 1 Mbps

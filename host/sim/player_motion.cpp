@@ -198,7 +198,8 @@ void PlayerMotion::see(uint32_t now_ms) {
   }
   world::CameraNoise noise;
   noise.seed = static_cast<uint32_t>(settings_.seed * 100003u + frames_);
-  const world::CameraFrame frame = world::render(intrinsics_, world::camera_pose_of(robot_), scene, noise);
+  const world::CameraExposure exposure = world::exposure_of(robot_, field_, settings_.camera_exposure_s);
+  const world::CameraFrame frame = world::render_exposed(intrinsics_, world::camera_pose_of(robot_), scene, exposure, noise);
   const std::vector<vision_fw::RegionResult> regions = vision::frame_regions(frame, vision_fw::kDefaultLut, 4);
   world_.camera.pan = float(read_pan_);
   const double trunk_pitch = last_ && last_->imu_answered ? last_->imu_pitch_deg * kDegToRad : 0.0;

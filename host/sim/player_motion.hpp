@@ -27,6 +27,7 @@ namespace host {
 struct PlayerSettings {
   uint32_t frame_period_ms = 100;  // the vision rate: 10 frames a second
   uint64_t seed = 1;               // the camera's noise
+  double camera_exposure_s = 0.0;  // its motion blur (camera_blur.hpp); 0: none
   double start_x = 0, start_y = 0, start_yaw = 0;  // the kick-off pose the world model starts from
   bool keyframe_kick = false;      // the keyframe kick of motions.cpp instead of the walking kick
   // Who it is (a match, match_run.hpp): team 0 plays towards the yellow

@@ -147,6 +147,7 @@ int run_robot(const Options& options, RobotRunResult* result) {
     }
     PlayerSettings settings;
     settings.seed = o.seed;
+    settings.camera_exposure_s = o.camera_exposure_ms / 1000.0;
     settings.start_x = o.start[0];
     settings.start_y = o.start[1];
     settings.start_yaw = o.start[2] / kDeg;
