@@ -54,9 +54,14 @@ double exposure_motion_px(const CameraIntrinsics& k, const CameraPose& pose, con
     const CameraPose start = pose_at(pose, e.camera, -e.time_s);
     const double ball0[3] = {scene.ball[0] - bv[0] * e.time_s, scene.ball[1] - bv[1] * e.time_s,
                              scene.ball[2] - bv[2] * e.time_s};
+    // Only a ball in the view (either end within the frame's box, 10 px
+    // out): near the camera's plane a pinhole's projection runs off to
+    // infinity. At most the frame's diagonal.
+    auto inside = [&](double u, double v) { return u > -10 && u < k.width + 10 && v > -10 && v < k.height + 10; };
     double u0, v0, u1, v1;
-    if (project(k, start, ball0, u0, v0) && project(k, pose, scene.ball, u1, v1))
-      ball_px = std::hypot(u1 - u0, v1 - v0);
+    if (project(k, start, ball0, u0, v0) && project(k, pose, scene.ball, u1, v1) &&
+        (inside(u0, v0) || inside(u1, v1)))
+      ball_px = std::min(std::hypot(u1 - u0, v1 - v0), 2 * corner);
   }
   return std::max(camera_px, ball_px);
 }

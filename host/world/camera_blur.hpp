@@ -37,9 +37,11 @@ struct CameraExposure {
   double ball_velocity[3] = {0, 0, 0};  // m/s, world (the other robots' boxes stand still)
   // Sub-renders: `samples` if above 0, else adaptive: enough that nothing
   // moves more than `step_px` from one to the next, 1 to `max_samples`.
+  // 2 px and 4: a walking robot's median 3.7 px of motion in 15 ms takes
+  // 2 sub-renders, the cost (docs/camera.md, "Motion blur").
   int samples = 0;
-  double step_px = 1.0;
-  int max_samples = 8;
+  double step_px = 2.0;
+  int max_samples = 4;
 };
 
 // The pose `dt` seconds after `pose` (dt < 0: before) at constant velocity:

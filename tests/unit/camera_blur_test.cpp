@@ -134,7 +134,7 @@ TEST(CameraBlur, MovingBallSmearsAlongItsTrack) {
   EXPECT_NEAR(track, 6.8, 0.2);  // f 0.06 m / 1.12 m depth
   EXPECT_NEAR(v0, v1, 1e-9);
   const int n = exposure_samples(k, pose, end, exposure);
-  EXPECT_EQ(n, 7);  // ceil(6.8 px / 1 px a sub-render)
+  EXPECT_EQ(n, 4);  // ceil(6.8 px / 2 px a sub-render)
 
   const Smear still = ball_smear(render(k, pose, mid, quiet), um, vm);
   const Smear blurred = ball_smear(render_exposed(k, pose, end, exposure, quiet), um, vm);
@@ -155,8 +155,9 @@ TEST(CameraBlur, MovingBallSmearsAlongItsTrack) {
 // 15 ms, looking along the centre line from 1 m before the centre spot, 30
 // deg down: the line, 5.6 px wide in the middle row, moves 6.7 px. Still,
 // every pixel carries its class's nominal colour (no anti-aliasing); panned,
-// the line's band in that row is a ramp of mixed white and green, as wide
-// as the line plus its track (within 1.5 px), and no pixel of it pure white.
+// the line's band in that row is a ramp of mixed white and green as wide as
+// the line plus the sub-renders' span (within 1.5 px), nearly no pixel of
+// it pure white.
 TEST(CameraBlur, FastPanBlursTheLinesEdges) {
   const CameraIntrinsics k = pinhole_camera();
   const CameraPose pose = camera_looking(0, -1.0, kHeight, 90 * kDeg, 30 * kDeg);
@@ -179,7 +180,7 @@ TEST(CameraBlur, FastPanBlursTheLinesEdges) {
   const double track = std::fabs(ue - us);
   EXPECT_NEAR(track, 128 * 4.0 * std::cos(30 * kDeg) * 0.015, 0.2);  // f w cos(pitch) T
   const int n = exposure_samples(k, pose, scene, exposure);
-  EXPECT_GE(n, 7);
+  EXPECT_EQ(n, 4);  // the cap
 
   auto band = [&](const CameraFrame& f, int& mixed, int& pure) {
     int lo = 1000, hi = -1;
@@ -201,11 +202,15 @@ TEST(CameraBlur, FastPanBlursTheLinesEdges) {
   std::printf("pan: track %.2f px, %d sub-renders, line %d -> %d px, %d mixed\n", track, n, still_width,
               blurred_width, mixed);
   EXPECT_NEAR(blurred_width - still_width, track * (n - 1) / n, 1.5);
-  EXPECT_EQ(pure, 0);
-  EXPECT_EQ(mixed, blurred_width);
+  // Pure white only where every sub-render saw the line: the still width
+  // less the sub-renders' span, within a pixel (here 6 - 5 px: at most 2).
+  const double span = track * (n - 1) / n;
+  EXPECT_LE(pure, std::max(0.0, still_width - span) + 1.0);
+  EXPECT_EQ(mixed + pure, blurred_width);
+  EXPECT_GE(mixed, blurred_width - 2);
 }
 
-// The adaptive count: one sub-render a pixel of motion, capped.
+// The adaptive count: one sub-render per 2 px of motion, capped at 4 (or as set).
 TEST(CameraBlur, SamplesFollowThePixelMotion) {
   const CameraIntrinsics k = pinhole_camera();
   const CameraPose pose = camera_looking(0, 0, kHeight, 0, 20 * kDeg);
@@ -214,15 +219,23 @@ TEST(CameraBlur, SamplesFollowThePixelMotion) {
   CameraExposure exposure;
   exposure.time_s = 0.010;
   exposure.camera.angular[1] = 1.0;  // a nod about the world's y (the camera's left): a tilt
-  // f |w| T = 128 x 1 x 0.01 = 1.28 px: 2 sub-renders; 3 rad/s: 3.84 px, 4; 10 rad/s: the cap.
+  // f |w| T = 128 x 1 x 0.01 = 1.28 px: 1 sub-render; 3 rad/s: 3.84 px, 2;
+  // 10 rad/s: 12.8 px, the cap of 4, or 7 with a cap of 8, or 13 at 1 px a step.
   EXPECT_NEAR(exposure_motion_px(k, pose, scene, exposure), k.focal_px() * 1.0 * 0.010, 1e-9);
-  EXPECT_EQ(exposure_samples(k, pose, scene, exposure), 2);
+  EXPECT_EQ(exposure_samples(k, pose, scene, exposure), 1);
   exposure.camera.angular[1] = 3.0;
-  EXPECT_EQ(exposure_samples(k, pose, scene, exposure), 4);
+  EXPECT_EQ(exposure_samples(k, pose, scene, exposure), 2);
   exposure.camera.angular[1] = 10.0;
-  EXPECT_EQ(exposure_samples(k, pose, scene, exposure), 8);
-  exposure.max_samples = 4;
   EXPECT_EQ(exposure_samples(k, pose, scene, exposure), 4);
+  exposure.max_samples = 8;
+  EXPECT_EQ(exposure_samples(k, pose, scene, exposure), 7);
+  exposure.max_samples = 20, exposure.step_px = 1.0;
+  EXPECT_EQ(exposure_samples(k, pose, scene, exposure), 13);
+  // A ball beside the camera's plane (its projection far off the frame) adds nothing.
+  exposure.camera.angular[1] = 0;
+  scene.ball[0] = 0.001, scene.ball[1] = 0.5, scene.ball[2] = kHeight;
+  exposure.ball_velocity[0] = 1.0;
+  EXPECT_EQ(exposure_motion_px(k, pose, scene, exposure), 0.0);
 }
 
 }  // namespace

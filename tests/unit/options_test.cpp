@@ -116,3 +116,23 @@ TEST(Options, HelpStopsParsing) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Options, CameraExposureIsMillisecondsForTheCamerasRobots) {
+  EXPECT_DOUBLE_EQ(parse({"--controller", "attacker"}).options.camera_exposure_ms, 0.0);
+  Parsed p = parse({"--controller", "attacker", "--camera-exposure", "12.5"});
+  ASSERT_TRUE(p.ok) << p.error;
+  EXPECT_DOUBLE_EQ(p.options.camera_exposure_ms, 12.5);
+  EXPECT_TRUE(parse({"--match", "keeper", "--camera-exposure", "0"}).ok);
+  for (const char* bad : {"-1", "51", "abc", "10ms", ""}) {
+    Parsed q = parse({"--controller", "attacker", "--camera-exposure", bad});
+    EXPECT_FALSE(q.ok) << bad;
+    EXPECT_NE(q.error.find("--camera-exposure"), std::string::npos) << q.error;
+  }
+  Parsed q = parse({"--world", "field", "--camera-exposure", "10"});  // no camera in the loop
+  EXPECT_FALSE(q.ok);
+  EXPECT_NE(q.error.find("--camera-exposure needs"), std::string::npos) << q.error;
+}
+
+}  // namespace
