@@ -5,7 +5,7 @@
 //   camera.render_ms             render(): rays, colours, the noisy stream
 //   camera.render_blur_still_ms  render_exposed over 15 ms, nothing moving (1 sub-render)
 //   camera.render_blur_pan_ms    the same panning at 2 rad/s (the head
-//                                following the ball): 2 sub-renders
+//                                following the ball): 3 sub-renders
 //   camera.render_blur_fast_ms   panning at 6 rad/s (the neck's top speed)
 //                                and the ball rolling at 2 m/s: 4 sub-renders (the cap)
 //   camera.blur_*_samples        the sub-renders of each
