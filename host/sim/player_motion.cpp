@@ -235,7 +235,8 @@ void PlayerMotion::render(uint32_t now_ms) {
   }
   world::CameraNoise noise;
   noise.seed = static_cast<uint32_t>(settings_.seed * 100003u + vision_bus_.renders);
-  const world::CameraFrame frame = world::render(intrinsics_, world::camera_pose_of(robot_), scene, noise);
+  const world::CameraExposure exposure = world::exposure_of(robot_, field_, settings_.camera_exposure_s);
+  const world::CameraFrame frame = world::render_exposed(intrinsics_, world::camera_pose_of(robot_), scene, exposure, noise);
   show_(frame.stream);
   ++vision_bus_.renders;
   const double trunk_pitch = last_ && last_->imu_answered ? last_->imu_pitch_deg * kDegToRad : 0.0;
