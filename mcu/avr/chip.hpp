@@ -29,9 +29,9 @@
 #define MCU_UART_TX_VECTOR USART_TXC_vect
 // Never raised (SPMIE stays 0): the receive interrupt's bottom half.
 #define MCU_UART_BOTTOM_VECTOR SPM_RDY_vect
-// Timer0 (8-bit, overflow only): the tick. /64 = 4 us a count.
+// Timer0 (8-bit, overflow only): the tick. /64 = 4 us a count (/256 at 250 Hz).
 #define MCU_TICK_TCNT TCNT0
-#define MCU_TICK_START() (TCCR0 = (1 << CS01) | (1 << CS00))
+#define MCU_TICK_START(prescaler) (TCCR0 = (prescaler) == 256 ? (1 << CS02) : (1 << CS01) | (1 << CS00))
 #define MCU_TICK_IRQ_ON() (TIMSK |= (1 << TOIE0))
 #define MCU_TICK_VECTOR TIMER0_OVF_vect
 // Timer2 (8-bit, CTC): the return delay. /32 = 2 us a count.
@@ -68,7 +68,7 @@
 #define MCU_UART_TX_VECTOR USART0_TX_vect
 #define MCU_UART_BOTTOM_VECTOR SPM_READY_vect
 #define MCU_TICK_TCNT TCNT2
-#define MCU_TICK_START() (TCCR2 = (1 << CS21) | (1 << CS20))
+#define MCU_TICK_START(prescaler) (TCCR2 = (prescaler) == 256 ? (1 << CS22) : (1 << CS21) | (1 << CS20))
 #define MCU_TICK_IRQ_ON() (TIMSK |= (1 << TOIE2))
 #define MCU_TICK_VECTOR TIMER2_OVF_vect
 #define MCU_DELAY_TCNT TCNT0

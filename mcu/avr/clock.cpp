@@ -1,12 +1,21 @@
-// The 2 kHz tick: an 8-bit timer at 4 us a count, reloaded for 125 counts.
+// The 2 kHz tick: an 8-bit timer at 4 us a count, reloaded for 125 counts;
+// at MCU_TICK_HZ 250 (mcu/hal/clock.hpp) 16 us a count, 250 counts.
 #include "../hal/clock.hpp"
 #include "../hal/system.hpp"
 #include "chip.hpp"
 #include "firmware_port.hpp"
 
 namespace {
+#if MCU_TICK_HZ == 2000
+constexpr uint16_t kPrescaler = 64;
 constexpr uint8_t kCountsPerTick = 125;  // 500 us / 4 us
-static_assert(16000000UL / 64 / kCountsPerTick == mcu::clock::kTickHz, "tick timer settings");
+#elif MCU_TICK_HZ == 250
+constexpr uint16_t kPrescaler = 256;
+constexpr uint8_t kCountsPerTick = 250;  // 4 ms / 16 us
+#else
+#error "MCU_TICK_HZ: 2000 or 250"
+#endif
+static_assert(16000000UL / kPrescaler / kCountsPerTick == mcu::clock::kTickHz, "tick timer settings");
 volatile uint16_t g_ticks;
 }  // namespace
 
@@ -17,7 +26,7 @@ namespace clock {
 
 void init() {
   MCU_TICK_TCNT = static_cast<uint8_t>(256 - kCountsPerTick);
-  MCU_TICK_START();
+  MCU_TICK_START(kPrescaler);
   MCU_TICK_IRQ_ON();
 }
 

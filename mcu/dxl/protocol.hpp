@@ -5,6 +5,7 @@
 //   CHK = ~(ID + LEN + INSTR/ERROR + P1 + ... + Pn) & 0xFF
 #pragma once
 #include <stdint.h>
+#include "../hal/clock.hpp"
 
 namespace dxl {
 
@@ -47,8 +48,8 @@ constexpr uint8_t kMaxParams = 64;
 constexpr uint8_t kMaxReadLength = 64;
 constexpr uint8_t kMaxStatusLength = kMaxReadLength + 6;
 
-// Bytes further apart than this belong to different packets (ticks at 2 kHz).
-constexpr uint16_t kInterByteTimeoutTicks = 200;  // 100 ms
+// Bytes further apart than this belong to different packets (200 ticks at 2 kHz).
+constexpr uint16_t kInterByteTimeoutTicks = mcu::clock::ticks_of_ms(100);
 
 inline uint8_t checksum_add(uint8_t sum, uint8_t byte) { return static_cast<uint8_t>(sum + byte); }
 inline uint8_t checksum_final(uint8_t sum) { return static_cast<uint8_t>(~sum); }

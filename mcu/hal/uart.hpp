@@ -7,6 +7,7 @@
 // Frame format is 8N1; the baud rate comes from the Dynamixel baud register.
 #pragma once
 #include <stdint.h>
+#include "clock.hpp"
 
 namespace mcu {
 namespace uart {
@@ -58,10 +59,10 @@ bool transmit_on_byte(const uint8_t* data, uint8_t length, uint8_t ready, uint8_
 // length is 0, or when the queued checksum did not match.
 bool transmit_on_two(const uint8_t* data, uint8_t length, uint8_t ready, uint8_t sum);
 // Clock ticks (mcu/hal/clock.hpp) an armed transmission waits for its byte:
-// about 50 ms, less than the Dynamixel parser's 100 ms inter-byte timeout,
+// 50 ms (100 at 2 kHz), less than the Dynamixel parser's 100 ms inter-byte timeout,
 // so a trigger byte that comes after the parser gave the packet up never
 // starts an answer.
-constexpr uint8_t kArmLifetimeTicks = 100;
+constexpr uint8_t kArmLifetimeTicks = static_cast<uint8_t>(clock::ticks_of_ms(50));
 
 // True from transmit() until the line has been handed back.
 bool busy();
