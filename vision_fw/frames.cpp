@@ -18,7 +18,7 @@ void run_regions_frame(RegionsWork& w, uint8_t min_pixels, uint8_t& late_lines, 
       if (line_read) line_read(y);
     }
     if (!on_time && late_lines != 0xFF) ++late_lines;
-    regions_add_line(w.regions, w.line);
+    regions_add_frame_line(w.regions, w.line);  // y < kImageHeight
   }
   regions_end_frame(w.regions);
 }

@@ -680,6 +680,10 @@ void regions_begin_frame(RegionState& s, const RegionSettings& settings) {
 
 void regions_add_line(RegionState& s, const uint8_t* classes) {
   if (s.line >= kImageHeight) return;
+  regions_add_frame_line(s, classes);
+}
+
+void regions_add_frame_line(RegionState& s, const uint8_t* classes) {
   uint8_t now = static_cast<uint8_t>(s.previous ^ 1);
   uint8_t count = encode_line(s.runs[now], classes, s.dropped_runs);
   s.run_count[now] = count;

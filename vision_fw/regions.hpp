@@ -85,6 +85,9 @@ inline Run* regions_next_runs(RegionState& s) { return s.runs[s.previous ^ 1]; }
 // are ignored. On the AVR the line's block hints must be in
 // regions_next_runs(s) (READ Line leaves them there: run_encoder.hpp).
 void regions_add_line(RegionState& s, const uint8_t* classes);
+// The same for a caller that feeds at most kImageHeight lines a frame
+// (run_regions_frame): no check of the line count (600 cycles a frame).
+void regions_add_frame_line(RegionState& s, const uint8_t* classes);
 // Finishes every region still growing; the results are then complete.
 void regions_end_frame(RegionState& s);
 

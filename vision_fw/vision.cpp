@@ -17,7 +17,7 @@ Slave& slave() { return mcu::instance<Slave>(); }
 // it was read and overran the USART cut a packet, which is dropped whole.
 // At the frame's start the last one's results go (the window shows the new
 // ones as they grow): result_count says so until the frame ends.
-void check_bus_after_line(uint8_t y) {
+__attribute__((always_inline)) inline void check_bus_after_line(uint8_t y) {
   Slave& bus = slave();
   if (y == kFrameStart) bus.set_byte(reg::result_count, kGrowing);
   else if (mcu::uart::take_overrun()) bus.resync();
