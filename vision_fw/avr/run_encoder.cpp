@@ -25,6 +25,9 @@ uint8_t encode_line(Run* runs, const uint8_t* classes, uint8_t& dropped) {
   register const uint8_t* hint asm("r30") = line_hints(runs) + 1;
   register Run* out asm("r14") = runs;
   register const uint8_t* base asm("r12") = classes;
+  // A run's end is x = X - classes - 1 (X is past `next`): in 8 bits, one
+  // sub of classes + 1's low byte (a dec less a run end: 700 cycles a frame).
+  register uint8_t base_next asm("r9") = static_cast<uint8_t>(reinterpret_cast<uintptr_t>(classes) + 1);
   register uint8_t room asm("r16") = kMaxRunsPerLine;
   register uint8_t lost asm("r17") = dropped;
   register uint8_t first_hint asm("r11") = static_cast<uint8_t>(reinterpret_cast<uintptr_t>(line_hints(runs)) + 1);
@@ -83,8 +86,7 @@ uint8_t encode_line(Run* runs, const uint8_t* classes, uint8_t& dropped) {
       "rjmp 1b\n"
       "5:\n\t"  // `next` (at X - 1) differs: the run ends before it
       "mov %[x], r26\n\t"
-      "sub %[x], %A[base]\n\t"
-      "dec %[x]\n\t"
+      "sub %[x], %[base_next]\n\t"
       "mov %[length], %[x]\n\t"
       "sub %[length], %[start]\n\t"
       "tst %[object]\n\t"
@@ -133,7 +135,7 @@ uint8_t encode_line(Run* runs, const uint8_t* classes, uint8_t& dropped) {
       : [p] "+x"(p), [hint] "+z"(hint), [room] "+d"(room), [lost] "+d"(lost), [object] "=&r"(object),
         [next] "=&r"(next), [start] "=&r"(start), [x] "=&r"(x), [length] "=&d"(length), [n] "=&d"(n),
         [h] "=&r"(h)
-      : [out] "r"(out), [base] "r"(base), 
+      : [out] "r"(out), [base] "r"(base), [base_next] "r"(base_next),
         [first_hint] "r"(first_hint), [none] "r"(none), [plain_at] "M"(kMaxRunsPerLine - kRunsUnderHints)
       : "memory");
   dropped = lost;
