@@ -337,9 +337,7 @@ inline __attribute__((always_inline)) bool connect_runs(RegionState& s, Run* run
       "adc %B[acc], r1\n\t"  // + length x start: the sum of x over the run
       "clr r1\n\t"
       "cpi %[region], 0xFF\n\t"
-      "breq 30f\n\t"
-      "rjmp 8f\n"
-      "30:\n\t"
+      "brne 8f\n\t"  // a region above (one branch: 8 is in its reach, 580 cycles a frame)
       // no region above: one from the free FILO
       "movw r30, %[regions]\n\t"
       "subi r30, lo8(-(%[free_head]))\n\t"
