@@ -142,4 +142,25 @@ TEST_F(SimavrVisionBus, AnsweredWritesAndReadsThroughFramesKeepTheStackClear) {
   EXPECT_EQ(read_byte(reg::min_pixels), 4);
 }
 
+TEST_F(SimavrVisionBus, ThePacketsInterByteTimeoutRunsOnTheSlowerTick) {
+  // The image's tick is 250 Hz (mcu/hal/clock.hpp: MCU_TICK_HZ), the
+  // parser's 100 ms timeout 25 ticks. A WRITE sent two bytes at a time (two
+  // bytes fit the USART through a line read: none is lost), its last two 60
+  // ms after the rest, is taken; one whose last two come 120 ms late is
+  // dropped by the timeout, and the module answers afterwards.
+  auto send_in_pairs = [&](const test::Bytes& packet, mcu::host::Time last_gap) {
+    for (size_t i = 0; i < packet.size(); i += 2) {
+      run_for(i + 2 >= packet.size() ? last_gap : 2 * kMs);
+      master_port.send(packet.data() + i, static_cast<uint8_t>(std::min<size_t>(2, packet.size() - i)));
+    }
+    run_for(5 * kMs);
+    master_port.discard_input();
+  };
+  send_in_pairs(test::instruction(kId, dxl::kWrite, {reg::min_pixels, 9}), 60 * kMs);
+  EXPECT_EQ(read_byte(reg::min_pixels), 9) << "a 60 ms pause is within the timeout";
+  send_in_pairs(test::instruction(kId, dxl::kWrite, {reg::min_pixels, 5}), 120 * kMs);
+  EXPECT_EQ(read_byte(reg::min_pixels), 9) << "a 120 ms pause should drop the packet";
+  EXPECT_EQ(master.ping(kId), dxl::Result::kOk);
+}
+
 }  // namespace
