@@ -304,7 +304,8 @@ inline __attribute__((always_inline)) bool connect_runs(RegionState& s, Run* run
       "cpi %[region], 0xFF\n\t"
       "brne 7f\n\t"
       "mov %[region], %[t]\n\t"
-      "rjmp 5f\n"
+      "adiw r30, 4\n\t"  // 5's step here: a jump less for a run's first region
+      "rjmp 4b\n"
       "7:\n\t"  // a second region: merge logically
       "mov %A[acc], %[t]\n\t"
       "mov %[t], %[region]\n\t"
