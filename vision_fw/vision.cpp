@@ -16,7 +16,9 @@ Slave& slave() { return mcu::instance<Slave>(); }
 // After each camera line, interrupts still off: bus bytes that came while
 // it was read and overran the USART cut a packet, which is dropped whole.
 // At the frame's start the last one's results go (the window shows the new
-// ones as they grow): result_count says so until the frame ends.
+// ones as they grow): result_count says so until the frame ends. Inlined
+// into the frame loop (a call was 16 cycles a line; inlined, the loop's y
+// never equals kFrameStart and its test goes).
 __attribute__((always_inline)) inline void check_bus_after_line(uint8_t y) {
   Slave& bus = slave();
   if (y == kFrameStart) bus.set_byte(reg::result_count, kGrowing);

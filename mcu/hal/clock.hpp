@@ -5,7 +5,8 @@
 // An image with no control loop may set a slower rate with -DMCU_TICK_HZ
 // (2000 or 250 on the AVR, mcu/avr/clock.cpp): the vision module, whose
 // only use of the tick is the parser's 100 ms timeout, takes 250 Hz, so
-// the interrupt costs a region frame 900 cycles, not 7,000 (docs/vision_fw.md).
+// the interrupt costs a region frame some 1,100 cycles, not 7,000
+// (docs/vision_fw.md).
 #pragma once
 #include <stdint.h>
 

@@ -26,7 +26,7 @@ uint8_t encode_line(Run* runs, const uint8_t* classes, uint8_t& dropped) {
   register Run* out asm("r14") = runs;
   register const uint8_t* base asm("r12") = classes;
   // A run's end is x = X - classes - 1 (X is past `next`): in 8 bits, one
-  // sub of classes + 1's low byte (a dec less a run end: 700 cycles a frame).
+  // sub of classes + 1's low byte (a dec less a run end: 456 cycles a frame).
   register uint8_t base_next asm("r9") = static_cast<uint8_t>(reinterpret_cast<uintptr_t>(classes) + 1);
   register uint8_t room asm("r16") = kMaxRunsPerLine;
   register uint8_t lost asm("r17") = dropped;
