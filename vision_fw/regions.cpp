@@ -304,7 +304,8 @@ inline __attribute__((always_inline)) bool connect_runs(RegionState& s, Run* run
       "cpi %[region], 0xFF\n\t"
       "brne 7f\n\t"
       "mov %[region], %[t]\n\t"
-      "rjmp 5f\n"
+      "adiw r30, 4\n\t"  // 5's step here: a jump less for a run's first region
+      "rjmp 4b\n"
       "7:\n\t"  // a second region: merge logically
       "mov %A[acc], %[t]\n\t"
       "mov %[t], %[region]\n\t"
@@ -337,9 +338,7 @@ inline __attribute__((always_inline)) bool connect_runs(RegionState& s, Run* run
       "adc %B[acc], r1\n\t"  // + length x start: the sum of x over the run
       "clr r1\n\t"
       "cpi %[region], 0xFF\n\t"
-      "breq 30f\n\t"
-      "rjmp 8f\n"
-      "30:\n\t"
+      "brne 8f\n\t"  // a region above (one branch: 8 is in its reach, 580 cycles a frame)
       // no region above: one from the free FILO
       "movw r30, %[regions]\n\t"
       "subi r30, lo8(-(%[free_head]))\n\t"
@@ -680,6 +679,10 @@ void regions_begin_frame(RegionState& s, const RegionSettings& settings) {
 
 void regions_add_line(RegionState& s, const uint8_t* classes) {
   if (s.line >= kImageHeight) return;
+  regions_add_frame_line(s, classes);
+}
+
+void regions_add_frame_line(RegionState& s, const uint8_t* classes) {
   uint8_t now = static_cast<uint8_t>(s.previous ^ 1);
   uint8_t count = encode_line(s.runs[now], classes, s.dropped_runs);
   s.run_count[now] = count;
