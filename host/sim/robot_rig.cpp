@@ -8,6 +8,8 @@
 #include "host/sim/servo_images.hpp"
 #include "host/simavr/avr_chip.hpp"
 #include "host/simavr/camera_part.hpp"
+#include "host/simavr/twi_part.hpp"
+#include "host/vision/camera_registers.hpp"
 #include "host/vision/frame_feed.hpp"
 #include "mcu/host/mcu.hpp"
 #include "vision_fw/host/camera_feed.hpp"
@@ -159,9 +161,15 @@ void RobotRig::add_vision(const Options& o, std::size_t k, std::size_t index) {
   Member& member = *members_[k];
   const std::string name = (k > 0 ? "r" + std::to_string(k + 1) + "." : std::string()) + "vision";
   const Time phase = static_cast<Time>(index) * 37 * kUs + static_cast<Time>(k) * 11 * kUs;
+  // The camera's register file on the module's TWI (docs/vision_fw.md,
+  // "Camera registers"): the start-up table at reset, dxl's camera_value.
+  member.registers = std::make_unique<vision::CameraRegisters>();
   if (o.backend == Backend::kSimavr) {
     auto chip = std::make_unique<simavr::AvrChip>(scheduler_, o.avr_dir + "/vision_fw.elf", name, phase);
+    member.twi = std::make_unique<simavr::TwiPart>(*chip, *member.registers);
     member.camera = std::make_unique<simavr::CameraPart>(*chip, vision_camera());
+    vision::CameraRegisters& registers = *member.registers;
+    member.camera->set_frame_filter([&registers](std::vector<uint8_t>& frame) { registers.apply(frame); });
     // Black until the first render (the part has no frame of its own).
     member.camera->set_frame(std::vector<uint8_t>(static_cast<std::size_t>(simavr::kStreamLines) * simavr::kStreamBytesPerLine, 0));
     member.chips.push_back(std::move(chip));
@@ -169,6 +177,7 @@ void RobotRig::add_vision(const Options& o, std::size_t k, std::size_t index) {
     member.feed = std::make_unique<vision::RenderFeed>();
     auto chip = std::make_unique<mcu::host::Mcu>(scheduler_, vision_fw_firmware, name, 512, phase);
     vision_fw::camera::set_feed(*chip, member.feed.get());
+    chip->attach_twi(member.registers.get());
     member.chips.push_back(std::move(chip));
   }
   member.ids.push_back(kVisionId);
@@ -185,7 +194,9 @@ void RobotRig::show_camera(const std::vector<uint8_t>& stream, std::size_t k) {
   }
   if (stream.size() != static_cast<std::size_t>(simavr::kStreamLines) * simavr::kStreamBytesPerLine)
     throw std::invalid_argument("show_camera: a stream is 120 x 320 nibbles");
-  member.feed->show(stream);
+  std::vector<uint8_t> shown = stream;
+  member.registers->apply(shown);  // brightness, as the simavr camera part's filter
+  member.feed->show(std::move(shown));
 }
 
 double RobotRig::vision_frame_s() const {

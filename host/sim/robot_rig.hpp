@@ -23,8 +23,10 @@
 namespace host {
 namespace simavr {
 class CameraPart;
+class TwiPart;
 }  // namespace simavr
 namespace vision {
+class CameraRegisters;
 class RenderFeed;
 }  // namespace vision
 
@@ -70,9 +72,11 @@ class RobotRig {
     Bus bus;
     BusMaster port;
     std::unique_ptr<vision::RenderFeed> feed;  // the host build's camera: outlives its chip
+    std::unique_ptr<vision::CameraRegisters> registers;  // the camera's on the module's TWI: outlives it
     std::vector<std::unique_ptr<mcu::host::Chip>> chips;
     std::vector<uint8_t> ids;
     std::unique_ptr<simavr::CameraPart> camera;  // simavr's, on its chip's pins: goes first
+    std::unique_ptr<simavr::TwiPart> twi;        // simavr's, on its chip's TWI: goes first
   };
   void add_vision(const Options& options, std::size_t k, std::size_t index);
   void add_devices(const Options& options, std::size_t k);

@@ -10,6 +10,7 @@
 
 #include <chrono>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "host/sim/robot_rig.hpp"
@@ -154,7 +155,8 @@ TEST(RobotVision, TheAttackersFramesComeOverTheBus) {
 }
 
 // The module through robot_sim --pty by name, as a user reads it with dxl:
-// its model, its LUT valid (the built-in one), no frame with no render.
+// its model, its LUT valid (the built-in one), no frame with no render,
+// the camera's registers.
 TEST(RobotVision, DxlReadsTheModulesRegistersByNameThroughThePty) {
   child::ChildProcess sim;
   std::string error;
@@ -184,6 +186,19 @@ TEST(RobotVision, DxlReadsTheModulesRegistersByNameThroughThePty) {
   // Only region growing in this image: refused, nothing changed.
   EXPECT_NE(dxl({"write", "200", "algorithm", "1"}).find("(exit"), std::string::npos);
   EXPECT_EQ(dxl({"read", "200", "algorithm"}), "id 200 algorithm 0\n");
+  // The camera's register file is on the module's TWI (robot_rig): the
+  // start-up table was acknowledged (3 would be no answer), and a register
+  // asked for comes back: brightness, its reset value 0x80.
+  EXPECT_EQ(dxl({"read", "200", "camera_status"}), "id 200 camera_status 0\n");
+  EXPECT_EQ(dxl({"write", "200", "camera_register", "6"}), "id 200 ok\n");
+  std::string status_line;
+  for (int i = 0; i < 40; ++i) {  // served between frames: within a frame's time
+    status_line = dxl({"read", "200", "camera_status"});
+    if (status_line == "id 200 camera_status 0\n") break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  EXPECT_EQ(status_line, "id 200 camera_status 0\n");
+  EXPECT_EQ(dxl({"read", "200", "camera_value"}), "id 200 camera_value 128\n");
   sim.signal(SIGTERM);
   int status = 0;
   EXPECT_TRUE(sim.wait_for_exit(std::chrono::milliseconds(5000), status));
