@@ -71,6 +71,7 @@ using namespace dxl::def;
 using vision_fw::kCameraLastRegister;
 using vision_fw::kFirmwareVersion;
 using vision_fw::kModelNumber;
+using vision_fw::kGrid;
 using vision_fw::kRegions;
 const Row kRows[] = {
 #define DXL_REGISTER REGMAP_ROW

@@ -270,12 +270,12 @@ const std::map<std::string, std::string>& vision_meanings() {
       {"baud_rate", "Baud rate = 2000000 / (value + 1); 1 = 1 Mbps. Applied after the answer to its write."},
       {"return_delay_time", "Delay before a status packet, value x 2 us."},
       {"status_return_level", "0: answer PING only, 1: PING and READ, 2: every instruction."},
-      {"algorithm", "0: region growing (thesis 10.2.1), the only one in this image; 1 grid and 2 edges are build options (docs/vision_fw.md)."},
+      {"algorithm", "0: region growing (thesis 10.2.1), 1: the grid (10.2.2), half a frame a camera frame; 2 edges is not in this image (flash). A change takes effect at the next frame, which starts over (docs/vision_fw.md)."},
       {"min_pixels", "Finished regions with fewer pixels are dropped as noise (0 or 1: keep all); from the next frame on."},
-      {"grid_threshold", "Gridding: pixels of an object a 5x5 cell needs (1-15); kept for the grid's image."},
-      {"result_index", "The first region the results window shows (0-15)."},
+      {"grid_threshold", "Gridding: pixels of an object a 5x5 cell needs (1-15); from the next frame on."},
+      {"result_index", "Regions: the first region the results window shows (0-15; 16-23 read zeros). Grid: the row it shows (0-23)."},
       {"frame_counter", "Frames finished since reset, wrapping at 256."},
-      {"result_count", "Regions of the last finished frame (0-16); 255 while a frame's regions grow (the window is then not one frame's)."},
+      {"result_count", "Regions of the last finished frame (0-16); grid: 12 after a frame of rows 0-11, 24 after one of rows 12-23; 255 while a frame grows (the window is then not one frame's)."},
       {"late_lines", "Camera lines lost since reset because the last one was not done (saturates at 255)."},
       {"lut_status", "The colour LUT in flash: 0 invalid (a cut upload: no frames), 1 valid (built in, or the last upload that checked out), 2 an upload under way (no frames), 3 the last check failed (no frames)."},
       {"lut_page", "LUT upload: writing it starts that page (0-31, 64 entries each) with an empty page buffer; status 2."},
@@ -286,7 +286,7 @@ const std::map<std::string, std::string>& vision_meanings() {
       {"camera_register", "The camera's register (OV6620, 0x00-0x4F) camera_value shows; writing it reads that register over SCCB at the next frame's end (camera_status 1, then 0)."},
       {"camera_value", "The camera register's value as last read; writing it (alone, or with camera_register in one WRITE) writes the register at the next frame's end and reads it back (camera_status 2, then 0)."},
       {"camera_status", "The camera's registers: 0 done, 1 a read waiting, 2 a write waiting (0x81, 0x82 while under way), 3 the camera did not acknowledge, 4 the bus is stuck (SCL held low). At reset the start-up table's outcome."},
-      {"results", "Window: regions result_index.. of the last frame, 9 bytes each: object, pixels (low, high), centroid x, y, x_min, x_max, y_min, y_max; zeros past the last."},
+      {"results", "Window, 32 bytes. Regions: result_index.. of the last frame, 9 bytes each: object, pixels (low, high), centroid x, y, x_min, x_max, y_min, y_max; zeros past the last. Grid: row result_index's 32 cells (foreground << 4 | background) when the last frame made it, else zeros."},
   };
   return m;
 }
@@ -304,7 +304,7 @@ bool vision_markdown(std::string& out, std::string& error) {
       "What the registers do and when the module answers: docs/vision_fw.md.\n\n"
       "A write is checked whole before any byte is stored: a read-only or reserved address, a value "
       "outside min..max, a write past the end of the table or of more than 5 bytes is a range error and "
-      "changes nothing. A READ asks for at most 27 bytes (the window). The EEPROM area is not saved yet "
+      "changes nothing. A READ asks for at most 32 bytes (the window). The EEPROM area is not saved yet "
       "(no flash for the EEPROM store): the factory defaults at every reset, and on RESET. There is no "
       "lock and no REG_WRITE/ACTION (instruction error).\n\n",
       vision::kRows, vision::kRowCount, vision_meanings(), vision_fw::ControlTable::kSize,

@@ -7,8 +7,9 @@
 //                     interface fed from the stream (vision_fw/host/camera.cpp)
 //   --backend simavr  the real image (build/avr/vision_fw.elf) in simavr with
 //                     the stream on its pins (host/simavr/camera_part.hpp);
-//                     regions only, with the image's built-in LUT, and the
-//                     frame's cycles
+//                     regions (read from its RAM) or the grid (read over the
+//                     bus: algorithm 1, both halves), with the image's
+//                     built-in LUT, and the frames' cycles
 //
 //   build/host/vision_run [--image F.ppm|F.png] [--lut F] [--algo regions|grid|edges]
 //       [--backend host|simavr] [--min-pixels N] [--threshold N (grid)] [--edge-threshold N]
@@ -113,8 +114,8 @@ Options parse(int argc, char** argv) {
       o.noise.y_sigma = o.noise.chroma_sigma = sigma;
     } else throw Usage{"unknown option '" + a + "'"};
   }
-  if (o.backend == "simavr" && o.algo != "regions")
-    throw Usage{"--backend simavr runs regions only: the image's grid frame runs on its built-in test pattern "
+  if (o.backend == "simavr" && o.algo == "edges")
+    throw Usage{"--backend simavr runs regions and the grid: edge clustering is not in the module's image "
                 "(docs/vision_fw.md)"};
   if (o.backend == "simavr" && o.min_pixels != 4)
     throw Usage{"--backend simavr: the firmware keeps regions of 4 pixels or more (--min-pixels 4)"};
@@ -197,13 +198,15 @@ int run(const Options& o) {
   std::vector<uint8_t> grid;
   std::vector<vision_fw::EdgeResult> segments;
   host::vision::SimavrVisionRun sim;
+  host::vision::SimavrGridRun sim_grid;
   if (o.backend == "simavr") {
     // libsimavr's loader prints on stdout: sent to stderr, the JSON stays clean.
     std::fflush(stdout);
     int saved_stdout = dup(1);
     dup2(2, 1);
     try {
-      sim = host::vision::run_vision_simavr(host::vision::vision_fw_elf(), stream, 2);
+      if (o.algo == "grid") sim_grid = host::vision::run_grid_simavr_bus(stream, static_cast<uint8_t>(o.threshold));
+      else sim = host::vision::run_vision_simavr(host::vision::vision_fw_elf(), stream, 2);
     } catch (...) {
       std::fflush(stdout);
       dup2(saved_stdout, 1);
@@ -213,7 +216,8 @@ int run(const Options& o) {
     std::fflush(stdout);
     dup2(saved_stdout, 1);
     close(saved_stdout);
-    regions = sim.frames.back().results;
+    if (o.algo == "grid") grid = sim_grid.cells;
+    else regions = sim.frames.back().results;
   } else if (o.algo == "grid") {
     grid = host::vision::stream_grid(stream, lut, static_cast<uint8_t>(o.threshold));
   } else if (o.algo == "edges") {
@@ -223,7 +227,13 @@ int run(const Options& o) {
     regions = host::vision::stream_regions(stream, lut, static_cast<uint16_t>(o.min_pixels));
   }
   std::printf("{\"backend\": \"%s\", \"algo\": \"%s\", \"render_ms\": %.3f", o.backend.c_str(), o.algo.c_str(), render_ms);
-  if (o.backend == "simavr") {
+  if (o.backend == "simavr" && o.algo == "grid") {
+    // The grid over the bus: two camera frames, rows 0-11 and 12-23.
+    std::printf(", \"cycles\": %llu, \"frame_cycles\": [%llu, %llu], \"longest_line_cycles\": %llu, \"late_lines\": %u",
+                static_cast<unsigned long long>(sim_grid.top_cycles + sim_grid.bottom_cycles),
+                static_cast<unsigned long long>(sim_grid.top_cycles), static_cast<unsigned long long>(sim_grid.bottom_cycles),
+                static_cast<unsigned long long>(sim_grid.worst_line_cycles), sim_grid.late_lines);
+  } else if (o.backend == "simavr") {
     const host::vision::SimavrRegionFrame& f = sim.frames.back();
     std::printf(", \"cycles\": %llu, \"longest_line_cycles\": %llu, \"late_lines\": %u",
                 static_cast<unsigned long long>(f.busy_cycles), static_cast<unsigned long long>(f.worst_line_cycles),

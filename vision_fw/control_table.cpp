@@ -20,6 +20,17 @@ constexpr bool settings_are_stored() {
 }
 static_assert(settings_are_stored(), "a writable register in the window");
 
+namespace {
+constexpr ::dxl::ByteRanges<ControlTable::kByteRangesSize> kByteRanges MCU_FLASH =
+    ::dxl::make_byte_ranges<ControlTable::kByteRangesSize>(kRegisters);
+static_assert(::dxl::byte_ranges_are_exact(kRegisters, ControlTable::kByteRangesSize),
+              "a write checked byte by byte is checked as register by register");
+constexpr ::dxl::DefaultImage<ControlTable::kByteRangesSize> kDefaultImage MCU_FLASH =
+    ::dxl::make_default_image<ControlTable::kByteRangesSize>(kRegisters);
+}  // namespace
+const uint8_t* ControlTable::byte_ranges() { return &kByteRanges.range[0][0]; }
+const uint8_t* ControlTable::default_image() { return kDefaultImage.value; }
+
 // check_write and read_into know the frames: vision.cpp.
 
 }  // namespace vision_fw

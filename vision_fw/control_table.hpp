@@ -12,8 +12,8 @@ constexpr uint8_t kFirmwareVersion = 1;
 constexpr uint16_t kModelNumber = 0x5102;
 
 // algorithm values (thesis 10.2.1-10.2.3). This image runs region growing
-// only: its table's range for algorithm is 0..kRegions, a write of another
-// a range error (docs/vision_fw.md).
+// and the grid: its table's range for algorithm is 0..kGrid, a write of
+// edges a range error (docs/vision_fw.md).
 enum Algorithm : uint8_t { kRegions = 0, kGrid = 1, kEdges = 2 };
 
 // The camera's registers (camera_config.hpp): an OV6620's file ends at
@@ -39,10 +39,13 @@ enum : uint8_t {
 };
 }  // namespace reg
 
-// The results window: three of the last frame's regions from record
-// result_index on, 9 bytes a region (vision.cpp), zeros past the last.
+// The results window (vision.cpp), 32 bytes: for region growing the last
+// frame's regions from record result_index on, 9 bytes a region, zeros
+// past the last (three whole regions and the fourth's first 5 bytes); for
+// the grid the 32 cells of grid row result_index when the last frame made
+// it, else zeros (docs/vision_fw.md "Gridding on the bus").
 constexpr uint8_t kRegionRecordBytes = 9;
-constexpr uint8_t kWindowSize = 3 * kRegionRecordBytes;
+constexpr uint8_t kWindowSize = 32;
 
 // result_count while a frame's regions grow: the window is not one frame's.
 constexpr uint8_t kGrowing = 0xFF;
@@ -66,6 +69,11 @@ struct ControlTable {
   static const uint16_t kLayoutVersion;
   static const dxl::Register* registers();  // in flash
   static const uint8_t* byte_map();         // in flash
+  // The write path's check, byte by byte (mcu/dxl/table.hpp ByteRanges:
+  // some 300 B less flash than the byte map's register by register).
+  static constexpr uint8_t kByteRangesSize = reg::results;
+  static const uint8_t* byte_ranges();      // in flash
+  static const uint8_t* default_image();    // in flash: the factory defaults (table.hpp DefaultImage)
   static uint8_t check_write(const uint8_t* regs, uint8_t address, const uint8_t* data, uint8_t count);
   // A READ's bytes: the registers from regs, the window's from the last
   // frame's results (vision.cpp), in the receive interrupt.

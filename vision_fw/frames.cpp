@@ -1,5 +1,7 @@
 #include "frames.hpp"
 
+#include <stddef.h>
+
 #include "camera.hpp"
 #include "mcu/hal/system.hpp"
 #include "run_encoder.hpp"
@@ -21,6 +23,33 @@ void run_regions_frame(RegionsWork& w, uint8_t min_pixels, uint8_t& late_lines, 
     regions_add_frame_line(w.regions, w.line);  // y < kImageHeight
   }
   regions_end_frame(w.regions);
+}
+
+void run_frame(FrameWork& w, bool grid, uint8_t setting, bool bottom, uint8_t& late_lines, LineRead line_read) {
+  static_assert(offsetof(RegionsWork, line) == 0 && offsetof(GridCameraWork, line) == 0, "one line buffer");
+  camera::wait_frame();
+  if (line_read) line_read(kFrameStart);
+  uint8_t first = 0, end = kImageHeight;
+  if (grid) {
+    grid_begin_frame(w.grid.grid, setting);
+    if (bottom) first = kGridHalfLines;
+    end = static_cast<uint8_t>(first + kGridHalfLines);
+  } else {
+    regions_begin_frame(w.regions.regions, RegionSettings{setting});
+  }
+  for (uint8_t y = 0; y < end; ++y) {
+    bool on_time;
+    {
+      mcu::CriticalSection line_read_off;  // READ Line counts cycles (camera.hpp)
+      uint8_t* hints = grid ? &w.grid.hints[1] : line_hints(regions_next_runs(w.regions.regions));
+      on_time = camera::read_line(w.regions.line, camera::module_lut(), hints);
+      if (line_read) line_read(y);
+    }
+    if (!on_time && late_lines != 0xFF) ++late_lines;
+    if (!grid) regions_add_frame_line(w.regions.regions, w.regions.line);  // y < kImageHeight
+    else if (y >= first) grid_module_line(w.grid.grid, w.grid.line);
+  }
+  if (!grid) regions_end_frame(w.regions.regions);
 }
 
 namespace {

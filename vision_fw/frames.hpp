@@ -8,6 +8,7 @@
 #include "grid.hpp"
 #include "image_format.hpp"
 #include "regions.hpp"
+#include "run_encoder.hpp"
 
 namespace vision_fw {
 
@@ -21,6 +22,16 @@ struct GridWork {
   uint8_t chunk[kGridChunk];
   GridState grid;
 };
+// The module's grid from the camera: half a frame's rows a camera frame
+// (the whole grid, a line and the interrupt's stack do not fit in 1 KB:
+// docs/vision_fw.md "Gridding on the bus"). READ Line's block hints go to
+// `hints` (hints -1 .. 40), read by nobody.
+constexpr uint8_t kGridHalfLines = kImageHeight / 2;  // 60: rows 0-11 or 12-23
+struct GridCameraWork {
+  uint8_t line[kImageWidth];
+  uint8_t hints[kHintCount + 2];
+  GridHalfState grid;
+};
 
 // Called after camera line `y` is read, interrupts still off (the bus
 // slave checks what the USART lost meanwhile), and with kFrameStart once
@@ -33,6 +44,21 @@ using LineRead = void (*)(uint8_t y);
 // line that came before the last one was done is lost and counted in
 // `late_lines` (saturating); the next one takes its place.
 void run_regions_frame(RegionsWork& w, uint8_t min_pixels, uint8_t& late_lines, LineRead line_read);
+
+// The module's frame memory: one algorithm's at a time (the line first
+// in both, at the same address).
+union FrameWork {
+  RegionsWork regions;  // first: host/vision/simavr_frames.cpp reads its results
+  GridCameraWork grid;
+};
+
+// Waits for the frame (VSYNC), then runs region growing on it (`grid`
+// false: run_regions_frame, `setting` min_pixels) or grids half of it
+// (`setting` the threshold): lines 0-59 (rows 0-11; the frame ends after
+// its line 59) when `bottom` is false, else lines 60-119 (rows 12-23;
+// lines 0-59 are read and not counted, so the rows are the camera's).
+// One loop for both, so READ Line is inlined once (flash).
+void run_frame(FrameWork& w, bool grid, uint8_t setting, bool bottom, uint8_t& late_lines, LineRead line_read);
 
 // A grid frame of the test pattern with `threshold` pixels a cell.
 void run_grid_frame(GridWork& w, uint8_t threshold);

@@ -32,22 +32,22 @@ uint8_t priority_in(const uint8_t* order, uint8_t object) {
   return 0;
 }
 
-// The first object of `order` whose bit is in `mask` (mask != 0).
-inline uint8_t first_in(const uint8_t* bits, const uint8_t* order, uint8_t mask) {
+// The index in `bits` (one of table 10.2's orders) of its first object
+// in `mask` (mask != 0).
+uint8_t first_in(const uint8_t* bits, uint8_t mask) {
   uint8_t i = 0;
   while (!(mcu::flash_read(&bits[i]) & mask)) ++i;
-  return mcu::flash_read(&order[i]);
+  return i;
 }
 
 // The cell's byte from the mask of its objects at or above the threshold.
-uint8_t cell_of_mask(uint8_t mask) {
+// Out of line and loops, not unrolled: the module's flash.
+__attribute__((noinline)) uint8_t cell_of_mask(uint8_t mask) {
   if (mask == 0) return 0;
-  uint8_t i = 0;
-  uint8_t bit;
-  while (!((bit = mcu::flash_read(&kBackgroundBits[i])) & mask)) ++i;
+  uint8_t i = first_in(kBackgroundBits, mask);
   uint8_t background = mcu::flash_read(&kBackgroundOrder[i]);
-  uint8_t others = static_cast<uint8_t>(mask & ~bit);
-  uint8_t foreground = others ? first_in(kForegroundBits, kForegroundOrder, others) : background;
+  uint8_t others = static_cast<uint8_t>(mask & ~mcu::flash_read(&kBackgroundBits[i]));
+  uint8_t foreground = others ? mcu::flash_read(&kForegroundOrder[first_in(kForegroundBits, others)]) : background;
   return static_cast<uint8_t>((foreground << 4) | background);
 }
 
@@ -55,18 +55,14 @@ uint8_t cell_of_mask(uint8_t mask) {
 // a high nibble is >= t exactly when its byte is >= t << 4.
 inline uint8_t mask_of_history(const uint8_t* counts, uint8_t threshold, uint8_t threshold_high) {
   uint8_t mask = 0;
-  uint8_t pair = counts[0];
-  if ((pair & 0x0F) >= threshold) mask |= 0x01;
-  if (pair >= threshold_high) mask |= 0x02;
-  pair = counts[1];
-  if ((pair & 0x0F) >= threshold) mask |= 0x04;
-  if (pair >= threshold_high) mask |= 0x08;
-  pair = counts[2];
-  if ((pair & 0x0F) >= threshold) mask |= 0x10;
-  if (pair >= threshold_high) mask |= 0x20;
-  pair = counts[3];
-  if ((pair & 0x0F) >= threshold) mask |= 0x40;
-  if (pair >= threshold_high) mask |= 0x80;
+  uint8_t bit = 1;
+  do {
+    uint8_t pair = *counts++;
+    if ((pair & 0x0F) >= threshold) mask |= bit;
+    bit = static_cast<uint8_t>(bit << 1);
+    if (pair >= threshold_high) mask |= bit;
+    bit = static_cast<uint8_t>(bit << 1);
+  } while (bit != 0);
   return mask;
 }
 
@@ -91,7 +87,8 @@ __attribute__((always_inline)) inline void count_run(uint8_t* cell, uint8_t obje
 __attribute__((noinline)) void count_run_call(uint8_t* cell, uint8_t object, uint8_t n) { count_run(cell, object, n); }
 
 // The history of the band being counted.
-inline uint8_t* band_history(GridState& s) { return &s.storage[s.row * kGridColumns]; }
+template <uint8_t Rows>
+inline uint8_t* band_history(GridStateN<Rows>& s) { return &s.storage[s.row * kGridColumns]; }
 
 }  // namespace
 
@@ -110,7 +107,8 @@ uint8_t grid_cell(const uint8_t* counts, uint8_t threshold) {
   return cell_of_mask(mask);
 }
 
-void grid_begin_frame(GridState& s, uint8_t threshold) {
+template <uint8_t Rows>
+void grid_begin_frame(GridStateN<Rows>& s, uint8_t threshold) {
   memset(&s, 0, sizeof s);
   if (threshold == 0) threshold = 1;
   if (threshold > kMaxGridThreshold) threshold = kMaxGridThreshold;
@@ -122,8 +120,9 @@ void grid_begin_frame(GridState& s, uint8_t threshold) {
 // or the cell's. A whole cell of one class (the common case) costs four
 // compares and one count. Out of line on purpose: inlined into the frame
 // loop (LTO) its pixel pointer was kept on the stack.
-__attribute__((noinline)) void grid_add_pixels(GridState& s, const uint8_t* classes, uint8_t count) {
-  if (s.row >= kGridRows || s.x >= kImageWidth) return;
+template <uint8_t Rows>
+__attribute__((noinline)) void grid_add_pixels(GridStateN<Rows>& s, const uint8_t* classes, uint8_t count) {
+  if (s.row >= Rows || s.x >= kImageWidth) return;
   uint8_t x = s.x;
   uint8_t todo = count < kImageWidth - x ? count : static_cast<uint8_t>(kImageWidth - x);
   if (todo == 0) return;
@@ -163,9 +162,10 @@ __attribute__((noinline)) void grid_add_pixels(GridState& s, const uint8_t* clas
   }
 }
 
-void grid_end_line(GridState& s) {
+template <uint8_t Rows>
+__attribute__((noinline)) void grid_end_line(GridStateN<Rows>& s) {
   s.x = 0;
-  if (s.row >= kGridRows) return;
+  if (s.row >= Rows) return;
   ++s.lines;
   if (++s.line_in_band < kCellSize) return;
   // The row over the history it is made of: cell c is written to the
@@ -180,12 +180,49 @@ void grid_end_line(GridState& s) {
   }
   s.line_in_band = 0;
   ++s.row;
-  if (s.row < kGridRows) memset(band_history(s), 0, kGridHistoryBytes);
+  if (s.row < Rows) memset(band_history(s), 0, kGridHistoryBytes);
 }
 
-void grid_add_line(GridState& s, const uint8_t* classes) {
+template <uint8_t Rows>
+void grid_add_line(GridStateN<Rows>& s, const uint8_t* classes) {
   grid_add_pixels(s, classes, kImageWidth);
   grid_end_line(s);
 }
+
+// Each pixel its count, saturating at 15 (the counts grid_add_pixels'
+// runs give): some 17 cycles a pixel on the AVR, in a few dozen bytes.
+template <uint8_t Rows>
+__attribute__((noinline)) void grid_count_line(GridStateN<Rows>& s, const uint8_t* classes) {
+  if (s.row < Rows) {
+    uint8_t* cell = band_history(s);
+    const uint8_t* p = classes;
+    for (uint8_t column = 0; column < kGridColumns; ++column, cell += kGridObjects / 2) {
+      for (uint8_t k = 0; k < kCellSize; ++k) {
+        uint8_t index = static_cast<uint8_t>(*p++ - 1);
+        if (index >= kGridObjects) continue;  // unknown (0) and codes past 8
+        uint8_t* pair = cell + (index >> 1);
+        uint8_t v = *pair;
+        if (index & 1) {
+          if (v < 0xF0) v = static_cast<uint8_t>(v + 0x10);
+        } else if ((v & 0x0F) != 0x0F) {
+          ++v;
+        }
+        *pair = v;
+      }
+    }
+  }
+  grid_end_line(s);
+}
+
+// The two sizes (unused ones go with --gc-sections).
+#define VISION_GRID_INSTANCE(R)                                            \
+  template void grid_begin_frame<R>(GridStateN<R>&, uint8_t);              \
+  template void grid_add_pixels<R>(GridStateN<R>&, const uint8_t*, uint8_t); \
+  template void grid_end_line<R>(GridStateN<R>&);                          \
+  template void grid_add_line<R>(GridStateN<R>&, const uint8_t*);          \
+  template void grid_count_line<R>(GridStateN<R>&, const uint8_t*);
+VISION_GRID_INSTANCE(kGridRows)
+VISION_GRID_INSTANCE(kGridHalfRows)
+#undef VISION_GRID_INSTANCE
 
 }  // namespace vision_fw

@@ -28,15 +28,19 @@ constexpr uint8_t kGridHistoryBytes = kGridColumns * kGridObjects / 2;  // 128: 
 // The history of the last band starts at row 23: 96 B of it past the cells.
 constexpr uint8_t kGridOverhang = kGridHistoryBytes - kGridColumns;
 
-struct GridState {
+// Rows: the grid rows the state holds, 24 (a whole frame: the host, the
+// bench image) or kGridHalfRows (the module's image: half a frame's lines a
+// camera frame, its RAM; docs/vision_fw.md "Gridding on the bus").
+template <uint8_t Rows>
+struct GridStateN {
   union {
     // (foreground << 4) | background; 0 = nothing. Rows from `row` on are
     // not written yet: they hold the band's history.
-    uint8_t cells[kGridRows][kGridColumns];
+    uint8_t cells[Rows][kGridColumns];
     // The same bytes and the overhang: the history of band r is
     // storage[32 r .. 32 r + 127], 4 bytes a cell column, nibble counts,
     // object 1 in the low nibble of the column's first byte.
-    uint8_t storage[kGridRows * kGridColumns + kGridOverhang];
+    uint8_t storage[Rows * kGridColumns + kGridOverhang];
   };
   uint8_t threshold;    // pixels of an object a cell needs, 1..15
   uint8_t x;            // next pixel of the current line
@@ -44,18 +48,35 @@ struct GridState {
   uint8_t row;          // grid row being accumulated
   uint8_t lines;        // lines taken this frame
 };
+using GridState = GridStateN<kGridRows>;
+constexpr uint8_t kGridHalfRows = kGridRows / 2;
+using GridHalfState = GridStateN<kGridHalfRows>;
 
 inline uint8_t cell_foreground(uint8_t cell) { return static_cast<uint8_t>(cell >> 4); }
 inline uint8_t cell_background(uint8_t cell) { return static_cast<uint8_t>(cell & 0x0F); }
 
 // threshold 0 counts as 1, above kMaxGridThreshold as kMaxGridThreshold.
-void grid_begin_frame(GridState& s, uint8_t threshold);
+template <uint8_t Rows>
+void grid_begin_frame(GridStateN<Rows>& s, uint8_t threshold);
 // The next `count` pixels of the current line (pixels past the line's end
 // are ignored); grid_end_line() after its last.
-void grid_add_pixels(GridState& s, const uint8_t* classes, uint8_t count);
-void grid_end_line(GridState& s);
+template <uint8_t Rows>
+void grid_add_pixels(GridStateN<Rows>& s, const uint8_t* classes, uint8_t count);
+template <uint8_t Rows>
+void grid_end_line(GridStateN<Rows>& s);
 // A whole line of kImageWidth classes.
-void grid_add_line(GridState& s, const uint8_t* classes);
+template <uint8_t Rows>
+void grid_add_line(GridStateN<Rows>& s, const uint8_t* classes);
+
+// A whole line, counted pixel by pixel (the module's image: less flash
+// than grid_add_line's runs, the same counts), then grid_end_line.
+template <uint8_t Rows>
+void grid_count_line(GridStateN<Rows>& s, const uint8_t* classes);
+
+// The module's line (control_table.def's image): grid_count_line; on the
+// AVR the same in assembly (vision_fw/avr/grid_line.cpp, flash), on the
+// host grid_count_line itself (vision_fw/host/grid_line.cpp).
+void grid_module_line(GridHalfState& s, const uint8_t* classes);
 
 // Table 10.2's priorities, 1 highest .. 8 lowest, by object code.
 uint8_t foreground_priority(uint8_t object);

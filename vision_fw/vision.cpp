@@ -48,16 +48,27 @@ uint8_t region_byte(const RegionState& s, uint8_t index, uint8_t at) {
 }  // namespace
 
 // In the receive interrupt, as the slave answers a READ. The window shows
-// the last region frame's results until the next frame starts (through the
-// vertical blanking); frame_counter says which frame they are.
+// the last frame's results until the next frame starts (through the
+// vertical blanking); frame_counter says which frame they are. The grid's:
+// row result_index when it is one of the rows result_count - 12 ..
+// result_count - 1 the last grid frame made (12: rows 0-11, 24: rows
+// 12-23; 255 while a frame grows: none), else zeros.
 void ControlTable::read_into(const uint8_t* regs, uint8_t address, uint8_t count, uint8_t* out) {
   uint8_t i = 0;
   for (; i < count && address < reg::results; ++i, ++address) out[i] = regs[address];
   uint8_t index = regs[reg::result_index];
   uint8_t at = static_cast<uint8_t>(address - reg::results);
+  const State& s = state();
+  if (s.running == kGrid) {
+    uint8_t row = static_cast<uint8_t>(index - (regs[reg::result_count] - kGridHalfRows));
+    const uint8_t* cell = &s.work.grid.grid.cells[row][at];
+    bool held = row < kGridHalfRows;
+    for (; i < count; ++i) out[i] = held ? *cell++ : 0;
+    return;
+  }
   for (; at >= kRegionRecordBytes; at = static_cast<uint8_t>(at - kRegionRecordBytes)) ++index;
   for (; i < count; ++i) {
-    out[i] = region_byte(state().regions.regions, index, at);
+    out[i] = region_byte(s.work.regions.regions, index, at);
     if (++at == kRegionRecordBytes) {
       at = 0;
       ++index;
@@ -92,7 +103,7 @@ void App::init() {
   mcu::wake();
 }
 
-// One region frame. The bus is heard all along but for the line reads
+// One frame of the algorithm. The bus is heard all along but for the line reads
 // (docs/vision_fw.md: the bus and the camera). From the frame's start the
 // last one's results are gone (check_bus_after_line). The test point PB1
 // is high from a frame's end to the next one's poll, so simavr can time it.
@@ -105,11 +116,25 @@ void App::poll() {
   camera_service(bus.registers());  // between frames: in the vertical blanking
   if (bus.byte(reg::lut_status) != kLutValid) return;
   if (!camera::frame_ready()) return;  // the host build: the next tick asks again
+  uint8_t algorithm = bus.byte(reg::algorithm);
+  if (algorithm != s.running) {  // the window is not the new algorithm's until its frame ends
+    bus.set_byte(reg::result_count, kGrowing);
+    asm volatile("" ::: "memory");
+    s.running = algorithm;
+    s.grid_bottom = false;
+  }
   uint8_t late = bus.byte(reg::late_lines);
   board::FrameDone::clear();
-  run_regions_frame(s.regions, bus.byte(reg::min_pixels), late, check_bus_after_line);
+  bool grid = algorithm == kGrid;
+  bool bottom = s.grid_bottom;
+  run_frame(s.work, grid, bus.byte(grid ? reg::grid_threshold : reg::min_pixels), bottom, late, check_bus_after_line);
+  uint8_t count = s.work.regions.regions.result_count;
+  if (grid) {
+    count = bottom ? kGridRows : kGridHalfRows;
+    s.grid_bottom = !bottom;
+  }
   bus.set_byte(reg::late_lines, late);
-  bus.set_byte(reg::result_count, s.regions.regions.result_count);
+  bus.set_byte(reg::result_count, count);
   bus.set_byte(reg::frame_counter, static_cast<uint8_t>(bus.byte(reg::frame_counter) + 1));
   board::FrameDone::set();
   mcu::wake();

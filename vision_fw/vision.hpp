@@ -1,8 +1,8 @@
 // vision_fw: the colour vision module (thesis chapter 10) as a slave on the
-// servo bus: region growing on the camera (frames.hpp) and the control
-// table (control_table.def) that sets it and shows its results. The grid
-// and the edge clustering are not in this image (RAM and flash:
-// docs/vision_fw.md); tests/avr/vision_grid_bench runs the grid.
+// servo bus: region growing or the grid on the camera (frames.hpp, the
+// `algorithm` register) and the control table (control_table.def) that
+// sets them and shows their results. The edge clustering is not in this
+// image (flash: docs/vision_fw.md).
 #pragma once
 #include <stdint.h>
 #include "control_table.hpp"
@@ -15,9 +15,15 @@ namespace vision_fw {
 // The frame's memory (mcu::instance). The settings and the frame's figures
 // (frame_counter, result_count, late_lines) are the slave's registers, an
 // instance of its own.
+// The algorithms' frames share their RAM (docs/vision_fw.md "RAM and
+// flash"): `running` says whose the union's bytes are; a switch of the
+// `algorithm` register takes effect at the next frame's start and starts
+// over (the grid with its top half).
 struct State {
-  RegionsWork regions;
+  FrameWork work;
   LutUpload lut;
+  uint8_t running;     // the algorithm of the frame in `work`
+  bool grid_bottom;    // the grid's next frame grids rows 12-23
 };
 using Slave = dxl::Slave<ControlTable>;
 

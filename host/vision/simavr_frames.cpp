@@ -2,10 +2,14 @@
 
 #include <stdexcept>
 
+#include "host/bus/bus.hpp"
+#include "host/bus/bus_master.hpp"
 #include "host/simavr/avr_chip.hpp"
 #include "host/simavr/pin_meter.hpp"
 #include "host/simavr/probe.hpp"
+#include "host/vision/bus_grid.hpp"
 #include "vision_fw/control_table.hpp"
+#include "vision_fw/grid.hpp"
 
 namespace host {
 namespace vision {
@@ -102,6 +106,67 @@ SimavrVisionRun run_vision_simavr(const std::string& elf, const std::vector<uint
     throw std::runtime_error(elf + ": " + std::to_string(run.frames.size()) + " of " + std::to_string(frames) +
                              " region frames in 5 s");
   run.late_lines = state.late_lines();
+  run.static_ram = chip.static_ram();
+  run.stack_high_water = chip.stack_high_water();
+  run.stack_margin = chip.stack_margin();
+  return run;
+}
+
+SimavrGridRun run_grid_simavr_bus(const std::vector<uint8_t>& stream, uint8_t threshold,
+                                  const simavr::CameraTiming& timing) {
+  const std::string elf = vision_fw_elf();
+  mcu::host::Scheduler scheduler;
+  host::Bus bus(scheduler);
+  host::BusMaster port(scheduler, bus);
+  host::Master master(port);
+  simavr::AvrChip chip(scheduler, elf, "vision");
+  simavr::CameraPart camera(chip, timing);
+  camera.set_frame(stream);
+  simavr::PinMeter busy(chip, 'B', 2);
+  simavr::PinMeter done(chip, 'B', 1);
+  chip.attach(bus);
+  chip.power_on();
+  // The module answers between camera lines: retries over more than a frame.
+  master.timeout_us = 2000;
+  master.retries = 80;
+  auto run_for = [&](mcu::host::Time t) { scheduler.run_until(scheduler.now() + t); };
+  run_for(5 * mcu::host::kMs);
+  constexpr uint8_t kId = 200;
+  // Return delay 0: rows 12-23 are read in the blanking after their frame.
+  if (master.write_byte(kId, vision_fw::reg::return_delay_time, 0) != dxl::Result::kOk ||
+      master.write_byte(kId, vision_fw::reg::grid_threshold, threshold) != dxl::Result::kOk || master.last_error() != 0 ||
+      master.write_byte(kId, vision_fw::reg::algorithm, vision_fw::kGrid) != dxl::Result::kOk || master.last_error() != 0)
+    throw std::runtime_error(elf + ": the module did not take grid_threshold and algorithm");
+  SimavrGridRun run;
+  run.cells.assign(vision_fw::kGridRows * vision_fw::kGridColumns, 0);
+  bool have[2] = {false, false};
+  uint64_t frame_start = 0, last_frame_cycles = 0, last_worst = 0;
+  done.on_edge = [&](const simavr::PinEdge& e) {
+    if (!e.level) return;
+    last_frame_cycles = busy.high_cycles(frame_start, e.cycle);
+    last_worst = longest_high(busy.edges(), frame_start, e.cycle);
+    frame_start = e.cycle;
+  };
+  auto read_byte = [&](uint8_t address) {
+    uint8_t v = 0;
+    if (master.read(kId, address, 1, &v) != dxl::Result::kOk) throw std::runtime_error(elf + ": no answer");
+    return v;
+  };
+  const mcu::host::Time limit = scheduler.now() + 5 * mcu::host::kS;
+  while (!(have[0] && have[1]) && scheduler.now() < limit) {
+    uint8_t start = read_byte(vision_fw::reg::frame_counter);
+    while (read_byte(vision_fw::reg::frame_counter) == start && scheduler.now() < limit) run_for(2 * mcu::host::kMs);
+    uint64_t cycles = last_frame_cycles, worst = last_worst;
+    BusGridHalf half = read_bus_grid_half(master, kId);
+    if (half.result != dxl::Result::kOk || half.torn) continue;
+    std::copy(half.cells.begin(), half.cells.end(), run.cells.begin() + half.first_row * vision_fw::kGridColumns);
+    have[half.first_row != 0] = true;
+    (half.first_row ? run.bottom_cycles : run.top_cycles) = cycles;
+    run.worst_line_cycles = std::max(run.worst_line_cycles, worst);
+  }
+  done.on_edge = nullptr;
+  if (!(have[0] && have[1])) throw std::runtime_error(elf + ": no whole grid read over the bus in 5 s");
+  run.late_lines = read_byte(vision_fw::reg::late_lines);
   run.static_ram = chip.static_ram();
   run.stack_high_water = chip.stack_high_water();
   run.stack_margin = chip.stack_margin();

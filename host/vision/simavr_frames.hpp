@@ -43,6 +43,22 @@ std::string vision_fw_elf();
 // (tests/avr/vision_grid_bench).
 std::string vision_grid_bench_elf();
 
+// vision_fw.elf on a virtual bus with the camera on its pins: a master
+// writes grid_threshold and algorithm = grid, then reads the two halves of
+// the grid over the bus (host/vision/bus_grid.hpp), each as soon as its
+// frame ended. `cells` 24 x 32 (rows 0-11 from one camera frame, 12-23
+// from the next); each half frame's PB2-high cycles, its longest line.
+struct SimavrGridRun {
+  std::vector<uint8_t> cells;
+  uint64_t top_cycles = 0, bottom_cycles = 0;  // the frames of rows 0-11 and 12-23
+  uint64_t worst_line_cycles = 0;
+  uint8_t late_lines = 0;
+  uint16_t static_ram = 0, stack_high_water = 0;
+  int stack_margin = 0;
+};
+SimavrGridRun run_grid_simavr_bus(const std::vector<uint8_t>& stream, uint8_t threshold,
+                                  const simavr::CameraTiming& timing = {});
+
 // The edge clustering test image (tests/avr/vision_edges_bench, an
 // ATmega128: no room in the module's flash yet) on the camera's stream:
 // each frame's segments and its PB2-high cycles.

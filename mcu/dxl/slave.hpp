@@ -127,6 +127,59 @@ constexpr uint8_t storage_size_of(long) {
   return T::kSize;
 }
 
+// A write's values against the table's ranges: kRangeError or 0. With the
+// table's byte_ranges() (table.hpp, ByteRanges: a small slave's flash) byte
+// by byte; else register by register through the byte map.
+template <class T>
+auto check_ranges(const uint8_t*, uint8_t address, const uint8_t* data, uint8_t count, int)
+    -> decltype(T::byte_ranges(), uint8_t()) {
+  const uint8_t* ranges = T::byte_ranges();
+  for (uint8_t i = 0; i < count; ++i) {
+    uint8_t a = static_cast<uint8_t>(address + i);
+    if (a >= T::kByteRangesSize) return kRangeError;
+    uint8_t v = data[i];
+    if (v < mcu::flash_read(&ranges[2 * a]) || v > mcu::flash_read(&ranges[2 * a + 1])) return kRangeError;
+  }
+  return 0;
+}
+template <class T>
+uint8_t check_ranges(const uint8_t* regs, uint8_t address, const uint8_t* data, uint8_t count, long) {
+  const uint8_t* map = T::byte_map();
+  uint8_t last = static_cast<uint8_t>(address + count - 1);
+  for (uint8_t a = address; a <= last;) {
+    uint8_t index = mcu::flash_read(&map[a]);
+    if (index == kNoRegister) return kRangeError;
+    Register r = mcu::flash_read(&T::registers()[index]);
+    if (!(r.flags & kWritable)) return kRangeError;
+    uint16_t v = value_after_write(regs, address, data, count, r.address, r.size);
+    if (v < r.min || v > r.max) return kRangeError;
+    a = static_cast<uint8_t>(r.address + r.size);
+    if (a == 0) break;  // the table ends at 255
+  }
+  return 0;
+}
+
+// Every setting to its factory default (Slave::factory_defaults). With the
+// table's default_image() (and byte_ranges(): table.hpp) from the image:
+// each byte of the EEPROM area and each writable one, none of kRegisters.
+template <class T>
+auto defaults_of(uint8_t* regs, int) -> decltype(T::default_image(), T::byte_ranges(), void()) {
+  const uint8_t* image = T::default_image();
+  const uint8_t* ranges = T::byte_ranges();
+  for (uint8_t a = 0; a < T::kByteRangesSize; ++a, ranges += 2)
+    if (a < T::kEepromSize || mcu::flash_read(&ranges[0]) <= mcu::flash_read(&ranges[1]))
+      regs[a] = mcu::flash_read(&image[a]);
+}
+template <class T>
+void defaults_of(uint8_t* regs, long) {
+  for (uint8_t i = 0; i < T::kRegisterCount; ++i) {
+    Register r = mcu::flash_read(&T::registers()[i]);
+    if (!(r.flags & (kWritable | kEeprom))) continue;
+    regs[r.address] = static_cast<uint8_t>(r.initial);
+    if (r.size == 2) regs[r.address + 1] = static_cast<uint8_t>(r.initial >> 8);
+  }
+}
+
 template <class Table>
 class Slave {
  public:
@@ -144,14 +197,7 @@ class Slave {
 
   // Every setting to its factory default. Read-only RAM registers are
   // measurements (present position, voltage...) and keep their values.
-  void factory_defaults() {
-    for (uint8_t i = 0; i < Table::kRegisterCount; ++i) {
-      Register r = mcu::flash_read(&Table::registers()[i]);
-      if (!(r.flags & (kWritable | kEeprom))) continue;
-      regs_[r.address] = static_cast<uint8_t>(r.initial);
-      if (r.size == 2) regs_[r.address + 1] = static_cast<uint8_t>(r.initial >> 8);
-    }
-  }
+  void factory_defaults() { defaults_of<Table>(regs_, 0); }
 
   void init() {
     memset(regs_, 0, sizeof regs_);
@@ -257,17 +303,7 @@ class Slave {
         (address < Table::kLockedFirst || last > Table::kLockedLast)) {
       return kRangeError;
     }
-    const uint8_t* map = Table::byte_map();
-    for (uint8_t a = address; a <= last;) {
-      uint8_t index = mcu::flash_read(&map[a]);
-      if (index == kNoRegister) return kRangeError;
-      Register r = mcu::flash_read(&Table::registers()[index]);
-      if (!(r.flags & kWritable)) return kRangeError;
-      uint16_t v = value_after_write(regs_, address, data, count, r.address, r.size);
-      if (v < r.min || v > r.max) return kRangeError;
-      a = static_cast<uint8_t>(r.address + r.size);
-      if (a == 0) break;  // the table ends at 255
-    }
+    if (check_ranges<Table>(regs_, address, data, count, 0)) return kRangeError;
     uint8_t errors = Table::check_write(regs_, address, data, count);
     if ((errors & kRangeError) || !apply) return errors;
     memcpy(&regs_[address], data, count);

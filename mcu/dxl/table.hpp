@@ -47,6 +47,66 @@ constexpr ByteMap<Size> make_byte_map(const Register (&registers)[Count]) {
   return map;
 }
 
+// A write checked byte by byte (a small slave's write path: a table's
+// option, ControlTable::byte_ranges()): for each address below `Size` its
+// {min, max}, {1, 0} (no value) for a byte no write may touch. Exact when
+// every writable register lies below Size and each 2-byte writable one
+// takes any value (byte_ranges_are_exact).
+template <uint8_t Size>
+struct ByteRanges {
+  uint8_t range[Size][2];
+};
+
+template <uint8_t Size, uint8_t Count>
+constexpr ByteRanges<Size> make_byte_ranges(const Register (&registers)[Count]) {
+  ByteRanges<Size> map{};
+  for (uint8_t a = 0; a < Size; ++a) map.range[a][0] = 1, map.range[a][1] = 0;
+  for (uint8_t i = 0; i < Count; ++i) {
+    const Register& r = registers[i];
+    if (!(r.flags & kWritable)) continue;
+    for (uint8_t b = 0; b < r.size && r.address + b < Size; ++b) {
+      map.range[r.address + b][0] = r.size == 1 ? static_cast<uint8_t>(r.min) : 0;
+      map.range[r.address + b][1] = r.size == 1 ? static_cast<uint8_t>(r.max) : 0xFF;
+    }
+  }
+  return map;
+}
+
+// With ByteRanges, the factory defaults as an image of the first Size
+// bytes: every setting's (writable or EEPROM) initial value, 0 elsewhere.
+template <uint8_t Size>
+struct DefaultImage {
+  uint8_t value[Size];
+};
+template <uint8_t Size, uint8_t Count>
+constexpr DefaultImage<Size> make_default_image(const Register (&registers)[Count]) {
+  DefaultImage<Size> image{};
+  for (uint8_t i = 0; i < Count; ++i) {
+    const Register& r = registers[i];
+    if (!(r.flags & (kWritable | kEeprom))) continue;
+    for (uint8_t b = 0; b < r.size && b < 2 && r.address + b < Size; ++b)
+      image.value[r.address + b] = static_cast<uint8_t>(r.initial >> (8 * b));
+  }
+  return image;
+}
+
+template <uint8_t Count>
+constexpr bool byte_ranges_are_exact(const Register (&registers)[Count], uint8_t size) {
+  for (uint8_t i = 0; i < Count; ++i) {
+    const Register& r = registers[i];
+    if (!(r.flags & kWritable)) continue;
+    if (r.address + r.size > size) return false;
+    if (r.size == 2 && (r.min != 0 || r.max != 0xFFFF)) return false;
+  }
+  // The default image sets a byte when it is below the EEPROM size or
+  // writable: every setting, and no measurement (read-only RAM).
+  for (uint8_t i = 0; i < Count; ++i) {
+    const Register& r = registers[i];
+    if ((r.flags & kEeprom) && !(r.flags & kWritable) && r.address + r.size > size) return false;
+  }
+  return true;
+}
+
 // True when the registers are sorted, do not overlap, fit in `size`, are 1
 // or 2 bytes (or a read-only RAM block: a window the device fills itself,
 // one row instead of one a byte), keep EEPROM below `eeprom_size` and RAM

@@ -56,11 +56,12 @@ TEST_F(VisionModule, WritesItsSettingsAndRefusesWhatItCannotRun) {
   EXPECT_EQ(exchange(instruction(kId, dxl::kWrite, {reg::min_pixels, 10, 5})), status(kId, 0));
   EXPECT_EQ(read_byte(reg::min_pixels), 10);
   EXPECT_EQ(read_byte(reg::grid_threshold), 5);
-  // Only region growing in this image; thresholds and indices by range;
-  // the figures are read-only; past the window is past the table.
-  EXPECT_EQ(exchange(instruction(kId, dxl::kWrite, {reg::algorithm, vision_fw::kGrid})), status(kId, dxl::kRangeError));
+  // Region growing and the grid in this image, not edges; thresholds and
+  // indices by range; the figures are read-only; past the window is past
+  // the table.
+  EXPECT_EQ(exchange(instruction(kId, dxl::kWrite, {reg::algorithm, vision_fw::kEdges})), status(kId, dxl::kRangeError));
   EXPECT_EQ(exchange(instruction(kId, dxl::kWrite, {reg::grid_threshold, 0})), status(kId, dxl::kRangeError));
-  EXPECT_EQ(exchange(instruction(kId, dxl::kWrite, {reg::result_index, 16})), status(kId, dxl::kRangeError));
+  EXPECT_EQ(exchange(instruction(kId, dxl::kWrite, {reg::result_index, 24})), status(kId, dxl::kRangeError));
   EXPECT_EQ(exchange(instruction(kId, dxl::kWrite, {reg::frame_counter, 0})), status(kId, dxl::kRangeError));
   EXPECT_EQ(exchange(instruction(kId, dxl::kWrite, {reg::results, 0})), status(kId, dxl::kRangeError));
   EXPECT_EQ(exchange(instruction(kId, dxl::kRead, {reg::results, vision_fw::kWindowSize + 1})), status(kId, dxl::kRangeError));

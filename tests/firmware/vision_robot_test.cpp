@@ -183,8 +183,8 @@ TEST(RobotVision, DxlReadsTheModulesRegistersByNameThroughThePty) {
   EXPECT_NE(dump.find("result_count"), std::string::npos) << dump;
   EXPECT_EQ(dxl({"write", "200", "min_pixels", "9"}), "id 200 ok\n");
   EXPECT_EQ(dxl({"read", "200", "min_pixels"}), "id 200 min_pixels 9\n");
-  // Only region growing in this image: refused, nothing changed.
-  EXPECT_NE(dxl({"write", "200", "algorithm", "1"}).find("(exit"), std::string::npos);
+  // No edge clustering in this image: refused, nothing changed.
+  EXPECT_NE(dxl({"write", "200", "algorithm", "2"}).find("(exit"), std::string::npos);
   EXPECT_EQ(dxl({"read", "200", "algorithm"}), "id 200 algorithm 0\n");
   // The camera's register file is on the module's TWI (robot_rig): the
   // start-up table was acknowledged (3 would be no answer), and a register

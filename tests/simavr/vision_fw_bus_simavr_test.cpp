@@ -15,6 +15,7 @@
 #include "host/bus/bus_master.hpp"
 #include "host/simavr/avr_chip.hpp"
 #include "host/simavr/camera_part.hpp"
+#include "host/vision/bus_grid.hpp"
 #include "host/vision/bus_regions.hpp"
 #include "host/vision/frame_regions.hpp"
 #include "host/vision/simavr_frames.hpp"
@@ -23,6 +24,7 @@
 #include "support/packets.hpp"
 #include "vision_fw/colour_lut.hpp"
 #include "vision_fw/control_table.hpp"
+#include "vision_fw/grid.hpp"
 
 namespace {
 
@@ -52,10 +54,10 @@ TEST_F(SimavrVisionBus, WritesItsSettingsAndRefusesWhatItCannotRun) {
   ASSERT_EQ(master.write_byte(kId, reg::min_pixels, 10), dxl::Result::kOk);
   EXPECT_EQ(master.last_error(), 0);
   EXPECT_EQ(read_byte(reg::min_pixels), 10);
-  // The grid is not in this image; result_index past the 16 regions.
-  ASSERT_EQ(master.write_byte(kId, reg::algorithm, vision_fw::kGrid), dxl::Result::kOk);
+  // Edge clustering is not in this image; result_index past the grid's 24 rows.
+  ASSERT_EQ(master.write_byte(kId, reg::algorithm, vision_fw::kEdges), dxl::Result::kOk);
   EXPECT_EQ(master.last_error(), dxl::kRangeError);
-  ASSERT_EQ(master.write_byte(kId, reg::result_index, 16), dxl::Result::kOk);
+  ASSERT_EQ(master.write_byte(kId, reg::result_index, 24), dxl::Result::kOk);
   EXPECT_EQ(master.last_error(), dxl::kRangeError);
   ASSERT_EQ(master.write_byte(kId, reg::frame_counter, 0), dxl::Result::kOk);
   EXPECT_EQ(master.last_error(), dxl::kRangeError);
@@ -93,6 +95,97 @@ TEST_F(SimavrVisionBus, ReadsTheRegionsOfTheCamerasFrameAsTheHostBuildFindsThem)
               regions.size(), got.frame, attempts + 1, chip->static_ram(), chip->stack_high_water(), chip->stack_margin(),
               static_cast<unsigned long long>(chip->overruns()));
   EXPECT_GE(chip->stack_margin(), 16) << "the stack, the bus's interrupt on top of a line's growing, stays clear";
+}
+
+TEST_F(SimavrVisionBus, TheGridReadOverTheBusEqualsTheHostBuildsThenRegionsAgain) {
+  const auto expected = host::vision::stream_grid(frame.stream, vision_fw::kDefaultLut, 3);
+  ASSERT_EQ(read_byte(reg::grid_threshold), 3);
+  ASSERT_EQ(master.write_byte(kId, reg::algorithm, vision_fw::kGrid), dxl::Result::kOk);
+  EXPECT_EQ(master.last_error(), 0);
+  // Both halves, each read in the time its frame leaves it (docs/vision_fw.md):
+  // rows 12-23 in the blanking after their frame, 24 transactions and two
+  // reads of the counters, at return delay 0.
+  ASSERT_EQ(master.write_byte(kId, reg::return_delay_time, 0), dxl::Result::kOk);
+  std::vector<uint8_t> cells(expected.size(), 0xEE);
+  bool have[2] = {false, false};
+  int halves = 0;
+  for (int attempts = 0; attempts < 12 && !(have[0] && have[1]); ++attempts) {
+    uint8_t start = read_byte(reg::frame_counter);
+    while (read_byte(reg::frame_counter) == start) run_for(2 * kMs);
+    host::vision::BusGridHalf half = host::vision::read_bus_grid_half(master, kId);
+    ASSERT_EQ(half.result, dxl::Result::kOk);
+    if (half.torn) continue;
+    ++halves;
+    ASSERT_TRUE(half.first_row == 0 || half.first_row == vision_fw::kGridHalfRows);
+    std::copy(half.cells.begin(), half.cells.end(), cells.begin() + half.first_row * vision_fw::kGridColumns);
+    have[half.first_row != 0] = true;
+  }
+  ASSERT_TRUE(have[0] && have[1]) << "both halves read in " << halves << " halves";
+  for (int r = 0; r < vision_fw::kGridRows; ++r)
+    for (int c = 0; c < vision_fw::kGridColumns; ++c)
+      EXPECT_EQ(int(cells[r * 32 + c]), int(expected[r * 32 + c])) << "row " << r << " column " << c;
+  EXPECT_NE(std::count(cells.begin(), cells.end(), 0x44), 0) << "field cells";
+  EXPECT_EQ(read_byte(reg::late_lines), 0);
+  std::printf("vision_fw grid on the bus in simavr: 24 rows read (%d halves); static RAM %u B, stack high-water %u B, "
+              "margin %d B\n",
+              halves, chip->static_ram(), chip->stack_high_water(), chip->stack_margin());
+  EXPECT_GE(chip->stack_margin(), 16);
+
+  // Back to region growing: the next whole frame's regions are the host build's.
+  ASSERT_EQ(master.write_byte(kId, reg::algorithm, vision_fw::kRegions), dxl::Result::kOk);
+  EXPECT_EQ(master.last_error(), 0);
+  auto want = sorted(host::vision::frame_regions(frame, vision_fw::kDefaultLut, 4));
+  host::vision::BusRegions got;
+  for (int attempts = 0; attempts < 6; ++attempts) {
+    uint8_t start = read_byte(reg::frame_counter);
+    while (read_byte(reg::frame_counter) == start) run_for(5 * kMs);
+    got = host::vision::read_bus_regions(master, kId);
+    ASSERT_EQ(got.result, dxl::Result::kOk);
+    if (!got.torn) break;
+  }
+  ASSERT_FALSE(got.torn);
+  auto regions = sorted(got.regions);
+  ASSERT_EQ(regions.size(), want.size());
+  for (size_t i = 0; i < regions.size(); ++i) EXPECT_EQ(key(regions[i]), key(want[i])) << "region " << i;
+}
+
+TEST_F(SimavrVisionBus, ARefusedAlgorithmChangesNothing) {
+  ASSERT_EQ(master.write_byte(kId, reg::algorithm, vision_fw::kGrid), dxl::Result::kOk);
+  ASSERT_EQ(master.last_error(), 0);
+  for (uint8_t bad : {uint8_t(vision_fw::kEdges), uint8_t(3), uint8_t(255)}) {
+    ASSERT_EQ(master.write_byte(kId, reg::algorithm, bad), dxl::Result::kOk);
+    EXPECT_EQ(master.last_error(), dxl::kRangeError) << int(bad);
+  }
+  EXPECT_EQ(read_byte(reg::algorithm), vision_fw::kGrid);
+  run_for(300 * kMs);  // frames go on as grid frames: result_count 12 or 24 between them
+  uint8_t start = read_byte(reg::frame_counter);
+  while (read_byte(reg::frame_counter) == start) run_for(5 * kMs);
+  uint8_t count = read_byte(reg::result_count);
+  EXPECT_TRUE(count == vision_fw::kGridHalfRows || count == vision_fw::kGridRows || count == vision_fw::kGrowing)
+      << int(count);
+  EXPECT_EQ(read_byte(reg::algorithm), vision_fw::kGrid);
+}
+
+TEST_F(SimavrVisionBus, GridFramesUnderAnsweredTrafficKeepTheStackClear) {
+  // As AnsweredWritesAndReadsThroughFramesKeepTheStackClear, with the grid
+  // running: WRITEs answered at return delay 0 and row READs back to back
+  // for four frames (two grids).
+  ASSERT_EQ(master.write_byte(kId, reg::algorithm, vision_fw::kGrid), dxl::Result::kOk);
+  ASSERT_EQ(master.write_byte(kId, reg::return_delay_time, 0), dxl::Result::kOk);
+  const mcu::host::Time end = scheduler.now() + 500 * kMs;
+  int answered = 0;
+  uint8_t window[vision_fw::kWindowSize];
+  uint8_t row = 0;
+  while (scheduler.now() < end) {
+    answered += master.write_byte(kId, reg::result_index, row) == dxl::Result::kOk;
+    answered += master.read(kId, reg::results, sizeof window, window) == dxl::Result::kOk;
+    row = static_cast<uint8_t>((row + 1) % vision_fw::kGridRows);
+  }
+  EXPECT_GT(answered, 100);
+  std::printf("grid under answered traffic: %d transactions; stack high-water %u B, margin %d B\n", answered,
+              chip->stack_high_water(), chip->stack_margin());
+  EXPECT_GE(chip->stack_margin(), 8);
+  EXPECT_EQ(read_byte(reg::algorithm), vision_fw::kGrid);
 }
 
 TEST_F(SimavrVisionBus, PacketsCutByLineReadsAreDroppedNeverExecuted) {

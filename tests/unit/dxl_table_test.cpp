@@ -41,4 +41,40 @@ TEST(DxlTable, TheVisionModulesSlaveIsTheSmallOne) {
   EXPECT_LT(sizeof(Slave), 100u);
 }
 
+TEST(DxlTable, TheVisionModulesByteRangesCheckAsTheByteMapDoes) {
+  // The small slave's write path (table.hpp ByteRanges) against the
+  // family's register-by-register check: every WRITE of 1 and 2 bytes at
+  // every address, every value of the first byte (the second 0, 1, 0x80,
+  // 0xFF), the same verdict; and the default image sets what the registers'
+  // defaults set.
+  using T = vision_fw::ControlTable;
+  uint8_t regs[T::kSize] = {};
+  int compared = 0;
+  for (unsigned address = 0; address < T::kSize; ++address) {
+    for (unsigned count = 1; count <= 2 && address + count <= T::kSize; ++count) {
+      for (unsigned v = 0; v < 256; ++v) {
+        for (uint8_t second : {uint8_t(0), uint8_t(1), uint8_t(0x80), uint8_t(0xFF)}) {
+          uint8_t data[2] = {static_cast<uint8_t>(v), second};
+          uint8_t by_bytes = dxl::check_ranges<T>(regs, static_cast<uint8_t>(address), data, static_cast<uint8_t>(count), 0);
+          uint8_t by_map = dxl::check_ranges<T>(regs, static_cast<uint8_t>(address), data, static_cast<uint8_t>(count), 0L);
+          ASSERT_EQ(by_bytes, by_map) << "address " << address << " count " << count << " value " << v << " " << int(second);
+          ++compared;
+          if (count == 1) break;
+        }
+      }
+    }
+  }
+  EXPECT_GT(compared, 20000);
+  uint8_t a[T::kStorageSize], b[T::kStorageSize];
+  for (unsigned i = 0; i < sizeof a; ++i) a[i] = b[i] = static_cast<uint8_t>(i * 37 + 11);
+  dxl::defaults_of<T>(a, 0);
+  dxl::defaults_of<T>(b, 0L);
+  for (unsigned i = 0; i < sizeof a; ++i) {
+    if (i >= 6 && i < 16) continue;  // reserved in the EEPROM area: the image's 0, never written otherwise
+    EXPECT_EQ(a[i], b[i]) << "address " << i;
+  }
+  EXPECT_EQ(a[vision_fw::reg::id], 200);
+  EXPECT_EQ(a[vision_fw::reg::frame_counter], b[vision_fw::reg::frame_counter]) << "a measurement keeps its value";
+}
+
 }  // namespace

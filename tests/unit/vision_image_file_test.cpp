@@ -166,7 +166,7 @@ std::string regions_part(const std::string& json) {
 
 TEST(VisionRunTool, BadArgumentsExitWith2AndBadFilesWith1) {
   for (const char* args : {"--algo hough", "--backend fpga", "--threshold 16", "--threshold x", "--edge-threshold 0",
-                           "--backend simavr --algo grid", "--backend simavr --min-pixels 2", "--image", "--bogus 1"}) {
+                           "--backend simavr --algo edges", "--backend simavr --min-pixels 2", "--image", "--bogus 1"}) {
     ToolRun r = vision_run(args);
     EXPECT_EQ(r.status, 2) << args;
     EXPECT_EQ(r.out, "") << args << ": nothing on stdout";
@@ -210,6 +210,12 @@ TEST(VisionRunTool, ImageLutAndBothBackendsAgree) {
   // corner: field on field (table 10.2: a lone object is both).
   EXPECT_EQ(rows[18][8], 0x11);
   EXPECT_EQ(rows[0][0], 0x44);
+  // The module's grid over the bus in simavr: the same 24 rows.
+  ToolRun sim_grid = vision_run("--image " + temp_path("tool.png") + " --algo grid --threshold 3 --backend simavr");
+  ASSERT_EQ(sim_grid.status, 0);
+  EXPECT_NE(sim_grid.out.find("\"frame_cycles\": ["), std::string::npos);
+  EXPECT_NE(sim_grid.out.find("\"late_lines\": 0"), std::string::npos);
+  EXPECT_EQ(sim_grid.out.substr(sim_grid.out.find("\"grid\": [")), grid.out.substr(grid.out.find("\"grid\": [")));
   // Edges: the ball's outline, segments within its box (33..47, 83..97).
   ToolRun edges = vision_run("--image " + temp_path("tool.png") + " --algo edges");
   ASSERT_EQ(edges.status, 0);
