@@ -1,6 +1,7 @@
 #include "frames.hpp"
 
 #include <stddef.h>
+#include <string.h>
 
 #include "camera.hpp"
 #include "mcu/hal/system.hpp"
@@ -29,25 +30,33 @@ void run_frame(FrameWork& w, bool grid, uint8_t setting, bool bottom, uint8_t& l
   static_assert(offsetof(RegionsWork, line) == 0 && offsetof(GridCameraWork, line) == 0, "one line buffer");
   camera::wait_frame();
   if (line_read) line_read(kFrameStart);
-  uint8_t first = 0, end = kImageHeight;
+  uint8_t first = 0;
   if (grid) {
-    grid_begin_frame(w.grid.grid, setting);
+    // grid_begin_frame without its clamp: grid_threshold's range is 1..15.
+    memset(&w.grid.grid, 0, sizeof w.grid.grid);
+    w.grid.grid.threshold = setting;
     if (bottom) first = kGridHalfLines;
-    end = static_cast<uint8_t>(first + kGridHalfLines);
   } else {
     regions_begin_frame(w.regions.regions, RegionSettings{setting});
   }
-  for (uint8_t y = 0; y < end; ++y) {
+  // The line's block hints: the regions' next run buffer (run_encoder.hpp),
+  // the grid's scratch; set after a line for the next (one test a line).
+  uint8_t* hints = grid ? &w.grid.hints[1] : line_hints(regions_next_runs(w.regions.regions));
+  for (uint8_t y = 0; y < kImageHeight; ++y) {  // the constant: one compare less a region line
     bool on_time;
     {
       mcu::CriticalSection line_read_off;  // READ Line counts cycles (camera.hpp)
-      uint8_t* hints = grid ? &w.grid.hints[1] : line_hints(regions_next_runs(w.regions.regions));
       on_time = camera::read_line(w.regions.line, camera::module_lut(), hints);
       if (line_read) line_read(y);
     }
     if (!on_time && late_lines != 0xFF) ++late_lines;
-    if (!grid) regions_add_frame_line(w.regions.regions, w.regions.line);  // y < kImageHeight
-    else if (y >= first) grid_module_line(w.grid.grid, w.grid.line);
+    if (__builtin_expect(!grid, 1)) {
+      regions_add_frame_line(w.regions.regions, w.regions.line);  // y < kImageHeight
+      hints = line_hints(regions_next_runs(w.regions.regions));
+      continue;
+    }
+    if (y >= first) grid_module_line(w.grid.grid, w.grid.line);
+    if (y == kGridHalfLines - 1 && first == 0) break;  // the top half ends with line 59
   }
   if (!grid) regions_end_frame(w.regions.regions);
 }

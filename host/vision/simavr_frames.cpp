@@ -141,21 +141,20 @@ SimavrGridRun run_grid_simavr_bus(const std::vector<uint8_t>& stream, uint8_t th
   run.cells.assign(vision_fw::kGridRows * vision_fw::kGridColumns, 0);
   bool have[2] = {false, false};
   uint64_t frame_start = 0, last_frame_cycles = 0, last_worst = 0;
+  int frames_ended = 0;
   done.on_edge = [&](const simavr::PinEdge& e) {
     if (!e.level) return;
     last_frame_cycles = busy.high_cycles(frame_start, e.cycle);
     last_worst = longest_high(busy.edges(), frame_start, e.cycle);
     frame_start = e.cycle;
+    ++frames_ended;
   };
-  auto read_byte = [&](uint8_t address) {
-    uint8_t v = 0;
-    if (master.read(kId, address, 1, &v) != dxl::Result::kOk) throw std::runtime_error(elf + ": no answer");
-    return v;
-  };
+  // No polling during a frame (its cycles are the idle bus's): the master
+  // reads as soon as PB1 says a frame ended.
   const mcu::host::Time limit = scheduler.now() + 5 * mcu::host::kS;
   while (!(have[0] && have[1]) && scheduler.now() < limit) {
-    uint8_t start = read_byte(vision_fw::reg::frame_counter);
-    while (read_byte(vision_fw::reg::frame_counter) == start && scheduler.now() < limit) run_for(2 * mcu::host::kMs);
+    int ended = frames_ended;
+    while (frames_ended == ended && scheduler.now() < limit) run_for(100 * mcu::host::kUs);
     uint64_t cycles = last_frame_cycles, worst = last_worst;
     BusGridHalf half = read_bus_grid_half(master, kId);
     if (half.result != dxl::Result::kOk || half.torn) continue;
@@ -164,6 +163,11 @@ SimavrGridRun run_grid_simavr_bus(const std::vector<uint8_t>& stream, uint8_t th
     (half.first_row ? run.bottom_cycles : run.top_cycles) = cycles;
     run.worst_line_cycles = std::max(run.worst_line_cycles, worst);
   }
+  auto read_byte = [&](uint8_t address) {
+    uint8_t v = 0;
+    if (master.read(kId, address, 1, &v) != dxl::Result::kOk) throw std::runtime_error(elf + ": no answer");
+    return v;
+  };
   done.on_edge = nullptr;
   if (!(have[0] && have[1])) throw std::runtime_error(elf + ": no whole grid read over the bus in 5 s");
   run.late_lines = read_byte(vision_fw::reg::late_lines);

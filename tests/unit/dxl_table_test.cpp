@@ -38,7 +38,7 @@ TEST(DxlTable, TheVisionModulesSlaveIsTheSmallOne) {
   static_assert(Slave::Packet::kCapacity == 6, "the parser's buffer");
   // The family's defaults for a table that names none.
   static_assert(dxl::max_params_of<int>(0) == dxl::kMaxParams, "default");
-  EXPECT_LT(sizeof(Slave), 100u);
+  EXPECT_LT(sizeof(Slave), 110u);  // 104: the 32-byte window (a grid row) in its answer
 }
 
 TEST(DxlTable, TheVisionModulesByteRangesCheckAsTheByteMapDoes) {
