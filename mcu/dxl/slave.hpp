@@ -127,11 +127,22 @@ constexpr uint8_t storage_size_of(long) {
   return T::kSize;
 }
 
-// A write's values against the table's ranges: kRangeError or 0. With the
-// table's byte_ranges() (table.hpp, ByteRanges: a small slave's flash) byte
-// by byte; else register by register through the byte map.
+// A small slave's option (table.hpp ByteRanges, DefaultImage): the table's
+// byte_ranges() and default_image() in flash, so the write path checks a
+// write byte by byte and the factory defaults come from an image, with no
+// byte map and no kRegisters in the image (some 500 B of the vision
+// module's flash). Other tables keep the register-by-register code below.
 template <class T>
-auto check_ranges(const uint8_t*, uint8_t address, const uint8_t* data, uint8_t count, int)
+constexpr auto has_byte_ranges(int) -> decltype(T::byte_ranges(), T::default_image(), bool()) {
+  return true;
+}
+template <class T>
+constexpr bool has_byte_ranges(long) {
+  return false;
+}
+// A write's values against byte_ranges(): kRangeError or 0.
+template <class T>
+auto check_byte_ranges(uint8_t address, const uint8_t* data, uint8_t count, int)
     -> decltype(T::byte_ranges(), uint8_t()) {
   const uint8_t* ranges = T::byte_ranges();
   for (uint8_t i = 0; i < count; ++i) {
@@ -143,27 +154,13 @@ auto check_ranges(const uint8_t*, uint8_t address, const uint8_t* data, uint8_t 
   return 0;
 }
 template <class T>
-uint8_t check_ranges(const uint8_t* regs, uint8_t address, const uint8_t* data, uint8_t count, long) {
-  const uint8_t* map = T::byte_map();
-  uint8_t last = static_cast<uint8_t>(address + count - 1);
-  for (uint8_t a = address; a <= last;) {
-    uint8_t index = mcu::flash_read(&map[a]);
-    if (index == kNoRegister) return kRangeError;
-    Register r = mcu::flash_read(&T::registers()[index]);
-    if (!(r.flags & kWritable)) return kRangeError;
-    uint16_t v = value_after_write(regs, address, data, count, r.address, r.size);
-    if (v < r.min || v > r.max) return kRangeError;
-    a = static_cast<uint8_t>(r.address + r.size);
-    if (a == 0) break;  // the table ends at 255
-  }
-  return 0;
+uint8_t check_byte_ranges(uint8_t, const uint8_t*, uint8_t, long) {
+  return 0;  // not called: the table has no byte_ranges()
 }
-
-// Every setting to its factory default (Slave::factory_defaults). With the
-// table's default_image() (and byte_ranges(): table.hpp) from the image:
-// each byte of the EEPROM area and each writable one, none of kRegisters.
+// The factory defaults from default_image(): each byte of the EEPROM area
+// and each writable one (a non-empty range).
 template <class T>
-auto defaults_of(uint8_t* regs, int) -> decltype(T::default_image(), T::byte_ranges(), void()) {
+auto defaults_from_image(uint8_t* regs, int) -> decltype(T::default_image(), T::byte_ranges(), void()) {
   const uint8_t* image = T::default_image();
   const uint8_t* ranges = T::byte_ranges();
   for (uint8_t a = 0; a < T::kByteRangesSize; ++a, ranges += 2)
@@ -171,14 +168,7 @@ auto defaults_of(uint8_t* regs, int) -> decltype(T::default_image(), T::byte_ran
       regs[a] = mcu::flash_read(&image[a]);
 }
 template <class T>
-void defaults_of(uint8_t* regs, long) {
-  for (uint8_t i = 0; i < T::kRegisterCount; ++i) {
-    Register r = mcu::flash_read(&T::registers()[i]);
-    if (!(r.flags & (kWritable | kEeprom))) continue;
-    regs[r.address] = static_cast<uint8_t>(r.initial);
-    if (r.size == 2) regs[r.address + 1] = static_cast<uint8_t>(r.initial >> 8);
-  }
-}
+void defaults_from_image(uint8_t*, long) {}  // not called
 
 template <class Table>
 class Slave {
@@ -197,7 +187,27 @@ class Slave {
 
   // Every setting to its factory default. Read-only RAM registers are
   // measurements (present position, voltage...) and keep their values.
-  void factory_defaults() { defaults_of<Table>(regs_, 0); }
+  void factory_defaults() {
+    if (has_byte_ranges<Table>(0)) {
+      defaults_from_image<Table>(regs_, 0);
+      return;
+    }
+    for (uint8_t i = 0; i < Table::kRegisterCount; ++i) {
+      Register r = mcu::flash_read(&Table::registers()[i]);
+      if (!(r.flags & (kWritable | kEeprom))) continue;
+      regs_[r.address] = static_cast<uint8_t>(r.initial);
+      if (r.size == 2) regs_[r.address + 1] = static_cast<uint8_t>(r.initial >> 8);
+    }
+  }
+  // The same from the registers, whatever the table (the tests compare).
+  void factory_defaults_by_register() {
+    for (uint8_t i = 0; i < Table::kRegisterCount; ++i) {
+      Register r = mcu::flash_read(&Table::registers()[i]);
+      if (!(r.flags & (kWritable | kEeprom))) continue;
+      regs_[r.address] = static_cast<uint8_t>(r.initial);
+      if (r.size == 2) regs_[r.address + 1] = static_cast<uint8_t>(r.initial >> 8);
+    }
+  }
 
   void init() {
     memset(regs_, 0, sizeof regs_);
@@ -303,7 +313,21 @@ class Slave {
         (address < Table::kLockedFirst || last > Table::kLockedLast)) {
       return kRangeError;
     }
-    if (check_ranges<Table>(regs_, address, data, count, 0)) return kRangeError;
+    if (has_byte_ranges<Table>(0)) {
+      if (check_byte_ranges<Table>(address, data, count, 0)) return kRangeError;
+    } else {
+      const uint8_t* map = Table::byte_map();
+      for (uint8_t a = address; a <= last;) {
+        uint8_t index = mcu::flash_read(&map[a]);
+        if (index == kNoRegister) return kRangeError;
+        Register r = mcu::flash_read(&Table::registers()[index]);
+        if (!(r.flags & kWritable)) return kRangeError;
+        uint16_t v = value_after_write(regs_, address, data, count, r.address, r.size);
+        if (v < r.min || v > r.max) return kRangeError;
+        a = static_cast<uint8_t>(r.address + r.size);
+        if (a == 0) break;  // the table ends at 255
+      }
+    }
     uint8_t errors = Table::check_write(regs_, address, data, count);
     if ((errors & kRangeError) || !apply) return errors;
     memcpy(&regs_[address], data, count);
@@ -313,6 +337,25 @@ class Slave {
     if (address <= kBaudRateAddress && last >= kBaudRateAddress) events |= kBaudChanged;
     events_ |= events;
     return errors;
+  }
+
+ public:
+  // The write path's check register by register through the byte map (any
+  // table; the tests compare it with byte_ranges()'s): kRangeError or 0.
+  uint8_t check_by_register(uint8_t address, const uint8_t* data, uint8_t count) const {
+    uint8_t last = static_cast<uint8_t>(address + count - 1);
+    const uint8_t* map = Table::byte_map();
+    for (uint8_t a = address; a <= last;) {
+      uint8_t index = mcu::flash_read(&map[a]);
+      if (index == kNoRegister) return kRangeError;
+      Register r = mcu::flash_read(&Table::registers()[index]);
+      if (!(r.flags & kWritable)) return kRangeError;
+      uint16_t v = value_after_write(regs_, address, data, count, r.address, r.size);
+      if (v < r.min || v > r.max) return kRangeError;
+      a = static_cast<uint8_t>(r.address + r.size);
+      if (a == 0) break;  // the table ends at 255
+    }
+    return 0;
   }
 
  private:

@@ -3,6 +3,8 @@
 // or 2 bytes; and the table-chosen sizes of dxl::Slave.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "mcu/dxl/slave.hpp"
 #include "mcu/dxl/table.hpp"
 #include "vision_fw/control_table.hpp"
@@ -48,15 +50,16 @@ TEST(DxlTable, TheVisionModulesByteRangesCheckAsTheByteMapDoes) {
   // 0xFF), the same verdict; and the default image sets what the registers'
   // defaults set.
   using T = vision_fw::ControlTable;
-  uint8_t regs[T::kSize] = {};
+  dxl::Slave<T> slave;
+  slave.init();
   int compared = 0;
   for (unsigned address = 0; address < T::kSize; ++address) {
     for (unsigned count = 1; count <= 2 && address + count <= T::kSize; ++count) {
       for (unsigned v = 0; v < 256; ++v) {
         for (uint8_t second : {uint8_t(0), uint8_t(1), uint8_t(0x80), uint8_t(0xFF)}) {
           uint8_t data[2] = {static_cast<uint8_t>(v), second};
-          uint8_t by_bytes = dxl::check_ranges<T>(regs, static_cast<uint8_t>(address), data, static_cast<uint8_t>(count), 0);
-          uint8_t by_map = dxl::check_ranges<T>(regs, static_cast<uint8_t>(address), data, static_cast<uint8_t>(count), 0L);
+          uint8_t by_bytes = dxl::check_byte_ranges<T>(static_cast<uint8_t>(address), data, static_cast<uint8_t>(count), 0);
+          uint8_t by_map = slave.check_by_register(static_cast<uint8_t>(address), data, static_cast<uint8_t>(count));
           ASSERT_EQ(by_bytes, by_map) << "address " << address << " count " << count << " value " << v << " " << int(second);
           ++compared;
           if (count == 1) break;
@@ -66,9 +69,11 @@ TEST(DxlTable, TheVisionModulesByteRangesCheckAsTheByteMapDoes) {
   }
   EXPECT_GT(compared, 20000);
   uint8_t a[T::kStorageSize], b[T::kStorageSize];
-  for (unsigned i = 0; i < sizeof a; ++i) a[i] = b[i] = static_cast<uint8_t>(i * 37 + 11);
-  dxl::defaults_of<T>(a, 0);
-  dxl::defaults_of<T>(b, 0L);
+  for (unsigned i = 0; i < sizeof a; ++i) a[i] = static_cast<uint8_t>(i * 37 + 11);
+  dxl::defaults_from_image<T>(a, 0);
+  for (unsigned i = 0; i < sizeof a; ++i) slave.registers()[i] = static_cast<uint8_t>(i * 37 + 11);
+  slave.factory_defaults_by_register();
+  std::copy(slave.registers(), slave.registers() + sizeof b, b);
   for (unsigned i = 0; i < sizeof a; ++i) {
     if (i >= 6 && i < 16) continue;  // reserved in the EEPROM area: the image's 0, never written otherwise
     EXPECT_EQ(a[i], b[i]) << "address " << i;
