@@ -61,9 +61,9 @@ void ControlTable::read_into(const uint8_t* regs, uint8_t address, uint8_t count
   const State& s = state();
   if (s.running == kGrid) {
     uint8_t row = static_cast<uint8_t>(index - (regs[reg::result_count] - kGridHalfRows));
-    const uint8_t* cell = &s.work.grid.grid.cells[row][at];
-    bool held = row < kGridHalfRows;
-    for (; i < count; ++i) out[i] = held ? *cell++ : 0;
+    if (i < count && row < kGridHalfRows)  // i == count: a READ below the window
+      for (const uint8_t* cell = &s.work.grid.grid.cells[row][at]; i < count; ++i) out[i] = *cell++;
+    for (; i < count; ++i) out[i] = 0;
     return;
   }
   for (; at >= kRegionRecordBytes; at = static_cast<uint8_t>(at - kRegionRecordBytes)) ++index;

@@ -11,6 +11,7 @@
 #include <tuple>
 #include <vector>
 
+#include "host/vision/bus_grid.hpp"
 #include "host/vision/bus_regions.hpp"
 #include "host/vision/frame_feed.hpp"
 #include "host/vision/frame_regions.hpp"
@@ -20,6 +21,7 @@
 #include "support/packets.hpp"
 #include "vision_fw/colour_lut.hpp"
 #include "vision_fw/control_table.hpp"
+#include "vision_fw/grid.hpp"
 
 namespace test {
 namespace {
@@ -98,6 +100,39 @@ TEST_F(VisionModule, ReadsTheRegionsOfARenderedFrameThroughTheWindow) {
   ASSERT_EQ(master.read(kId, reg::results - 4, sizeof across, across), dxl::Result::kOk);
   EXPECT_EQ(across[3], read_byte(static_cast<uint8_t>(reg::results - 1)));
   EXPECT_TRUE(std::equal(across + 4, across + sizeof across, whole));
+}
+
+TEST_F(VisionModule, GridsTheFrameInTwoHalvesReadThroughTheWindow) {
+  // algorithm 1: rows 0-11 in one frame, 12-23 in the next, each half
+  // through the window (host/vision/bus_grid), together the host's grid of
+  // the same stream; a row outside the half held reads zeros; algorithm 0
+  // gives the regions again from the next frame.
+  const auto expected = host::vision::stream_grid(frame.stream, vision_fw::kDefaultLut, 3);
+  ASSERT_EQ(master.write_byte(kId, reg::algorithm, vision_fw::kGrid), dxl::Result::kOk);
+  EXPECT_EQ(master.last_error(), 0);
+  std::vector<uint8_t> cells(expected.size(), 0xEE);
+  bool have[2] = {false, false};
+  for (int tries = 0; tries < 8 && !(have[0] && have[1]); ++tries) {
+    uint8_t before = read_byte(reg::frame_counter);
+    while (read_byte(reg::frame_counter) == before) run_for(10 * kMs);
+    host::vision::BusGridHalf half = host::vision::read_bus_grid_half(master, kId);
+    ASSERT_EQ(half.result, dxl::Result::kOk);
+    if (half.torn) continue;
+    std::copy(half.cells.begin(), half.cells.end(), cells.begin() + half.first_row * vision_fw::kGridColumns);
+    have[half.first_row != 0] = true;
+    // The other half's rows read zeros.
+    uint8_t other = half.first_row ? 0 : vision_fw::kGridHalfRows;
+    ASSERT_EQ(master.write_byte(kId, reg::result_index, other), dxl::Result::kOk);
+    uint8_t window[vision_fw::kWindowSize];
+    ASSERT_EQ(master.read(kId, reg::results, sizeof window, window), dxl::Result::kOk);
+    EXPECT_EQ(std::count(window, window + sizeof window, 0), static_cast<long>(sizeof window)) << "row " << int(other);
+  }
+  ASSERT_TRUE(have[0] && have[1]);
+  EXPECT_EQ(cells, expected);
+  ASSERT_EQ(master.write_byte(kId, reg::algorithm, vision_fw::kRegions), dxl::Result::kOk);
+  uint8_t before = read_byte(reg::frame_counter);
+  while (read_byte(reg::frame_counter) == before) run_for(10 * kMs);
+  expect_regions(4);
 }
 
 TEST_F(VisionModule, CorruptOrCutPacketsChangeNothing) {
