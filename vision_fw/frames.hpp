@@ -1,8 +1,9 @@
 // The frames of the vision module's algorithms (thesis 10.2), line by line
-// with no frame buffer: a region frame from the camera, and a grid frame
-// on the built-in test pattern (the grid's 869 B and a camera line do not
-// fit in 1 KB together; docs/vision_fw.md). vision.cpp (the module on the
-// bus) and tests/avr/vision_grid_bench (the grid's cycles) run them.
+// with no frame buffer: the module's frame from the camera (region growing
+// or half a grid: run_frame), a region frame, and a whole grid frame on the
+// built-in test pattern (the whole grid's 869 B and a camera line do not
+// fit in 1 KB beside the slave; docs/vision_fw.md). vision.cpp (the module
+// on the bus) and tests/avr/vision_grid_bench (the grid's cycles) run them.
 #pragma once
 #include <stdint.h>
 #include "grid.hpp"

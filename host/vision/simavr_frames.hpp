@@ -20,7 +20,7 @@ struct SimavrRegionFrame {
   uint64_t busy_cycles = 0;        // PB2 high from the frame's start to its end (PB1 rising)
   uint64_t worst_line_cycles = 0;  // the longest stretch of PB2 high within it (READ Line and a line's growing)
   uint64_t grid_cycles = 0;        // PB2 high in the grid frame (test pattern) before it; 0 for the first
-                                   // (vision_grid_bench; vision_fw runs no grid frames)
+                                   // (vision_grid_bench; vision_fw's grid: run_grid_simavr_bus)
 };
 
 struct SimavrVisionRun {
@@ -37,7 +37,7 @@ SimavrVisionRun run_vision_simavr(const std::string& elf, const std::vector<uint
                                   const simavr::CameraTiming& timing = {});
 
 // The default image: $FUMANOID_AVR_DIR or build/avr, vision_fw.elf (the
-// module on the bus: region frames only).
+// module on the bus: region frames at reset, the grid by its register).
 std::string vision_fw_elf();
 // vision_grid_bench.elf: region and grid frames in turn, no bus
 // (tests/avr/vision_grid_bench).

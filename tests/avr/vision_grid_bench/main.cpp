@@ -1,7 +1,7 @@
 // A test image for simavr: vision_fw's frames without the bus slave, a
 // region frame from the camera and a grid frame on the test pattern in
-// turn, to measure the grid's cycles on the ATmega8 (the module's image
-// has no RAM for the grid beside the slave: docs/vision_fw.md). PB1 rises
+// turn, to measure the whole grid's cycles on the ATmega8 (the module's
+// image grids half a frame a camera frame: docs/vision_fw.md). PB1 rises
 // after a region frame and falls after a grid frame; PB2 is high while
 // working. vision_fw::State keeps the layout host/vision/simavr_frames.cpp
 // reads: the work, then algorithm, late_lines, frame_counter, result_count.
