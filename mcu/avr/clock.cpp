@@ -50,11 +50,20 @@ ISR(MCU_TICK_VECTOR) {
   MCU_TICK_TCNT = static_cast<uint8_t>(MCU_TICK_TCNT + (256 - kCountsPerTick));
   g_ticks = g_ticks + 1;
   if (mcu_tick_pending != 255) mcu_tick_pending = mcu_tick_pending + 1;
+#if MCU_UART_ARMED
   // An armed transmission lapses (mcu::uart::kArmLifetimeTicks).
   uint8_t arm = mcu_tx_arm_ticks;
   if (arm != 0) {
     arm = static_cast<uint8_t>(arm - 1);
     mcu_tx_arm_ticks = arm == kArmFirstOfTwo ? 0 : arm;  // transmit_on_two() lapses too
+  }
+#endif
+  // So does a skip of another device's packet (mcu::uart::kSkipLifetimeTicks).
+  uint8_t skip = mcu_rx_skip_ticks;
+  if (skip != 0) {
+    skip = static_cast<uint8_t>(skip - 1);
+    if (skip == 0) mcu_rx_skip = 0;
+    mcu_rx_skip_ticks = skip;
   }
   mcu::wake();
 }

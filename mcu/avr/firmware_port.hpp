@@ -16,12 +16,23 @@
 //    long packet instead of after it (a 74-byte SYNC_WRITE lasts 740 us,
 //    a tick and a half) - unless the packet is one this device answers
 //    (uart::keep_burst): leaving and coming back would cost its armed
-//    answer the checksum it waits for.
+//    answer the checksum it waits for. Nor does it wait once the rest of a
+//    packet for another device is being skipped (uart::skip): those bytes
+//    stay in the top half, but for the ones queued already, dropped here.
 #pragma once
 #include <avr/interrupt.h>
 #include <stdint.h>
 #include "../hal/system.hpp"
 #include "chip.hpp"
+
+// Armed answers (mcu::uart::transmit_on_byte, transmit_on_two: the top half
+// starts them on their trigger byte). An image whose slave answers only once
+// a packet is in (Table::kArmedAnswers false: the vision module) builds
+// without them, -DMCU_UART_ARMED=0: neither function, no trigger compare in
+// the top half, no lapse in the tick.
+#ifndef MCU_UART_ARMED
+#define MCU_UART_ARMED 1
+#endif
 
 extern "C" {
 // The ring the receive interrupt fills (mcu/avr/uart.cpp): 320 us of bytes
@@ -45,6 +56,10 @@ constexpr uint8_t kArmFirstOfTwo = 0x80;
 extern volatile uint8_t mcu_tick_pending;
 // Set while a packet this device answers comes in (uart::keep_burst).
 extern volatile uint8_t mcu_rx_keep_burst;
+// Bytes the top half still drops (uart::skip), and the ticks before the
+// skip lapses (the tick interrupt counts them down, mcu/avr/clock.cpp).
+extern volatile uint8_t mcu_rx_skip;
+extern volatile uint8_t mcu_rx_skip_ticks;
 }
 
 // With interrupts on, waits about 22 us (40 turns of 9 cycles) for the next
@@ -71,6 +86,11 @@ inline bool mcu_rx_wait(uint8_t tail) {
         break;                                                                        \
       uint8_t byte = mcu_rx_ring[tail];                                               \
       mcu_rx_tail = static_cast<uint8_t>((tail + 1) & (kMcuRxRingSize - 1));          \
+      uint8_t skip = mcu_rx_skip;                                                     \
+      if (skip != 0) { /* queued before uart::skip: dropped here */                   \
+        mcu_rx_skip = static_cast<uint8_t>(skip - 1);                                 \
+        continue;                                                                     \
+      }                                                                               \
       sei();                                                                          \
       App::on_uart_receive(byte);                                                     \
       cli();                                                                          \

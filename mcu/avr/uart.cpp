@@ -22,6 +22,8 @@ volatile uint8_t mcu_rx_tail;
 volatile uint8_t mcu_rx_bottom_running;
 volatile uint8_t mcu_tx_arm_ticks;
 volatile uint8_t mcu_rx_keep_burst = 1;
+volatile uint8_t mcu_rx_skip;
+volatile uint8_t mcu_rx_skip_ticks;
 }
 
 namespace {
@@ -33,8 +35,10 @@ volatile bool g_tx_busy;
 volatile bool g_tx_started;  // past the return delay
 // transmit_on_byte(): the top half compares each byte with g_tx_trigger while
 // mcu_tx_arm_ticks is non-zero and then writes g_tx_first itself.
+#if MCU_UART_ARMED
 volatile uint8_t g_tx_trigger;
 volatile uint8_t g_tx_first;
+#endif
 
 // Writes the next byte if it is final; switches the interrupts to what comes
 // next: more bytes, waiting for transmit_ready(), or the end of the frame.
@@ -102,6 +106,7 @@ void transmit(const uint8_t* data, uint8_t length, uint8_t delay_2us, uint8_t re
   MCU_DELAY_START();
 }
 
+#if MCU_UART_ARMED  // an image without armed answers (MCU_UART_ARMED 0) links neither
 bool transmit_on_byte(const uint8_t* data, uint8_t length, uint8_t ready, uint8_t trigger) {
   mcu::CriticalSection cs;
   if (g_tx_busy || length == 0) {
@@ -167,6 +172,8 @@ bool transmit_on_two(const uint8_t* data, uint8_t length, uint8_t ready, uint8_t
   return true;
 }
 
+#endif
+
 // Armed (not yet started), g_tx_remaining already leaves out g_tx_first: in
 // both states, g_tx_length - g_tx_remaining bytes are taken.
 void transmit_ready(uint8_t ready, uint8_t length) {
@@ -192,17 +199,31 @@ bool busy() { return g_tx_busy; }
 
 void keep_burst(bool on) { mcu_rx_keep_burst = on ? 1 : 0; }
 
+// Bytes in the ring already (they came while the bottom half handled the
+// length) count in the bottom half, the rest in the top half: one count,
+// in the bytes' order. The bottom half waits for no byte meanwhile (the top
+// half wants it again when the count runs out).
+void skip(uint8_t count) {
+  mcu_rx_skip_ticks = kSkipLifetimeTicks;
+  mcu_rx_skip = count;
+  mcu_rx_keep_burst = 0;
+}
+
 bool take_overrun() {
   if (!(MCU_UCSRA & (1 << MCU_DOR))) return false;
   (void)MCU_UDR;  // the bytes before the gap (a read of an empty UDR is harmless)
   (void)MCU_UDR;
+  mcu_rx_skip = 0;  // bytes are missing: the count no longer ends where the packet does
   return true;
 }
 
 }  // namespace uart
 }  // namespace mcu
 
-// The receive interrupt's top half (naked, about 25 cycles): queues the byte
+// The receive interrupt's top half (naked, about 25 cycles): while a skip
+// runs (skip(): the rest of a packet for another device) it only counts the
+// byte down and drops it, 30 cycles from the interrupt to its reti, framing
+// errors counted as bytes; else it queues the byte
 // and, unless the bottom half (MCU_FIRMWARE, firmware_port.hpp) is running
 // already, jumps into it. When the byte is an armed trigger, it first starts
 // the transmission as start_transmission() would: the first byte reaches UDR
@@ -215,12 +236,24 @@ ISR(MCU_UART_RX_VECTOR, ISR_NAKED) {
       "push r24\n\t"
       "in   r24, __SREG__\n\t"
       "push r24\n\t"
+      "lds  r24, %[skip]\n\t"
+      "subi r24, 1\n\t"
+      "brcs 6f\n\t" /* no skip running */
+      "sts  %[skip], r24\n\t"
+      "brne 8f\n\t"
+      "ldi  r24, 1\n\t"
+      "sts  %[keep], r24\n\t" /* the last of them: the next header may be ours */
+      "8:\n\t"
+      "in   r24, %[udr]\n\t" /* another device's byte: dropped */
+      "rjmp 7f\n\t"
+      "6:\n\t"
       "push r30\n\t"
       "push r31\n\t"
       "in   r24, %[ucsra]\n\t"
       "sbrc r24, %[fe]\n\t"
       "rjmp 2f\n\t" /* framing error: read and drop (armed stays armed: the parser never sees it either) */
       "in   r24, %[udr]\n\t"
+#if MCU_UART_ARMED
       "lds  r30, %[arm]\n\t"
       "tst  r30\n\t"
       "breq 1f\n\t" /* not armed */
@@ -239,6 +272,7 @@ ISR(MCU_UART_RX_VECTOR, ISR_NAKED) {
       "4:\n\t"
       "ldi  r30, 0\n\t"
       "sts  %[arm], r30\n\t" /* any byte disarms */
+#endif
       "1:\n\t"
       "lds  r30, %[head]\n\t"
       "ldi  r31, 0\n\t"
@@ -258,6 +292,7 @@ ISR(MCU_UART_RX_VECTOR, ISR_NAKED) {
       "out  __SREG__, r24\n\t"
       "pop  r24\n\t"
       "%~jmp " MCU_STR(MCU_UART_BOTTOM_VECTOR) "\n\t" /* its reti returns for us */
+#if MCU_UART_ARMED
       "5:\n\t" /* the first of two armed bytes: the trigger follows from it */
       "lds  r31, %[trigger]\n\t"
       "sub  r31, r24\n\t"
@@ -265,21 +300,27 @@ ISR(MCU_UART_RX_VECTOR, ISR_NAKED) {
       "ldi  r30, %[lifetime]\n\t"
       "sts  %[arm], r30\n\t"
       "rjmp 1b\n\t"
+#endif
       "2:\n\t"
       "in   r24, %[udr]\n\t"
       "3:\n\t"
       "pop  r31\n\t"
       "pop  r30\n\t"
+      "7:\n\t"
       "pop  r24\n\t"
       "out  __SREG__, r24\n\t"
       "pop  r24\n\t"
       "reti\n\t" ::[ucsra] "I"(_SFR_IO_ADDR(MCU_UCSRA)),
       [ucsrb] "I"(_SFR_IO_ADDR(MCU_UCSRB)), [udr] "I"(_SFR_IO_ADDR(MCU_UDR)), [fe] "I"(MCU_FE),
-      [mask] "M"(kMcuRxRingSize - 1), [lifetime] "M"(mcu::uart::kArmLifetimeTicks), [tx_only] "M"((1 << MCU_TXEN) | (1 << MCU_UDRIE)),
+      [mask] "M"(kMcuRxRingSize - 1),
+#if MCU_UART_ARMED
+      [lifetime] "M"(mcu::uart::kArmLifetimeTicks), [tx_only] "M"((1 << MCU_TXEN) | (1 << MCU_UDRIE)),
       [dir_port] "I"(_SFR_IO_ADDR(board::BusDirection::Port::port())), [dir_bit] "I"(board::BusDirection::kBit),
       [trigger] "i"(&g_tx_trigger), [first] "i"(&g_tx_first), [busy] "i"(&g_tx_busy),
-      [started] "i"(&g_tx_started), [arm] "i"(&mcu_tx_arm_ticks), [head] "i"(&mcu_rx_head),
-      [ring] "i"(mcu_rx_ring), [running] "i"(&mcu_rx_bottom_running));
+      [started] "i"(&g_tx_started), [arm] "i"(&mcu_tx_arm_ticks),
+#endif
+      [head] "i"(&mcu_rx_head),
+      [ring] "i"(mcu_rx_ring), [running] "i"(&mcu_rx_bottom_running), [skip] "i"(&mcu_rx_skip), [keep] "i"(&mcu_rx_keep_burst));
 }
 
 ISR(MCU_DELAY_VECTOR) {

@@ -4,6 +4,10 @@
 // - Resynchronises on noise: anything but FF FF is skipped; FF FF FF is
 //   taken as a header with a spare FF; a LEN below 2 starts the search anew.
 // - Drops a partial packet whose next byte comes more than 100 ms later.
+// - Follows a packet for another ID (not broadcast) by its LEN alone, no
+//   checksum; with a Skip policy that can (the slave's: the UART drops
+//   bytes in its interrupt, mcu::uart::skip), hands that rest to it at the
+//   length and waits for the next header.
 // - Stores parameters only of packets addressed to this device (or
 //   broadcast); of a SYNC_WRITE only the block for this device's ID, so a
 //   SYNC_WRITE to any number of servos is followed in constant memory.
@@ -27,7 +31,12 @@ struct BasicPacket {
   uint8_t params[Capacity];
 };
 
-template <uint8_t Capacity>
+// The default Skip: bytes of others' packets are all fed and followed.
+struct FollowForeign {
+  static bool skip(uint8_t) { return false; }
+};
+
+template <uint8_t Capacity, class Skip = FollowForeign>
 class BasicParser {
  public:
   using Packet = BasicPacket<Capacity>;

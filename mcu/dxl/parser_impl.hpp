@@ -3,8 +3,8 @@
 
 namespace dxl {
 
-template <uint8_t Capacity>
-typename BasicParser<Capacity>::Result BasicParser<Capacity>::feed(uint8_t byte, uint16_t now, uint8_t own_id) {
+template <uint8_t Capacity, class Skip>
+typename BasicParser<Capacity, Skip>::Result BasicParser<Capacity, Skip>::feed(uint8_t byte, uint16_t now, uint8_t own_id) {
   if (state_ != kWaitHeader1 && static_cast<uint16_t>(now - last_byte_at_) > kInterByteTimeoutTicks) {
     state_ = kWaitHeader1;  // the rest of that packet never came
   }
@@ -25,8 +25,10 @@ typename BasicParser<Capacity>::Result BasicParser<Capacity>::feed(uint8_t byte,
       state_ = kWaitLength;
       return kNothing;
     case kWaitLength:
-      if (byte < 2) {
-        state_ = kWaitHeader1;  // no room for the instruction and checksum
+      // LEN < 2: no room for the instruction and checksum. Another
+      // device's packet: its LEN bytes skipped whole, if Skip can.
+      if (byte < 2 || (!keep_ && Skip::skip(byte))) {
+        state_ = kWaitHeader1;
         return kNothing;
       }
       remaining_ = static_cast<uint8_t>(byte - 2);
@@ -58,8 +60,8 @@ typename BasicParser<Capacity>::Result BasicParser<Capacity>::feed(uint8_t byte,
   }
 }
 
-template <uint8_t Capacity>
-void BasicParser<Capacity>::store(uint8_t byte, uint8_t own_id) {
+template <uint8_t Capacity, class Skip>
+void BasicParser<Capacity, Skip>::store(uint8_t byte, uint8_t own_id) {
   if (packet_.instruction != kSyncWrite || received_ < 2) {
     // SYNC_WRITE's first two parameters (address, data length) are stored
     // like any others.

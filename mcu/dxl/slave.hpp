@@ -127,6 +127,16 @@ constexpr uint8_t storage_size_of(long) {
   return T::kSize;
 }
 
+// The slave's parser skips the rest of a packet for another device in the
+// UART's receive interrupt (a few cycles a byte, mcu::uart::skip: LEN bytes,
+// or until the skip lapses).
+struct UartSkip {
+  static bool skip(uint8_t count) {
+    mcu::uart::skip(count);
+    return true;
+  }
+};
+
 template <class Table>
 class Slave {
  public:
@@ -139,7 +149,7 @@ class Slave {
   static constexpr uint8_t kStorageSize = storage_size_of<Table>(0);
   static_assert(kStorageSize <= kSize && kStorageSize > kStatusReturnLevelAddress, "the common part is stored");
   static_assert(kStorageSize == kSize || has_read_into<Table>(0), "what is not stored is read by read_into");
-  using Parser = BasicParser<kMaxParams>;
+  using Parser = BasicParser<kMaxParams, UartSkip>;
   using Packet = typename Parser::Packet;
 
   // Every setting to its factory default. Read-only RAM registers are

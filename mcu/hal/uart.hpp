@@ -74,6 +74,15 @@ bool busy();
 // pending tick between bytes. A hint: backends without the choice ignore it.
 void keep_burst(bool on);
 
+// Drops the next `count` received bytes (those on_uart_receive has not
+// been given yet, queued or to come: a packet for another device) without
+// handing them to on_uart_receive; bytes with a framing error count. It
+// lapses after kSkipLifetimeTicks (4-8 ms) even when fewer came, and
+// take_overrun() ends it (the count is wrong then), so a corrupt length
+// never hides what follows for long. A call replaces the last one.
+void skip(uint8_t count);
+constexpr uint8_t kSkipLifetimeTicks = static_cast<uint8_t>(clock::ticks_of_ms(4) + 1);
+
 // True when the receiver lost bytes since the last call: it held two, a
 // third came and none was read in time (the USART's data overrun), because
 // the firmware kept interrupts off (the vision module while it reads a

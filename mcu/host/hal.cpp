@@ -37,6 +37,9 @@ void transmit_ready(uint8_t ready) { Mcu::current().uart_transmit_ready(ready); 
 void transmit_ready(uint8_t ready, uint8_t length) { Mcu::current().uart_transmit_ready(ready, length); }
 bool busy() { return Mcu::current().uart_busy(); }
 void keep_burst(bool) {}  // the host's bytes cost no time
+void skip(uint8_t count) {
+  Mcu::current().uart_skip(count, static_cast<mcu::host::Time>(kSkipLifetimeTicks - 1) * Mcu::kTickPeriod);
+}
 bool take_overrun() { return false; }  // its receive interrupt is never held off
 }  // namespace uart
 

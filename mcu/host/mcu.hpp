@@ -54,6 +54,7 @@ class Mcu final : public Chip, public SerialEndpoint {
   void frame_done(uint32_t epoch) override;
   // frame_received(byte, true), inline for the bus's loop over its receivers.
   void receive_frame(uint8_t byte) {
+    if (rx_skip_ != 0 && skip_frame()) return;
     start_armed(byte);
     if (!powered_) return;
     Entered entered(this);
@@ -117,6 +118,13 @@ class Mcu final : public Chip, public SerialEndpoint {
   void uart_init(uint8_t baud_register) {
     uart_set_baud(baud_register);
     rx_enabled_ = true;
+    rx_skip_ = 0;
+  }
+  // mcu::uart::skip: the next `count` frames are dropped, until the skip
+  // lapses (kSkipLifetimeTicks - 1 tick periods, the AVR's shortest).
+  void uart_skip(uint8_t count, Time lifetime) {
+    rx_skip_ = count;
+    rx_skip_until_ = scheduler_.now() + lifetime;
   }
   void uart_set_baud(uint8_t baud_register) { bit_time_ = bit_time_of_register(baud_register); }
   void uart_transmit(const uint8_t* data, uint8_t length, uint8_t delay_2us, uint8_t ready);
@@ -225,6 +233,17 @@ class Mcu final : public Chip, public SerialEndpoint {
   bool powered_ = false;
   uint32_t epoch_ = 0;  // bumped at each reset: stale events see a new epoch and do nothing
   bool rx_enabled_ = false;
+  uint8_t rx_skip_ = 0;  // uart_skip(): frames still to drop
+  Time rx_skip_until_ = 0;
+  // A frame while a skip runs: true when it was dropped (else the skip lapsed).
+  bool skip_frame() {
+    if (scheduler_.now() > rx_skip_until_) {
+      rx_skip_ = 0;
+      return false;
+    }
+    --rx_skip_;
+    return true;
+  }
   Time bit_time_ = bit_time_of_register(1);
   Uart uart_;
   Console console_;

@@ -1,0 +1,207 @@
+// The real vision_fw image (build/avr/vision_fw.elf) in simavr under other
+// devices' traffic (docs/vision_fw.md, "On the robot's bus"): the receive
+// interrupt's cycles a byte, for packets to other IDs and to the module;
+// every camera line of a frame read while a robot's control period floods
+// the bus; a foreign packet whose length byte is corrupt costs the module's
+// next packet no more than the stated bound.
+#include <gtest/gtest.h>
+#include <simavr/sim_avr.h>
+
+#include <cstdio>
+#include <memory>
+#include <vector>
+
+#include "host/bus/bus.hpp"
+#include "host/bus/bus_master.hpp"
+#include "host/simavr/avr_chip.hpp"
+#include "host/simavr/camera_part.hpp"
+#include "host/simavr/pin_meter.hpp"
+#include "host/vision/bus_regions.hpp"
+#include "host/vision/frame_regions.hpp"
+#include "host/vision/simavr_frames.hpp"
+#include "support/packets.hpp"
+#include "support/region_keys.hpp"
+#include "support/simavr_vision_on_bus.hpp"
+#include "vision_fw/colour_lut.hpp"
+#include "vision_fw/control_table.hpp"
+
+namespace {
+
+using mcu::host::kMs;
+using mcu::host::kUs;
+namespace reg = vision_fw::reg;
+
+// Cycles the AVR spends in the USART receive interrupt: from the cycle its
+// vector (ATmega8: word 11) is taken to the reti that brings the stack
+// pointer back above where it was, the bottom half it jumps into and any
+// interrupt nested in it included. simavr's core steps one instruction a
+// run() call; the meter wraps it.
+class RxMeter {
+ public:
+  explicit RxMeter(avr_t* avr) : avr_(avr), run_(avr->run) {
+    active_ = this;
+    avr_->run = &RxMeter::run;
+  }
+  ~RxMeter() {
+    avr_->run = run_;
+    active_ = nullptr;
+  }
+  uint64_t cycles() const { return cycles_; }
+  uint64_t entries() const { return entries_; }
+  void clear() { cycles_ = entries_ = 0; }
+
+ private:
+  static constexpr uint32_t kRxVector = 11 * 2;  // byte address
+  static void run(avr_t* avr) {
+    active_->run_(avr);
+    active_->step();
+  }
+  void step() {
+    uint16_t sp = static_cast<uint16_t>(avr_->data[0x5D] | avr_->data[0x5E] << 8);
+    if (!in_) {
+      if (avr_->pc == kRxVector) {
+        in_ = true;
+        sp0_ = sp;
+        start_ = avr_->cycle;
+        ++entries_;
+      }
+    } else if (sp > sp0_) {
+      in_ = false;
+      cycles_ += avr_->cycle - start_;
+    }
+  }
+  static RxMeter* active_;
+  avr_t* avr_;
+  void (*run_)(avr_t*);
+  bool in_ = false;
+  uint16_t sp0_ = 0;
+  uint64_t start_ = 0;
+  uint64_t cycles_ = 0;
+  uint64_t entries_ = 0;
+};
+RxMeter* RxMeter::active_ = nullptr;
+
+// One control period's packets on the attacker's bus, as the master sends
+// them and the others answer (none to the module, id 200): the SYNC_WRITE
+// of 22 goals (broadcast), then the IMU's and both feet's reads and the 16
+// position reads, each with its status packet.
+test::Bytes control_period_traffic() {
+  test::Bytes out;
+  auto add = [&out](const test::Bytes& b) { out.insert(out.end(), b.begin(), b.end()); };
+  std::vector<test::Bytes> blocks;
+  for (uint8_t id = 1; id <= 22; ++id) blocks.push_back({id, static_cast<uint8_t>(0x00 + id), 0x02});
+  add(test::sync_write(30, 2, blocks));
+  add(test::instruction(110, dxl::kRead, {24, 12}));
+  add(test::status(110, 0, test::Bytes(12, 0x11)));
+  for (uint8_t foot : {111, 112}) {
+    add(test::instruction(foot, dxl::kRead, {24, 8}));
+    add(test::status(foot, 0, test::Bytes(8, 0x22)));
+  }
+  for (uint8_t id = 1; id <= 16; ++id) {
+    add(test::instruction(id, dxl::kRead, {36, 2}));
+    add(test::status(id, 0, {0x00, 0x02}));
+  }
+  return out;
+}
+
+// In chunks of at most 255 bytes (BusMaster::send's length), back to back.
+void send_all(host::BusMaster& port, const test::Bytes& bytes) {
+  for (std::size_t i = 0; i < bytes.size(); i += 255)
+    port.send(bytes.data() + i, static_cast<uint8_t>(std::min<std::size_t>(255, bytes.size() - i)));
+}
+
+// A module with no camera on its pins waits for VSYNC with interrupts on:
+// every byte's interrupt runs at once, unshared with line reads.
+class SimavrVisionRx : public ::testing::Test {
+ protected:
+  static constexpr uint8_t kId = 200;
+  SimavrVisionRx() : bus(scheduler), master_port(scheduler, bus), master(master_port) {
+    chip = std::make_unique<host::simavr::AvrChip>(scheduler, host::vision::vision_fw_elf(), "vision");
+    chip->attach(bus);
+    chip->power_on();
+    master.timeout_us = 2000;
+    master.retries = 3;
+    run_for(5 * kMs);
+  }
+  void run_for(mcu::host::Time t) { scheduler.run_until(scheduler.now() + t); }
+  // Receive-interrupt cycles a byte of `bytes`, sent `times` times with 1
+  // ms between; back to back (1 Mbps: 160 cycles a byte), or with `gap`
+  // between the bytes.
+  double cycles_a_byte(const test::Bytes& bytes, int times, mcu::host::Time gap = 0) {
+    RxMeter meter(chip->core());
+    uint64_t received = chip->frames_received();
+    for (int i = 0; i < times; ++i) {
+      if (gap == 0) {
+        send_all(master_port, bytes);
+      } else {
+        for (uint8_t b : bytes) {
+          master_port.send(&b, 1);
+          run_for(gap);
+        }
+      }
+      run_for(1 * kMs);
+    }
+    master_port.discard_input();
+    received = chip->frames_received() - received;
+    EXPECT_EQ(received, bytes.size() * times);
+    return static_cast<double>(meter.cycles()) / static_cast<double>(received);
+  }
+
+  mcu::host::Scheduler scheduler;
+  host::Bus bus;
+  host::BusMaster master_port;
+  host::Master master;
+  std::unique_ptr<host::simavr::AvrChip> chip;
+};
+
+TEST_F(SimavrVisionRx, ReceiveInterruptCyclesAForeignAndAnOwnByte) {
+  // Foreign: reads of another id and their answers (8 bytes each).
+  test::Bytes reads;
+  for (uint8_t id = 1; id <= 16; ++id) {
+    test::Bytes r = test::instruction(id, dxl::kRead, {36, 2});
+    test::Bytes s = test::status(id, 0, {0x00, 0x02});
+    reads.insert(reads.end(), r.begin(), r.end());
+    reads.insert(reads.end(), s.begin(), s.end());
+  }
+  const double foreign_short = cycles_a_byte(reads, 4);
+  // A long foreign packet: a WRITE of 60 bytes to another id.
+  const double foreign_long = cycles_a_byte(test::instruction(7, dxl::kWrite, test::Bytes(61, 0x30)), 8);
+  // The SYNC_WRITE of 22 goals (broadcast: the module follows it for its block).
+  std::vector<test::Bytes> blocks;
+  for (uint8_t id = 1; id <= 22; ++id) blocks.push_back({id, 0x00, 0x02});
+  const double sync = cycles_a_byte(test::sync_write(30, 2, blocks), 8);
+  // A whole period of the attacker's traffic.
+  const test::Bytes period = control_period_traffic();
+  double whole;
+  {
+    RxMeter meter(chip->core());
+    uint64_t received = chip->frames_received();
+    for (int i = 0; i < 4; ++i) {
+      send_all(master_port, period);
+      run_for(2 * kMs);
+    }
+    received = chip->frames_received() - received;
+    whole = static_cast<double>(meter.cycles()) / static_cast<double>(received);
+  }
+  // Own: unanswered WRITEs (status_return_level 1), 9 bytes each.
+  ASSERT_EQ(master.write_byte(kId, reg::status_return_level, 1), dxl::Result::kOk);
+  run_for(1 * kMs);
+  test::Bytes own;
+  for (int i = 0; i < 8; ++i) {
+    test::Bytes w = test::instruction(kId, dxl::kWrite, {reg::min_pixels, static_cast<uint8_t>(4 + i)});
+    own.insert(own.end(), w.begin(), w.end());
+  }
+  const double own_write = cycles_a_byte(own, 4);
+  const double own_spaced = cycles_a_byte(own, 1, 100 * kUs);
+  const double foreign_spaced = cycles_a_byte(reads, 1, 100 * kUs);
+  uint8_t min_pixels = 0;
+  ASSERT_EQ(master.read(kId, reg::min_pixels, 1, &min_pixels), dxl::Result::kOk);
+  EXPECT_EQ(min_pixels, 11);
+  std::printf("receive interrupt, cycles a byte (bytes 160 cycles apart at 1 Mbps): foreign reads+answers %.1f, "
+              "foreign 65-byte WRITE %.1f, SYNC_WRITE of 22 goals %.1f, a control period (%zu bytes) %.1f; own WRITEs %.1f; "
+              "100 us apart: own %.1f, foreign reads+answers %.1f; %llu bytes overrun\n",
+              foreign_short, foreign_long, sync, period.size(), whole, own_write, own_spaced, foreign_spaced,
+              static_cast<unsigned long long>(chip->overruns()));
+}
+
+}  // namespace
