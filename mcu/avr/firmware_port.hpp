@@ -18,7 +18,7 @@
 //    (uart::keep_burst): leaving and coming back would cost its armed
 //    answer the checksum it waits for. Nor does it wait once the rest of a
 //    packet for another device is being skipped (uart::skip): those bytes
-//    stay in the top half, but for the ones queued already, dropped here.
+//    stay in the top half (the ones queued already, uart::skip drops).
 #pragma once
 #include <avr/interrupt.h>
 #include <stdint.h>
@@ -86,11 +86,6 @@ inline bool mcu_rx_wait(uint8_t tail) {
         break;                                                                        \
       uint8_t byte = mcu_rx_ring[tail];                                               \
       mcu_rx_tail = static_cast<uint8_t>((tail + 1) & (kMcuRxRingSize - 1));          \
-      uint8_t skip = mcu_rx_skip;                                                     \
-      if (skip != 0) { /* queued before uart::skip: dropped here */                   \
-        mcu_rx_skip = static_cast<uint8_t>(skip - 1);                                 \
-        continue;                                                                     \
-      }                                                                               \
       sei();                                                                          \
       App::on_uart_receive(byte);                                                     \
       cli();                                                                          \

@@ -200,12 +200,17 @@ bool busy() { return g_tx_busy; }
 void keep_burst(bool on) { mcu_rx_keep_burst = on ? 1 : 0; }
 
 // Bytes in the ring already (they came while the bottom half handled the
-// length) count in the bottom half, the rest in the top half: one count,
-// in the bytes' order. The bottom half waits for no byte meanwhile (the top
-// half wants it again when the count runs out).
+// length) are dropped here, the rest counted in the top half. The bottom
+// half waits for no byte meanwhile (the top half wants it again when the
+// count runs out). Called from the bottom half (interrupts on).
 void skip(uint8_t count) {
+  mcu::CriticalSection cs;
+  uint8_t tail = mcu_rx_tail;
+  uint8_t queued = static_cast<uint8_t>((mcu_rx_head - tail) & (kMcuRxRingSize - 1));
+  if (queued > count) queued = count;
+  mcu_rx_tail = static_cast<uint8_t>((tail + queued) & (kMcuRxRingSize - 1));
+  mcu_rx_skip = static_cast<uint8_t>(count - queued);
   mcu_rx_skip_ticks = kSkipLifetimeTicks;
-  mcu_rx_skip = count;
   mcu_rx_keep_burst = 0;
 }
 
@@ -222,7 +227,7 @@ bool take_overrun() {
 
 // The receive interrupt's top half (naked, about 25 cycles): while a skip
 // runs (skip(): the rest of a packet for another device) it only counts the
-// byte down and drops it, 30 cycles from the interrupt to its reti, framing
+// byte down and drops it, 31 cycles from the interrupt to its reti, framing
 // errors counted as bytes; else it queues the byte
 // and, unless the bottom half (MCU_FIRMWARE, firmware_port.hpp) is running
 // already, jumps into it. When the byte is an armed trigger, it first starts
@@ -237,20 +242,11 @@ ISR(MCU_UART_RX_VECTOR, ISR_NAKED) {
       "in   r24, __SREG__\n\t"
       "push r24\n\t"
       "lds  r24, %[skip]\n\t"
-      "subi r24, 1\n\t"
-      "brcs 6f\n\t" /* no skip running */
-      "sts  %[skip], r24\n\t"
-      "brne 8f\n\t"
-      "ldi  r24, 1\n\t"
-      "sts  %[keep], r24\n\t" /* the last of them: the next header may be ours */
-      "8:\n\t"
-      "in   r24, %[udr]\n\t" /* another device's byte: dropped */
-      "rjmp 7f\n\t"
-      "6:\n\t"
+      "tst  r24\n\t"
+      "brne 9f\n\t" /* a skip running */
       "push r30\n\t"
       "push r31\n\t"
-      "in   r24, %[ucsra]\n\t"
-      "sbrc r24, %[fe]\n\t"
+      "sbic %[ucsra], %[fe]\n\t"
       "rjmp 2f\n\t" /* framing error: read and drop (armed stays armed: the parser never sees it either) */
       "in   r24, %[udr]\n\t"
 #if MCU_UART_ARMED
@@ -279,10 +275,9 @@ ISR(MCU_UART_RX_VECTOR, ISR_NAKED) {
       "subi r30, lo8(-(%[ring]))\n\t"
       "sbci r31, hi8(-(%[ring]))\n\t"
       "st   Z, r24\n\t"
-      "lds  r24, %[head]\n\t"
-      "inc  r24\n\t"
-      "andi r24, %[mask]\n\t"
-      "sts  %[head], r24\n\t"
+      "subi r30, lo8((%[ring]) - 1)\n\t" /* head + 1 */
+      "andi r30, %[mask]\n\t"
+      "sts  %[head], r30\n\t"
       "lds  r24, %[running]\n\t"
       "tst  r24\n\t"
       "brne 3f\n\t" /* it is running: it takes this byte too */
@@ -301,6 +296,15 @@ ISR(MCU_UART_RX_VECTOR, ISR_NAKED) {
       "sts  %[arm], r30\n\t"
       "rjmp 1b\n\t"
 #endif
+      "9:\n\t"
+      "dec  r24\n\t"
+      "sts  %[skip], r24\n\t"
+      "brne 8f\n\t"
+      "ldi  r24, 1\n\t"
+      "sts  %[keep], r24\n\t" /* the last of them: the next header may be ours */
+      "8:\n\t"
+      "in   r24, %[udr]\n\t" /* another device's byte: dropped */
+      "rjmp 7f\n\t"
       "2:\n\t"
       "in   r24, %[udr]\n\t"
       "3:\n\t"

@@ -204,4 +204,87 @@ TEST_F(SimavrVisionRx, ReceiveInterruptCyclesAForeignAndAnOwnByte) {
               static_cast<unsigned long long>(chip->overruns()));
 }
 
+TEST_F(SimavrVisionRx, ACorruptForeignLengthHidesTheNextOwnPacketAtMostTheSkipsLifetime) {
+  // A READ for id 5 whose LEN was hit on the way (0x04 read as 0xF4): the
+  // module skips 244 bytes that never come. The bus stays quiet; the skip
+  // lapses within kSkipLifetimeTicks (2 ticks at 250 Hz: 4-8 ms), and a
+  // PING 9 ms after it is answered on the first try.
+  master.retries = 0;
+  test::Bytes cut = test::instruction(5, dxl::kRead, {36, 2});
+  cut[3] = 0xF4;
+  master_port.send(cut.data(), static_cast<uint8_t>(cut.size()));
+  run_for(1 * kMs);
+  const bool hidden = master.ping(kId) != dxl::Result::kOk;  // 1..3 ms after: within the skip
+  run_for(6 * kMs);
+  EXPECT_EQ(master.ping(kId), dxl::Result::kOk) << "9 ms after the corrupt length";
+  // With traffic going on, the 244 bytes pass in 2.4 ms at 1 Mbps: a PING
+  // after them is answered at once.
+  master_port.send(cut.data(), static_cast<uint8_t>(cut.size()));
+  test::Bytes filler;
+  for (int i = 0; i < 30; ++i) {
+    test::Bytes r = test::instruction(7, dxl::kRead, {36, 2});
+    filler.insert(filler.end(), r.begin(), r.end());
+  }
+  send_all(master_port, filler);  // 240 bytes: 4 past the skip, then a packet's header on time
+  EXPECT_EQ(master.ping(kId), dxl::Result::kOk) << "after the skipped bytes";
+  std::printf("a corrupt foreign length (244): a PING 1 ms after it %s; 9 ms after it answered\n",
+              hidden ? "unanswered (skipped)" : "answered");
+}
+
+// Under the control period's traffic, 4 ms of every 10, the module reads
+// every camera line: a frame begun and ended under it has the host build's
+// regions, row for row, and lasts one camera frame.
+TEST_F(SimavrVisionOnBus, UnderARobotsControlPeriodsTrafficEveryCameraLineIsRead) {
+  host::simavr::PinMeter frame_done(*chip, 'B', 1);
+  const auto expected = region_keys::sorted(host::vision::frame_regions(frame, vision_fw::kDefaultLut, 4));
+  const test::Bytes period = control_period_traffic();
+  master.retries = 0;
+  auto rises = [&frame_done] {
+    std::vector<uint64_t> out;
+    for (const host::simavr::PinEdge& e : frame_done.edges())
+      if (e.level) out.push_back(e.cycle);
+    return out;
+  };
+  const std::size_t rises_before = rises().size();
+  int polls = 0, answered = 0;
+  bool ended = false;
+  for (int p = 0; p < 60 && !ended; ++p) {
+    send_all(master_port, period);
+    ++polls;
+    uint8_t counter = 0;
+    answered += master.read(kId, reg::frame_counter, 1, &counter) == dxl::Result::kOk;
+    for (int ms = 0; ms < 4 && !ended; ++ms) {
+      run_for(1 * kMs);
+      ended = rises().size() >= rises_before + 2;  // the second: a frame wholly under the traffic
+    }
+  }
+  ASSERT_TRUE(ended) << "two frames in 600 ms";
+  master_port.discard_input();
+  master.retries = 80;
+  const host::vision::BusRegions got = host::vision::read_bus_regions(master, kId);
+  ASSERT_EQ(got.result, dxl::Result::kOk);
+  EXPECT_FALSE(got.torn);
+  const auto regions = region_keys::sorted(got.regions);
+  EXPECT_EQ(regions.size(), expected.size());
+  for (std::size_t i = 0; i < regions.size() && i < expected.size(); ++i)
+    EXPECT_EQ(region_keys::key(regions[i]), region_keys::key(expected[i])) << "region " << i;
+  // The frame's length: from its start (PB1 falls) to its end (rises).
+  uint64_t start = 0, end = 0;
+  for (const host::simavr::PinEdge& e : frame_done.edges()) {
+    if (!e.level) start = e.cycle;
+    else end = e.cycle;
+  }
+  const double lines = static_cast<double>(end - start) / 16000.0;
+  EXPECT_LT(lines, 140.0) << "the frame spans more than one camera frame";
+  EXPECT_GT(answered, 0) << "its own packets between the others' answered";
+  uint8_t late = 0xEE;
+  ASSERT_EQ(master.read(kId, reg::late_lines, 1, &late), dxl::Result::kOk);
+  EXPECT_EQ(late, 0);
+  std::printf("under the control period's traffic (%zu bytes each 10 ms): a frame of %.1f camera lines, %zu regions "
+              "as the host build's %zu; %d of %d polls answered; %llu bytes lost to line reads; stack margin %d B\n",
+              period.size(), lines, regions.size(), expected.size(), answered, polls,
+              static_cast<unsigned long long>(chip->overruns()), chip->stack_margin());
+  EXPECT_GE(chip->stack_margin(), 8);
+}
+
 }  // namespace
