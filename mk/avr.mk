@@ -70,7 +70,7 @@ $(eval $(call atmega8_image,io_fw,$(IO_SRC),-Iio_fw -Iio_fw/boards/gpio))
 VISION_FLASH_BLOCK := -DMCU_FLASH_BLOCK_START=0x1700 -DMCU_FLASH_BLOCK_SIZE=0x800
 VISION_FLASH_LAYOUT := -Wl,--section-start=.flash_block=0x1700 -Wl,--section-start=.boot=0x1f00
 # The vision module takes short packets in: a 4-byte receive ring (RAM).
-$(eval $(call atmega8_image,vision_fw,$(VISION_SRC),-Ivision_fw -Ivision_fw/boards/camera -DMCU_RX_RING_SIZE=4 -DMCU_TICK_HZ=250 -DMCU_UART_ARMED=0 $(VISION_FLASH_BLOCK)))
+$(eval $(call atmega8_image,vision_fw,$(VISION_SRC),-Ivision_fw -Ivision_fw/boards/camera -DMCU_RX_RING_SIZE=4 -DMCU_TICK_HZ=250 -DMCU_UART_ARMED=0 -DMCU_UART_SKIP=1 $(VISION_FLASH_BLOCK)))
 vision_fw.asm := mcu/avr/boot_spm.S
 vision_fw.ldflags := $(VISION_FLASH_LAYOUT)
 # The vision module's boot section holds the SPM routine; BLB1 mode 2 (lock

@@ -62,6 +62,7 @@ struct ControlTable {
   static constexpr uint8_t kMaxParams = 6;
   static constexpr uint8_t kMaxReadLength = kWindowSize;
   static constexpr bool kArmedAnswers = false;
+  static constexpr bool kSkipForeign = true;  // others' packets skipped in the receive interrupt (docs/vision_fw.md)
   static const uint8_t kRegisterCount;
   static const uint16_t kLayoutVersion;
   static const dxl::Register* registers();  // in flash

@@ -58,6 +58,7 @@ ISR(MCU_TICK_VECTOR) {
     mcu_tx_arm_ticks = arm == kArmFirstOfTwo ? 0 : arm;  // transmit_on_two() lapses too
   }
 #endif
+#if MCU_UART_SKIP
   // So does a skip of another device's packet (mcu::uart::kSkipLifetimeTicks).
   uint8_t skip = mcu_rx_skip_ticks;
   if (skip != 0) {
@@ -65,5 +66,6 @@ ISR(MCU_TICK_VECTOR) {
     if (skip == 0) mcu_rx_skip = 0;
     mcu_rx_skip_ticks = skip;
   }
+#endif
   mcu::wake();
 }

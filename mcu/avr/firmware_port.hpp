@@ -33,6 +33,12 @@
 #ifndef MCU_UART_ARMED
 #define MCU_UART_ARMED 1
 #endif
+// Skipping the rest of another device's packet in the top half
+// (mcu::uart::skip, for a slave whose table sets kSkipForeign): an image
+// that takes it builds with -DMCU_UART_SKIP=1 (the vision module).
+#ifndef MCU_UART_SKIP
+#define MCU_UART_SKIP 0
+#endif
 
 extern "C" {
 // The ring the receive interrupt fills (mcu/avr/uart.cpp): 320 us of bytes
@@ -56,10 +62,12 @@ constexpr uint8_t kArmFirstOfTwo = 0x80;
 extern volatile uint8_t mcu_tick_pending;
 // Set while a packet this device answers comes in (uart::keep_burst).
 extern volatile uint8_t mcu_rx_keep_burst;
+#if MCU_UART_SKIP
 // Bytes the top half still drops (uart::skip), and the ticks before the
 // skip lapses (the tick interrupt counts them down, mcu/avr/clock.cpp).
 extern volatile uint8_t mcu_rx_skip;
 extern volatile uint8_t mcu_rx_skip_ticks;
+#endif
 }
 
 // With interrupts on, waits about 22 us (40 turns of 9 cycles) for the next

@@ -22,8 +22,10 @@ volatile uint8_t mcu_rx_tail;
 volatile uint8_t mcu_rx_bottom_running;
 volatile uint8_t mcu_tx_arm_ticks;
 volatile uint8_t mcu_rx_keep_burst = 1;
+#if MCU_UART_SKIP
 volatile uint8_t mcu_rx_skip;
 volatile uint8_t mcu_rx_skip_ticks;
+#endif
 }
 
 namespace {
@@ -203,6 +205,7 @@ void keep_burst(bool on) { mcu_rx_keep_burst = on ? 1 : 0; }
 // length) are dropped here, the rest counted in the top half. The bottom
 // half waits for no byte meanwhile (the top half wants it again when the
 // count runs out). Called from the bottom half (interrupts on).
+#if MCU_UART_SKIP  // an image without (MCU_UART_SKIP 0) does not link it
 void skip(uint8_t count) {
   mcu::CriticalSection cs;
   uint8_t tail = mcu_rx_tail;
@@ -213,22 +216,26 @@ void skip(uint8_t count) {
   mcu_rx_skip_ticks = kSkipLifetimeTicks;
   mcu_rx_keep_burst = 0;
 }
+#endif
 
 bool take_overrun() {
   if (!(MCU_UCSRA & (1 << MCU_DOR))) return false;
   (void)MCU_UDR;  // the bytes before the gap (a read of an empty UDR is harmless)
   (void)MCU_UDR;
+#if MCU_UART_SKIP
   mcu_rx_skip = 0;  // bytes are missing: the count no longer ends where the packet does
+#endif
   return true;
 }
 
 }  // namespace uart
 }  // namespace mcu
 
-// The receive interrupt's top half (naked, about 25 cycles): while a skip
-// runs (skip(): the rest of a packet for another device) it only counts the
-// byte down and drops it, 31 cycles from the interrupt to its reti, framing
-// errors counted as bytes; else it queues the byte
+// The receive interrupt's top half (naked, about 25 cycles): in an image
+// with MCU_UART_SKIP, while a skip runs (skip(): the rest of a packet for
+// another device) it only counts the byte down and drops it, 31 cycles from
+// the interrupt to its reti, framing errors counted as bytes; else it
+// queues the byte
 // and, unless the bottom half (MCU_FIRMWARE, firmware_port.hpp) is running
 // already, jumps into it. When the byte is an armed trigger, it first starts
 // the transmission as start_transmission() would: the first byte reaches UDR
@@ -241,13 +248,21 @@ ISR(MCU_UART_RX_VECTOR, ISR_NAKED) {
       "push r24\n\t"
       "in   r24, __SREG__\n\t"
       "push r24\n\t"
+#if MCU_UART_SKIP
       "lds  r24, %[skip]\n\t"
       "tst  r24\n\t"
       "brne 9f\n\t" /* a skip running */
       "push r30\n\t"
       "push r31\n\t"
       "sbic %[ucsra], %[fe]\n\t"
-      "rjmp 2f\n\t" /* framing error: read and drop (armed stays armed: the parser never sees it either) */
+      "rjmp 2f\n\t"
+#else
+      "push r30\n\t"
+      "push r31\n\t"
+      "in   r24, %[ucsra]\n\t"
+      "sbrc r24, %[fe]\n\t"
+      "rjmp 2f\n\t"
+#endif /* framing error: read and drop (armed stays armed: the parser never sees it either) */
       "in   r24, %[udr]\n\t"
 #if MCU_UART_ARMED
       "lds  r30, %[arm]\n\t"
@@ -275,9 +290,16 @@ ISR(MCU_UART_RX_VECTOR, ISR_NAKED) {
       "subi r30, lo8(-(%[ring]))\n\t"
       "sbci r31, hi8(-(%[ring]))\n\t"
       "st   Z, r24\n\t"
+#if MCU_UART_SKIP  /* 2 cycles fewer */
       "subi r30, lo8((%[ring]) - 1)\n\t" /* head + 1 */
       "andi r30, %[mask]\n\t"
       "sts  %[head], r30\n\t"
+#else
+      "lds  r24, %[head]\n\t"
+      "inc  r24\n\t"
+      "andi r24, %[mask]\n\t"
+      "sts  %[head], r24\n\t"
+#endif
       "lds  r24, %[running]\n\t"
       "tst  r24\n\t"
       "brne 3f\n\t" /* it is running: it takes this byte too */
@@ -296,6 +318,7 @@ ISR(MCU_UART_RX_VECTOR, ISR_NAKED) {
       "sts  %[arm], r30\n\t"
       "rjmp 1b\n\t"
 #endif
+#if MCU_UART_SKIP
       "9:\n\t"
       "dec  r24\n\t"
       "sts  %[skip], r24\n\t"
@@ -305,6 +328,7 @@ ISR(MCU_UART_RX_VECTOR, ISR_NAKED) {
       "8:\n\t"
       "in   r24, %[udr]\n\t" /* another device's byte: dropped */
       "rjmp 7f\n\t"
+#endif
       "2:\n\t"
       "in   r24, %[udr]\n\t"
       "3:\n\t"
@@ -324,7 +348,11 @@ ISR(MCU_UART_RX_VECTOR, ISR_NAKED) {
       [started] "i"(&g_tx_started), [arm] "i"(&mcu_tx_arm_ticks),
 #endif
       [head] "i"(&mcu_rx_head),
-      [ring] "i"(mcu_rx_ring), [running] "i"(&mcu_rx_bottom_running), [skip] "i"(&mcu_rx_skip), [keep] "i"(&mcu_rx_keep_burst));
+      [ring] "i"(mcu_rx_ring), [running] "i"(&mcu_rx_bottom_running)
+#if MCU_UART_SKIP
+      , [skip] "i"(&mcu_rx_skip), [keep] "i"(&mcu_rx_keep_burst)
+#endif
+      );
 }
 
 ISR(MCU_DELAY_VECTOR) {

@@ -33,7 +33,8 @@ struct BasicPacket {
 
 // The default Skip: bytes of others' packets are all fed and followed.
 struct FollowForeign {
-  static bool skip(uint8_t) { return false; }
+  static constexpr bool kSkips = false;
+  static void skip(uint8_t) {}
 };
 
 template <uint8_t Capacity, class Skip = FollowForeign>

@@ -25,9 +25,12 @@ typename BasicParser<Capacity, Skip>::Result BasicParser<Capacity, Skip>::feed(u
       state_ = kWaitLength;
       return kNothing;
     case kWaitLength:
-      // LEN < 2: no room for the instruction and checksum. Another
-      // device's packet: its LEN bytes skipped whole, if Skip can.
-      if (byte < 2 || (!keep_ && Skip::skip(byte))) {
+      if (byte < 2) {
+        state_ = kWaitHeader1;  // no room for the instruction and checksum
+        return kNothing;
+      }
+      if (Skip::kSkips && !keep_) {  // another device's packet: its LEN bytes skipped whole
+        Skip::skip(byte);
         state_ = kWaitHeader1;
         return kNothing;
       }

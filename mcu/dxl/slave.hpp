@@ -19,7 +19,9 @@
 //   kMaxParams (parameters one packet may store: the RX buffer),
 //   kMaxReadLength (data bytes one answer holds: the TX buffer),
 //   kArmedAnswers (false: no zero-delay answers armed before the checksum,
-//   the answer starts once the packet is in), and
+//   the answer starts once the packet is in), kSkipForeign (true: the rest
+//   of a packet for another ID is dropped in the UART's receive interrupt,
+//   mcu::uart::skip, not parsed; the AVR image builds with MCU_UART_SKIP), and
 //   read_into(regs, address, count, out): copies a READ's bytes to `out`
 //   itself (default: from regs), so a device can show memory of its own
 //   through a window (a read-only block register) without a copy in the
@@ -119,6 +121,14 @@ constexpr bool has_read_into(long) {
   return false;
 }
 template <class T>
+constexpr auto skip_foreign_of(int) -> decltype(bool(T::kSkipForeign)) {
+  return T::kSkipForeign;
+}
+template <class T>
+constexpr bool skip_foreign_of(long) {
+  return false;
+}
+template <class T>
 constexpr auto storage_size_of(int) -> decltype(uint8_t(T::kStorageSize)) {
   return T::kStorageSize;
 }
@@ -127,14 +137,21 @@ constexpr uint8_t storage_size_of(long) {
   return T::kSize;
 }
 
-// The slave's parser skips the rest of a packet for another device in the
-// UART's receive interrupt (a few cycles a byte, mcu::uart::skip: LEN bytes,
-// or until the skip lapses).
+// A slave whose table sets kSkipForeign has its parser skip the rest of a
+// packet for another device in the UART's receive interrupt (a few cycles a
+// byte, mcu::uart::skip: LEN bytes, or until the skip lapses).
 struct UartSkip {
-  static bool skip(uint8_t count) {
-    mcu::uart::skip(count);
-    return true;
-  }
+  static constexpr bool kSkips = true;
+  static void skip(uint8_t count) { mcu::uart::skip(count); }
+};
+
+template <bool On>
+struct SkipPolicy {
+  using type = FollowForeign;
+};
+template <>
+struct SkipPolicy<true> {
+  using type = UartSkip;
 };
 
 template <class Table>
@@ -149,7 +166,8 @@ class Slave {
   static constexpr uint8_t kStorageSize = storage_size_of<Table>(0);
   static_assert(kStorageSize <= kSize && kStorageSize > kStatusReturnLevelAddress, "the common part is stored");
   static_assert(kStorageSize == kSize || has_read_into<Table>(0), "what is not stored is read by read_into");
-  using Parser = BasicParser<kMaxParams, UartSkip>;
+  static constexpr bool kSkipForeign = skip_foreign_of<Table>(0);
+  using Parser = BasicParser<kMaxParams, typename SkipPolicy<kSkipForeign>::type>;
   using Packet = typename Parser::Packet;
 
   // Every setting to its factory default. Read-only RAM registers are

@@ -258,7 +258,9 @@ TEST_F(SimavrVisionOnBus, UnderARobotsControlPeriodsTrafficEveryCameraLineIsRead
       ended = rises().size() >= rises_before + 2;  // the second: a frame wholly under the traffic
     }
   }
-  ASSERT_TRUE(ended) << "two frames in 600 ms";
+  ASSERT_TRUE(ended) << "two frames in 600 ms: " << rises().size() - rises_before << " ends, "
+                      << frame_done.edges().size() << " edges, " << polls << " periods, now "
+                      << mcu::host::seconds(scheduler.now());
   master_port.discard_input();
   master.retries = 80;
   const host::vision::BusRegions got = host::vision::read_bus_regions(master, kId);
