@@ -32,7 +32,7 @@ using mcu::host::kUs;
 namespace reg = vision_fw::reg;
 // The busy view's frames under the control period's traffic, in camera
 // lines, measured: UnderARobotsControlPeriodsTraffic... (docs/vision_fw.md).
-constexpr double kFrameLinesBound = 1000.0;
+constexpr double kFrameLinesBound = 300.0;  // 280 (worst 285); before the skip: 1 frame a second
 
 // Cycles the AVR spends in the USART receive interrupt: from the cycle its
 // vector (ATmega8: word 11) is taken to the reti that brings the stack

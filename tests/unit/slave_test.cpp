@@ -617,4 +617,100 @@ TEST_F(SlaveOnBus, APacketWithAGapOfMoreThan100msIsDropped) {
   EXPECT_EQ(regs()[addr::enable], 1);
 }
 
+// --- others' packets skipped (Table::kSkipForeign, mcu::uart::skip) ---
+
+// TinyTable with the skip: at a packet for another ID, its LEN bytes are
+// dropped by the UART (the host backend's count) and never parsed.
+struct SkippingTable : TinyTable {
+  static constexpr bool kSkipForeign = true;
+};
+struct SkippingState {
+  dxl::Slave<SkippingTable> slave;
+};
+struct SkippingApp {
+  static SkippingState& state() { return mcu::instance<SkippingState>(); }
+  static void init() {
+    state().slave.init();
+    mcu::clock::init();
+    mcu::uart::init(state().slave.byte(addr::baud_rate));
+  }
+  static void poll() { state().slave.service(); }
+  static void on_uart_receive(uint8_t byte) { state().slave.receive(byte, mcu::clock::ticks()); }
+};
+const mcu::host::Firmware kSkippingFirmware = {"skipping_device", &SkippingApp::init, &SkippingApp::poll,
+                                               &SkippingApp::on_uart_receive};
+
+class SkippingSlaveOnBus : public ::testing::Test {
+ protected:
+  SkippingSlaveOnBus() : bus(scheduler), port(scheduler, bus) {
+    skipping = std::make_unique<mcu::host::Mcu>(scheduler, kSkippingFirmware, "skipping", 512, 0);
+    skipping->attach(bus);
+    skipping->power_on();
+    run_for(1 * kMs);
+  }
+  void run_for(Time t) { scheduler.run_until(scheduler.now() + t); }
+  Bytes exchange(const Bytes& bytes, Time wait = 3 * kMs) {
+    port.discard_input();
+    port.send(bytes.data(), static_cast<uint8_t>(bytes.size()));
+    run_for(wait);
+    Bytes got;
+    uint8_t b;
+    while (port.receive(b, 0)) got.push_back(b);
+    return got;
+  }
+  mcu::host::Scheduler scheduler;
+  host::Bus bus;
+  host::BusMaster port;
+  std::unique_ptr<mcu::host::Mcu> skipping;
+};
+
+TEST_F(SkippingSlaveOnBus, APacketForAnotherIdIsSkippedByItsLengthNotParsed) {
+  // A WRITE to id 5 whose data holds a whole PING of id 1: skipped, so the
+  // PING inside is never seen; the next PING is answered.
+  Bytes inner = instruction(1, dxl::kPing);
+  Bytes params = {addr::enable};
+  params.insert(params.end(), inner.begin(), inner.end());
+  EXPECT_TRUE(exchange(instruction(5, dxl::kWrite, params)).empty());
+  EXPECT_EQ(exchange(instruction(1, dxl::kPing)), status(1, 0));
+  // Back to back: another's READ and its status, then a PING of ours.
+  Bytes burst = instruction(5, dxl::kRead, {36, 2});
+  Bytes answer = status(5, 0, {0x10, 0x02});
+  Bytes ping = instruction(1, dxl::kPing);
+  burst.insert(burst.end(), answer.begin(), answer.end());
+  burst.insert(burst.end(), ping.begin(), ping.end());
+  EXPECT_EQ(exchange(burst), status(1, 0));
+}
+
+TEST_F(SkippingSlaveOnBus, ACorruptForeignLengthHidesOurPacketsOnlyUntilTheSkipLapses) {
+  // LEN 0xF4 instead of 4: 244 bytes skipped that never come. A PING
+  // within the lapse (host: 4 ms, the AVR's shortest) goes unanswered; one
+  // after it is answered; with traffic, the count runs out first.
+  Bytes cut = instruction(5, dxl::kRead, {36, 2});
+  cut[3] = 0xF4;
+  EXPECT_TRUE(exchange(cut, 100 * kUs).empty());
+  EXPECT_TRUE(exchange(instruction(1, dxl::kPing), 1 * kMs).empty()) << "within the skip";
+  run_for(3 * kMs);
+  EXPECT_EQ(exchange(instruction(1, dxl::kPing)), status(1, 0)) << "after the lapse";
+  Bytes burst = cut;
+  for (int i = 0; i < 30; ++i) {  // 240 bytes: the skip ends 4 bytes before their end
+    Bytes r = instruction(7, dxl::kRead, {36, 2});
+    burst.insert(burst.end(), r.begin(), r.end());
+  }
+  port.send(burst.data(), static_cast<uint8_t>(burst.size() - 8));
+  port.send(burst.data() + burst.size() - 8, 8);
+  EXPECT_EQ(exchange(instruction(1, dxl::kPing)), status(1, 0)) << "once the skipped bytes passed";
+}
+
+TEST_F(SkippingSlaveOnBus, ACorruptPacketForUsNeverChangesARegister) {
+  // A WRITE for id 2 hit in its ID byte (now ours, 1): parsed, its checksum
+  // wrong: answered with the checksum bit, nothing written.
+  Bytes w = instruction(2, dxl::kWrite, {addr::enable, 1});
+  w[2] = 1;
+  Bytes got = exchange(w);
+  ASSERT_EQ(got.size(), 6u);
+  EXPECT_EQ(got[4] & dxl::kChecksumError, dxl::kChecksumError);
+  EXPECT_EQ(exchange(instruction(1, dxl::kRead, {addr::enable, 1})), status(1, 0, {0}));
+}
+
 }  // namespace
+
