@@ -233,10 +233,10 @@ bool take_overrun() {
 
 // The receive interrupt's top half (naked, about 25 cycles): in an image
 // with MCU_UART_SKIP, while a skip runs (skip(): the rest of a packet for
-// another device) it only counts the byte down and drops it, 31 cycles from
-// the interrupt to its reti, framing errors counted as bytes; else it
-// queues the byte
-// and, unless the bottom half (MCU_FIRMWARE, firmware_port.hpp) is running
+// another device) it only counts the byte down and drops it, 33 cycles from
+// the interrupt to its reti (35 for the last: it asks the bottom half to wait
+// for bytes again, keep_burst), framing errors counted as bytes; else it
+// queues the byte and, unless the bottom half (MCU_FIRMWARE, firmware_port.hpp) is running
 // already, jumps into it. When the byte is an armed trigger, it first starts
 // the transmission as start_transmission() would: the first byte reaches UDR
 // 16 cycles after the byte is read, so the start bit follows the received

@@ -167,7 +167,7 @@ TEST_F(SimavrVisionRx, ReceiveInterruptCyclesAForeignAndAnOwnByte) {
     reads.insert(reads.end(), s.begin(), s.end());
   }
   const double foreign_short = cycles_a_byte(reads, 4);
-  // A long foreign packet: a WRITE of 60 bytes to another id.
+  // A long foreign packet: a WRITE of 61 parameters (67 bytes) to another id.
   const double foreign_long = cycles_a_byte(test::instruction(7, dxl::kWrite, test::Bytes(61, 0x30)), 8);
   // The SYNC_WRITE of 22 goals (broadcast: the module follows it for its block).
   std::vector<test::Bytes> blocks;
@@ -201,7 +201,7 @@ TEST_F(SimavrVisionRx, ReceiveInterruptCyclesAForeignAndAnOwnByte) {
   ASSERT_EQ(master.read(kId, reg::min_pixels, 1, &min_pixels), dxl::Result::kOk);
   EXPECT_EQ(min_pixels, 11);
   std::printf("receive interrupt, cycles a byte (bytes 160 cycles apart at 1 Mbps): foreign reads+answers %.1f, "
-              "foreign 65-byte WRITE %.1f, SYNC_WRITE of 22 goals %.1f, a control period (%zu bytes) %.1f; own WRITEs %.1f; "
+              "foreign 67-byte WRITE %.1f, SYNC_WRITE of 22 goals %.1f, a control period (%zu bytes) %.1f; own WRITEs %.1f; "
               "100 us apart: own %.1f, foreign reads+answers %.1f; %llu bytes overrun\n",
               foreign_short, foreign_long, sync, period.size(), whole, own_write, own_spaced, foreign_spaced,
               static_cast<unsigned long long>(chip->overruns()));
