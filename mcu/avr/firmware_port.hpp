@@ -16,9 +16,11 @@
 //    long packet instead of after it (a 74-byte SYNC_WRITE lasts 740 us,
 //    a tick and a half) - unless the packet is one this device answers
 //    (uart::keep_burst): leaving and coming back would cost its armed
-//    answer the checksum it waits for. Nor does it wait once the rest of a
-//    packet for another device is being skipped (uart::skip): those bytes
-//    stay in the top half (the ones queued already, uart::skip drops).
+//    answer the checksum it waits for. A skip of another device's packet
+//    (uart::skip: those bytes stay in the top half, the ones queued
+//    already it drops) clears keep_burst until its last byte, so with a
+//    tick pending (always, on the vision module, which takes none) the
+//    bottom half leaves at once instead of waiting for them.
 #pragma once
 #include <avr/interrupt.h>
 #include <stdint.h>

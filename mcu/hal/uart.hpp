@@ -77,7 +77,8 @@ void keep_burst(bool on);
 // Drops the next `count` received bytes (those on_uart_receive has not
 // been given yet, queued or to come: a packet for another device) without
 // handing them to on_uart_receive; bytes with a framing error count. It
-// lapses after kSkipLifetimeTicks (4-8 ms) even when fewer came, and
+// lapses after kSkipLifetimeTicks (4-8 ms at 250 Hz, 4-4.5 ms at 2 kHz)
+// even when fewer came, and
 // take_overrun() ends it (the count is wrong then), so a corrupt length
 // never hides what follows for long. A call replaces the last one.
 void skip(uint8_t count);
