@@ -16,12 +16,31 @@
 //    long packet instead of after it (a 74-byte SYNC_WRITE lasts 740 us,
 //    a tick and a half) - unless the packet is one this device answers
 //    (uart::keep_burst): leaving and coming back would cost its armed
-//    answer the checksum it waits for.
+//    answer the checksum it waits for. A skip of another device's packet
+//    (uart::skip: those bytes stay in the top half, the ones queued
+//    already it drops) sets cut_burst until its last byte, so with a
+//    tick pending (always, on the vision module, which takes none) the
+//    bottom half leaves at once instead of waiting for them.
 #pragma once
 #include <avr/interrupt.h>
 #include <stdint.h>
 #include "../hal/system.hpp"
 #include "chip.hpp"
+
+// Armed answers (mcu::uart::transmit_on_byte, transmit_on_two: the top half
+// starts them on their trigger byte). An image whose slave answers only once
+// a packet is in (Table::kArmedAnswers false: the vision module) builds
+// without them, -DMCU_UART_ARMED=0: neither function, no trigger compare in
+// the top half, no lapse in the tick.
+#ifndef MCU_UART_ARMED
+#define MCU_UART_ARMED 1
+#endif
+// Skipping the rest of another device's packet in the top half
+// (mcu::uart::skip, for a slave whose table sets kSkipForeign): an image
+// that takes it builds with -DMCU_UART_SKIP=1 (the vision module).
+#ifndef MCU_UART_SKIP
+#define MCU_UART_SKIP 0
+#endif
 
 extern "C" {
 // The ring the receive interrupt fills (mcu/avr/uart.cpp): 320 us of bytes
@@ -43,8 +62,15 @@ extern volatile uint8_t mcu_tx_arm_ticks;
 constexpr uint8_t kArmFirstOfTwo = 0x80;
 // Ticks the main loop has not taken yet (mcu/avr/clock.cpp).
 extern volatile uint8_t mcu_tick_pending;
-// Set while a packet this device answers comes in (uart::keep_burst).
-extern volatile uint8_t mcu_rx_keep_burst;
+// Set while another device's packet is skipped (uart::skip, uart::keep_burst):
+// the bottom half then gives way to a pending tick between bytes.
+extern volatile uint8_t mcu_rx_cut_burst;
+#if MCU_UART_SKIP
+// Bytes the top half still drops (uart::skip), and the ticks before the
+// skip lapses (the tick interrupt counts them down, mcu/avr/clock.cpp).
+extern volatile uint8_t mcu_rx_skip;
+extern volatile uint8_t mcu_rx_skip_ticks;
+#endif
 }
 
 // With interrupts on, waits about 22 us (40 turns of 9 cycles) for the next
@@ -67,7 +93,7 @@ inline bool mcu_rx_wait(uint8_t tail) {
     mcu_rx_bottom_running = 1;                                                        \
     for (;;) {                                                                        \
       uint8_t tail = mcu_rx_tail;                                                     \
-      if (tail == mcu_rx_head && ((mcu_tick_pending && !mcu_rx_keep_burst) || !mcu_rx_wait(tail))) \
+      if (tail == mcu_rx_head && ((mcu_tick_pending && mcu_rx_cut_burst) || !mcu_rx_wait(tail))) \
         break;                                                                        \
       uint8_t byte = mcu_rx_ring[tail];                                               \
       mcu_rx_tail = static_cast<uint8_t>((tail + 1) & (kMcuRxRingSize - 1));          \
