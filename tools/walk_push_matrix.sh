@@ -6,7 +6,10 @@
 # robot's own heading (x forward, y left; --push T:F:robot), the default
 # (world) along the field's axes: the walk starts facing 45 deg, so there
 # +x is a push from behind and the left, +y from behind and the right;
-# prints survived/total per impulse and per direction.
+# prints survived/total per impulse and per direction. PUSH_DURATION (s,
+# default 0) spreads each impulse over that long (--push T:F[:robot]:D, a
+# hand's push: 2 N s over 0.1 s is 20 N); 0 gives it in one physics step
+# (0.5 ms, a spike: the harshest shape).
 #   tools/walk_push_matrix.sh [ROBOT_SIM] [IMPULSES] [EXTRA robot_sim ARGS...]
 #   e.g. tools/walk_push_matrix.sh build/host/robot_sim "2 4"
 #        tools/walk_push_matrix.sh build/host/robot_sim 2 --walk-off all
@@ -20,6 +23,10 @@ JOBS=${JOBS:-2}
 case ${PUSH_FRAME:-world} in
   world) FRAME="" ;; robot) FRAME=":robot" ;;
   *) echo "walk_push_matrix.sh: PUSH_FRAME must be world or robot" >&2; exit 2 ;;
+esac
+DURATION=${PUSH_DURATION:-0}
+case $DURATION in
+  0) ;; *) FRAME="$FRAME:$DURATION" ;;
 esac
 OUT=$(mktemp -d)
 trap 'rm -rf "$OUT"' EXIT

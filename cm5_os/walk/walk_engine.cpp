@@ -114,6 +114,11 @@ struct BumpTable<Fix16> {
 constexpr uint8_t kCatchStance = 1;   // this step: pushed towards the stance side
 constexpr uint8_t kCatchSwing = 2;    // this step: pushed towards the swing side
 constexpr uint8_t kCatchOutward = 4;  // this step: the swing leg steps out after a stance-side catch
+// The sagittal catch's (WalkEngine::sag_): the steps left in its low bits.
+constexpr uint8_t kSagSteps = 3;    // the count's mask
+constexpr uint8_t kSagLifted = 8;   // this step's swing foot has been off the ground
+constexpr uint8_t kSagFirst = 16;   // this step is the one the push came in
+constexpr uint8_t kSagBack = 32;    // pushed from the front: pitched back
 
 inline Side other(Side s) { return s == Side::kLeft ? Side::kRight : Side::kLeft; }
 inline uint8_t index(Side s) { return s == Side::kLeft ? 0 : 1; }
@@ -122,7 +127,7 @@ inline uint8_t index(Side s) { return s == Side::kLeft ? 0 : 1; }
 
 template <typename Real>
 WalkEngine<Real>::WalkEngine(const WalkParameters<Real>& p)
-    : p_(p), v_{0, 0, 0}, gate_(0), crouched_(0), waited_(0), last_corners_(0), pushed_(0), caught_(0), tilt_{0, 0}, rate_{0, 0}, theta_rate_(0),
+    : p_(p), v_{0, 0, 0}, gate_(0), crouched_(0), waited_(0), last_corners_(0), pushed_(0), caught_(0), sag_(0), tilt_{0, 0}, rate_{0, 0}, theta_rate_(0),
       ref_rate_(0), phase_for_{-1, -1, -1, -1, -1}, per_dt_(0), per_period_(0), per_swing_end_(1), phase_step_(0),
       crouch_step_(0), gate_step_(0), from_{}, last_{} {
   bump_.start();
@@ -137,6 +142,7 @@ WalkEngine<Real>::WalkEngine(const WalkParameters<Real>& p)
   length_slope_ = K::out((pik_leg_length(crouch + h, p_.geometry) - pik_leg_length(crouch - h, p_.geometry)) / (2 * h));
   shortening_per_m_ = 1 / length_slope_;
   inverse_length_ = 1 / leg_length_;
+  inverse_omega_ = km::sqrt(leg_length_ * Real(1 / 9.81));  // omega_0 = sqrt(g / l), the LIPM's (thesis 7.2)
   stance_kin_ = converted<Real>(stance_kinematics(crouch, p_.geometry));
   angle_for_[0] = angle_for_[1] = angle_for_[2] = -1;  // no speed yet: taken at the first step
   a_ = b_ = width_now_ = 0;
@@ -221,6 +227,8 @@ void WalkEngine<Real>::exchange_legs(const WalkInput<Real>& in) {
   ++state_.steps;
   if (pushed_ != 0) --pushed_;
   caught_ = (caught_ & kCatchStance) ? kCatchOutward : 0;
+  if (sag_ != 0) sag_ = static_cast<uint8_t>(((sag_ & kSagSteps) - 1) | (sag_ & kSagBack));  // lift, first cleared
+  if ((sag_ & kSagSteps) == 0) sag_ = 0;
   if (state_.stance == Side::kLeft) frontal_limiter_.end_cycle(p_.frontal_smoothing);
 }
 
@@ -279,6 +287,22 @@ template <typename Real>
 void WalkEngine<Real>::control(PhaseTerms& t) {
   const Real a = a_, theta_s = state_.theta_s;
   state_.theta_ref = -a + 2 * a * state_.phase;
+  t.hold = 0;
+  if (p_.sag_tilt > 0 && gate_ >= 1) {
+    // The sagittal catch: the pitch ahead past sag_tilt, forward or back.
+    const Real ahead = tilt_[0] - t.lean + p_.sag_lead * rate_[0];
+    if ((sag_ & kSagSteps) == 0 && (ahead > p_.sag_tilt || ahead < -p_.sag_tilt)) {
+      const uint8_t n = p_.sag_steps >= 3 ? 3 : (p_.sag_steps >= 2 ? 2 : 1);
+      sag_ = static_cast<uint8_t>((sag_ & kSagLifted) | kSagFirst | n | (ahead < 0 ? kSagBack : 0));
+    }
+    if (sag_ != 0) {
+      // The pattern's progress stopped by sag_hold: the reference (eqs.
+      // 7.28, 7.31) and the stance leg (leg_pattern) go to the measured
+      // stance angle.
+      t.hold = p_.sag_hold;
+      state_.theta_ref = mix(state_.theta_ref, theta_s, t.hold);
+    }
+  }
   const Real theta_ref = state_.theta_ref;
   const Real in = scaled(t.ramp_in, gate_);  // the stance terms ramp in over the step's first 15 %
   t.stance_foot_pitch = t.stance_foot_roll = t.stance_shortening = 0;
@@ -342,9 +366,24 @@ void WalkEngine<Real>::control(PhaseTerms& t) {
       t.side_step -= u * tilt_[1];  // rolled right, the foot lands further right
     }
   }
+  if (sag_ != 0) {
+    // The sagittal catch's landing: the capture point (the linear inverted
+    // pendulum's, x_com + v / omega_0), here the pattern's landing -A for
+    // the pattern's own speed (the stance angle's rate 2A/T) moved by the
+    // rate's error over omega_0 (the COM's velocity error l theta_s' over
+    // omega_0, over l as an angle): pushed from the front (slower) the foot
+    // lands further back, from behind further ahead. In the world's frame:
+    // the goals are the pelvis's, tilted by the trunk's pitch (less the
+    // pattern's lean), which is taken off.
+    const Real cp = km::clamp(p_.sag_gain * (theta_rate_ - ref_rate_) * inverse_omega_, -p_.sag_max, p_.sag_max);
+    t.landing = -a - cp - scaled(tilt_[0] - t.lean, p_.sag_pitch);
+  }
   state_.swing_landing = t.landing;
   Real clearance = p_.clearance;
   if (p_.frontal_limit) clearance = frontal_limiter_.clearance(p_.frontal_gain, p_.clearance_min, p_.clearance_max);
+  // Pushed from the front the swing foot, behind, comes down in the step the
+  // push came in (sag_clearance of its lift); from behind it swings on.
+  if ((sag_ & kSagFirst) && (sag_ & kSagBack)) clearance = scaled(clearance, p_.sag_clearance);
   if (p_.catch_tilt > 0 && gate_ >= 1) {
     // The lateral catch: the roll ahead towards the stance side (rolled
     // left is roll -, the left swing leg goes out with leg roll +).
@@ -377,6 +416,9 @@ void WalkEngine<Real>::leg_pattern(Side side, const PhaseTerms& t) {
   LegPik<Real>& q = last_[index(side)];
   if (stance) {
     q.leg_pitch = mix(f.leg_pitch, a_, phi);
+    // The sagittal catch: towards the measured stance angle (within sag_max
+    // of the pattern's range: on a stance foot in the air it runs away).
+    if (t.hold != 0) q.leg_pitch = mix(q.leg_pitch, km::clamp(state_.theta_s, -a_ - p_.sag_max, a_ + p_.sag_max), t.hold);
     q.shortening = mix(f.shortening, t.crouch, s) + t.stance_shortening;
     q.foot_pitch = scaled(f.foot_pitch, t.rest_s) + t.stance_foot_pitch;
     q.leg_roll = (t.roll_step != 0 ? mix(f.leg_roll, -t.roll_step, s) : scaled(f.leg_roll, t.rest_s)) + t.shift;
@@ -435,6 +477,7 @@ void WalkEngine<Real>::step(const WalkInput<Real>& in, WalkOutput<Real>& out) {
   for (uint8_t b = bits; b; b = static_cast<uint8_t>(b & (b - 1))) ++corners;
   const bool swing_contact = corners >= 3 || (corners >= 2 && last_corners_ >= 2);
   last_corners_ = corners;
+  if (corners == 0 && sag_ != 0) sag_ |= kSagLifted;
   state_.phase += phase_step_;
   if (!BumpTable<Real>::kOn) {
     bump_.advance();
@@ -449,7 +492,9 @@ void WalkEngine<Real>::step(const WalkInput<Real>& in, WalkOutput<Real>& out) {
   }
   // A caught step (the lateral catch) ends at the strike whatever the phase.
   const bool caught = (caught_ & (kCatchStance | kCatchSwing)) != 0 && swing_contact;
-  if (caught || step_ends(p_.contact_sync && gate_ > 0, p_.sync, state_.phase, waited_, swing_contact)) exchange_legs(in);
+  // So does a step of the sagittal catch once its swing foot has been up.
+  const bool sag_caught = (sag_ & kSagLifted) != 0 && swing_contact;
+  if (caught || sag_caught || step_ends(p_.contact_sync && gate_ > 0, p_.sync, state_.phase, waited_, swing_contact)) exchange_legs(in);
   walk_part_done(WalkPart::kControllers);  // 7.5.1
   PhaseTerms terms;
   phase_terms(terms);

@@ -89,6 +89,26 @@ struct WalkParameters {
   // 0.45 m/s walk and the sideways steps do not (docs/walking.md).
   Real capture_pitch = Real(0);  // rad of landing per rad/s of stance angle rate error (s)
   Real capture_max = Real(0.25);   // rad
+  // Beyond the thesis, off by default: the sagittal catch (docs/walking.md).
+  // A trunk whose pitch sag_lead s ahead (pitch - lean + sag_lead x its
+  // rate) is past sag_tilt (rad) either way is pushed from the front or
+  // from behind (the push, on the trunk above the COM, turns it): for this
+  // step and sag_steps - 1 more, the swing foot lands at the capture point
+  // (the landing -A minus sag_gain x (theta_s' - 2A/T) / omega_0, at most
+  // sag_max either way) in the world's frame (the trunk's pitch taken off),
+  // the stance leg follows the measured stance angle by sag_hold (0 = the
+  // pattern's -A..A; 1 = the pattern's progress stopped, the trunk held
+  // upright over the stance leg), the swing foot's lift kept by
+  // sag_clearance, and the step ends at the swing foot's strike at any
+  // phase once it has been off the ground. sag_tilt 0 = off.
+  Real sag_tilt = Real(0);
+  Real sag_lead = Real(0.15);      // s
+  Real sag_gain = Real(1);         // 1 = the capture point, (v / omega_0)
+  Real sag_max = Real(0.35);       // rad
+  Real sag_hold = Real(1);
+  Real sag_clearance = Real(1);
+  Real sag_steps = Real(2);
+  Real sag_pitch = Real(1);        // the share of the trunk's pitch taken off the landing (1 = the pelvis's)
   // ... and sideways: past a dead band of the roll rate (the sway's own
   // rocking), the swing foot lands out to the side the body rolls to, far
   // out (capture_roll_max) when that is away from the stance foot, little
@@ -192,6 +212,7 @@ class WalkEngine {
     // The controllers' (control()).
     Real stance_foot_pitch, stance_foot_roll, stance_shortening;  // rad on the stance leg
     Real landing, side_step, clearance;                           // rad for the swing leg
+    Real hold;  // the sagittal catch: the stance leg's share of the measured stance angle
   };
   void phase_terms(PhaseTerms& t);
   void control(PhaseTerms& t);
@@ -207,8 +228,10 @@ class WalkEngine {
   uint8_t last_corners_;  // swing sole corners down in the last reading
   uint8_t pushed_;        // steps left of the push reflex (push_tilt), in last_corners_'s padding
   uint8_t caught_;        // the lateral catch's flags (kCatch*), in the same padding
+  uint8_t sag_;           // the sagittal catch: steps left (low bits), kSagLifted
   Real leg_length_;    // m, hip to ankle at the crouch
   Real inverse_length_;  // 1 / m
+  Real inverse_omega_;   // s, 1 / omega_0 = sqrt(l / g): the capture point's time constant
   Real tilt_[2];       // the last trunk pitch and roll from the IMU (rad)
   Real rate_[2];       // and its rates (rad/s)
   Real theta_rate_;    // rad/s, the stance angle's (the predictor's slope)

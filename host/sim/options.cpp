@@ -13,8 +13,10 @@ const char* usage() {
          "  --robot NAME              fumanoid2009 (60 cm, 22 servos) or bioloid2007 (37 cm, 18 AX-12)\n"
          "  --script NAME             the field's master: scripted (default; squat, lean, one leg),\n"
          "                            stand, or limp (torque never on)\n"
-         "  --push T:FX,FY,FZ[:robot] an impulse (N s) on the trunk at T s, in the world's frame or\n"
-         "                            (:robot) x forward, y left of the trunk's heading; repeatable\n"
+         "  --push T:FX,FY,FZ[:robot][:D]\n"
+         "                            an impulse (N s) on the trunk at T s, in the world's frame or\n"
+         "                            (:robot) x forward, y left of the trunk's heading; in one\n"
+         "                            physics step, or spread over D s (a hand's push); repeatable\n"
          "  --controller script|walk|attacker\n"
          "                            the field's master: --script's sequence (default), the\n"
          "                            walking engine (docs/walking.md), or cm5_os's planner playing\n"
@@ -65,18 +67,29 @@ bool parse_number(const std::string& text, double low, double high, double& out)
 }
 
 bool parse_push(const std::string& text, PushSpec& push, std::string& error) {
-  // T:FX,FY,FZ[:robot]
-  error = "--push '" + text + "': expected T:FX,FY,FZ[:robot] (seconds, then an impulse in N s, in the world's "
-          "frame or with :robot x forward and y left of the robot's heading)";
+  // T:FX,FY,FZ[:robot][:D]
+  error = "--push '" + text + "': expected T:FX,FY,FZ[:robot][:D] (seconds, then an impulse in N s, in the world's "
+          "frame or with :robot x forward and y left of the robot's heading, then optionally its duration, 0 to 10 s: "
+          "0, the default, gives it all in one physics step)";
   std::size_t colon = text.find(':');
   if (colon == std::string::npos) return false;
   if (!parse_number(text.substr(0, colon), 0, 86400, push.time_s)) return false;
   std::string rest = text.substr(colon + 1);
-  const std::size_t frame = rest.find(':');
-  if (frame != std::string::npos) {
-    if (rest.substr(frame + 1) != "robot") return false;
-    push.robot_frame = true;
-    rest = rest.substr(0, frame);
+  std::size_t field = rest.find(':');
+  std::string tail = field == std::string::npos ? std::string() : rest.substr(field + 1);
+  if (field != std::string::npos) rest = rest.substr(0, field);
+  bool framed = false, timed = false;
+  while (field != std::string::npos) {  // :robot and :D, in this order, each at most once
+    field = tail.find(':');
+    const std::string item = tail.substr(0, field);
+    tail = field == std::string::npos ? std::string() : tail.substr(field + 1);
+    if (item == "robot" && !framed && !timed) {
+      push.robot_frame = framed = true;
+    } else if (!timed && parse_number(item, 0, 10, push.duration_s)) {
+      timed = true;
+    } else {
+      return false;
+    }
   }
   for (int i = 0; i < 3; ++i) {
     std::size_t comma = rest.find(',');

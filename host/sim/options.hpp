@@ -21,13 +21,14 @@ struct PushSpec {
   double time_s = 0;
   double impulse[3] = {0, 0, 0};  // N s
   bool robot_frame = false;  // T:FX,FY,FZ:robot: x forward, y left of the trunk's heading at T
+  double duration_s = 0;     // T:FX,FY,FZ[:robot]:D: spread over D s (0: in one physics step)
 };
 
 struct Options {
   std::string world = "bench";     // bench | field
   std::string robot;               // --robot fumanoid2009|bioloid2007 (field; default fumanoid2009)
   std::string script = "scripted"; // --script stand|limp|scripted (field)
-  std::vector<PushSpec> pushes;    // --push T:FX,FY,FZ[:robot]
+  std::vector<PushSpec> pushes;    // --push T:FX,FY,FZ[:robot][:D]
   std::string controller = "script";  // --controller script|walk|attacker (field)
   // --match keeper|2v2: several robots on the field (match_run.hpp), each
   // cm5_os's planner (--controller attacker's brain); --start moves the

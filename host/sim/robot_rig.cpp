@@ -112,6 +112,7 @@ RobotRig::RobotRig(const Options& o, const std::vector<world::StartPose>& starts
   for (const PushSpec& p : o.pushes) {
     world::Push push{p.time_s, {p.impulse[0], p.impulse[1], p.impulse[2]}};
     push.robot_frame = p.robot_frame;
+    push.duration_s = p.duration_s;
     world_->add_push(push);
   }
   for (std::size_t k = 0; k < starts.size(); ++k) add_devices(o, k);

@@ -180,6 +180,7 @@ int run_robot(const Options& options, RobotRunResult* result) {
     RobotRunResult::PushResult pr;
     pr.time_s = p.time_s;
     pr.impulse_ns = std::sqrt(p.impulse[0] * p.impulse[0] + p.impulse[1] * p.impulse[1] + p.impulse[2] * p.impulse[2]);
+    pr.duration_s = p.duration_s;
     r.pushes.push_back(pr);
   }
   HeadingOdometry odometry;
@@ -505,6 +506,7 @@ int run_robot(const Options& options, RobotRunResult* result) {
       std::string key = "push" + std::to_string(i + 1) + "_";
       s.number(key + "time_s", p.time_s);
       s.number(key + "impulse_ns", p.impulse_ns);
+      s.number(key + "duration_s", p.duration_s);
       s.boolean(key + "survived", p.survived);
       s.number(key + "max_tilt_deg", p.max_tilt_deg);
       survived += p.survived;

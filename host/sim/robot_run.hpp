@@ -24,7 +24,7 @@ struct RobotRunResult {
   // start) to the end or the fall: m/s forward, to the left, rad/s.
   double mean_speed_mps = 0, mean_lateral_speed_mps = 0, mean_yaw_rate_rps = 0;
   struct PushResult {
-    double time_s = 0, impulse_ns = 0;
+    double time_s = 0, impulse_ns = 0, duration_s = 0;
     bool survived = false;       // still up at the end of the run
     double max_tilt_deg = 0;     // in the 2 s after it
   };

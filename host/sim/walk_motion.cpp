@@ -38,6 +38,14 @@ const NamedParameter kNamed[] = {
     {"gyro_step_max", &walk::WalkParameters<double>::gyro_step_max},
     {"capture_pitch", &walk::WalkParameters<double>::capture_pitch},
     {"capture_max", &walk::WalkParameters<double>::capture_max},
+    {"sag_tilt", &walk::WalkParameters<double>::sag_tilt},
+    {"sag_lead", &walk::WalkParameters<double>::sag_lead},
+    {"sag_gain", &walk::WalkParameters<double>::sag_gain},
+    {"sag_max", &walk::WalkParameters<double>::sag_max},
+    {"sag_hold", &walk::WalkParameters<double>::sag_hold},
+    {"sag_clearance", &walk::WalkParameters<double>::sag_clearance},
+    {"sag_steps", &walk::WalkParameters<double>::sag_steps},
+    {"sag_pitch", &walk::WalkParameters<double>::sag_pitch},
     {"capture_roll", &walk::WalkParameters<double>::capture_roll},
     {"capture_roll_band", &walk::WalkParameters<double>::capture_roll_band},
     {"capture_roll_max", &walk::WalkParameters<double>::capture_roll_max},
@@ -173,6 +181,11 @@ bool walk_parameters(const std::string& off, const std::string& set, walk::WalkP
   }
   if (!(p.width >= 0 && p.width <= 0.3) || !(p.width_fade >= 0) || !(p.catch_tilt >= 0) || !(p.catch_lead >= 0)) {
     error = "--walk-set: width must be 0 to 0.3 rad, width_fade, catch_tilt and catch_lead not negative";
+    return false;
+  }
+  if (!(p.sag_tilt >= 0) || !(p.sag_lead >= 0) || !(p.sag_max >= 0) || !(p.sag_hold >= 0 && p.sag_hold <= 1) ||
+      !(p.sag_clearance >= 0 && p.sag_clearance <= 1) || !(p.sag_steps >= 1 && p.sag_steps <= 3)) {
+    error = "--walk-set: sag_tilt, sag_lead and sag_max not negative, sag_hold and sag_clearance 0 to 1, sag_steps 1 to 3";
     return false;
   }
   return true;

@@ -162,7 +162,8 @@ models::ServoModel* Robot::servo(uint8_t id) {
 
 void Robot::push(const double impulse[3]) {
   double h = physics_.step_size();
-  for (int i = 0; i < 3; ++i) push_force_[i] = impulse[i] / h;
+  // Two pushes in one step add up.
+  for (int i = 0; i < 3; ++i) push_force_[i] = (pushing_ ? push_force_[i] : 0.0) + impulse[i] / h;
   pushing_ = true;
 }
 

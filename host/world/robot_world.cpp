@@ -1,5 +1,6 @@
 #include "robot_world.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace host {
@@ -42,17 +43,24 @@ void RobotWorld::start() {
 void RobotWorld::step() {
   double now = mcu::host::seconds(scheduler_.now());
   double h = physics_.step_size();
-  for (const Push& p : pushes_)
-    if (p.time_s > now - h && p.time_s <= now && p.robot < robots_.size()) {  // the first step from its time on
-      Robot& robot = *robots_[p.robot];
-      double impulse[3] = {p.impulse[0], p.impulse[1], p.impulse[2]};
-      if (p.robot_frame) {
-        const double yaw = heading(robot.trunk_pose());
-        impulse[0] = std::cos(yaw) * p.impulse[0] - std::sin(yaw) * p.impulse[1];
-        impulse[1] = std::sin(yaw) * p.impulse[0] + std::cos(yaw) * p.impulse[1];
-      }
-      robot.push(impulse);
+  for (Push& p : pushes_) {
+    if (p.robot >= robots_.size()) continue;
+    // A spike in the first step from its time on; with a duration that step
+    // and the next ones, duration_s / h steps in all, each its share.
+    const int steps = p.duration_s > 0 ? std::max(1, static_cast<int>(std::lround(p.duration_s / h))) : 1;
+    const bool starts = p.given == 0 && p.time_s > now - h && p.time_s <= now;
+    if (!starts && !(p.given > 0 && p.given < steps)) continue;
+    Robot& robot = *robots_[p.robot];
+    if (starts) p.yaw = heading(robot.trunk_pose());
+    ++p.given;
+    double impulse[3] = {p.impulse[0] / steps, p.impulse[1] / steps, p.impulse[2] / steps};
+    if (p.robot_frame) {
+      const double x = impulse[0], y = impulse[1];
+      impulse[0] = std::cos(p.yaw) * x - std::sin(p.yaw) * y;
+      impulse[1] = std::sin(p.yaw) * x + std::cos(p.yaw) * y;
     }
+    robot.push(impulse);
+  }
   for (auto& r : robots_) r->before_step();
   physics_.step();
   for (auto& r : robots_) r->after_step();

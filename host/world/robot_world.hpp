@@ -37,6 +37,13 @@ struct Push {
   double impulse[3];  // N s, on the trunk
   std::size_t robot = 0;  // which one (add_robot's order, the first 0)
   bool robot_frame = false;  // x, y turned by the robot's trunk heading (yaw) at the push's time
+  // 0: the whole impulse in the one physics step at time_s (a spike: the
+  // harshest shape); else spread evenly over the steps of duration_s from
+  // time_s on (a hand's push: 2 N s over 0.1 s is 20 N), the direction
+  // taken once, at time_s.
+  double duration_s = 0;
+  double yaw = 0;  // the heading at time_s (robot_frame; set then)
+  int given = 0;    // physics steps of it given so far
 };
 
 class RobotWorld {

@@ -4,11 +4,13 @@
 // the bus as the only way to move a joint.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <vector>
 
 #include "host/models/servo_model.hpp"
 #include "host/sim/robot_rig.hpp"
@@ -86,6 +88,49 @@ TEST(Robot, APushGivesTheWholeRobotItsImpulseAlongItsHeading) {
   EXPECT_NEAR(mass * jump[2], 0.0, 0.06);
   // In one step, at 20 ms: the velocity before and after it are the steps'.
   EXPECT_NEAR(10.0 + at * 0.5, 20.0, 1.01) << "ms";
+}
+
+// --push T:F:robot:D spreads the impulse over D s (a hand's push): 2 N s
+// over 0.1 s is 20 N for 200 physics steps. Against the same world without
+// the push (deterministic: the same seed), the whole robot's momentum
+// differs by half the impulse halfway, by all of it at the end, and no one
+// step gives more than a few per cent of it (the spike gives it in one).
+TEST(Robot, APushWithADurationGivesItsImpulseEvenlyOverIt) {
+  const double yaw = 0.6, h = host::world::Physics::kDefaultStep;
+  host::world::RobotModel model;
+  ASSERT_TRUE(host::world::robot_model("fumanoid2009", model));
+  const double mass = model.total_mass();
+  const int kSamples = 260;  // 10 ms to 140 ms, every physics step
+
+  double along[2][kSamples];
+  for (int pushed = 0; pushed < 2; ++pushed) {
+    mcu::host::Scheduler scheduler;
+    host::world::RobotWorld world(scheduler, model, 1, h, {}, {0.0, 0.0, yaw});
+    if (pushed) {
+      host::world::Push push{0.0200, {0.0, 2.0, 0.0}};
+      push.robot_frame = true;
+      push.duration_s = 0.1;
+      world.add_push(push);
+    }
+    world.start();
+    for (int k = 0; k < kSamples; ++k) {
+      scheduler.run_until(mcu::host::kS / 100 + static_cast<mcu::host::Time>(k) * mcu::host::kS / 2000);
+      double com[3];
+      world.robot().centre_of_mass(com);
+      along[pushed][k] = -std::sin(yaw) * com[0] + std::cos(yaw) * com[1];  // the robot's y
+    }
+  }
+  auto given = [&](int k) {  // N s more momentum in the pushed world, from the step at k to the next
+    const double v1 = (along[1][k + 1] - along[1][k]) / h, v0 = (along[0][k + 1] - along[0][k]) / h;
+    const double b1 = (along[1][1] - along[1][0]) / h, b0 = (along[0][1] - along[0][0]) / h;
+    return mass * ((v1 - b1) - (v0 - b0));
+  };
+  EXPECT_NEAR(given(10), 0.0, 0.02);         // 15 ms: before it
+  EXPECT_NEAR(given(120), 1.0, 0.1);         // 70 ms: halfway
+  EXPECT_NEAR(given(222), 2.0, 0.12);        // 121 ms: just after it
+  double largest = 0;
+  for (int k = 1; k + 1 < kSamples; ++k) largest = std::max(largest, std::fabs(given(k) - given(k - 1)));
+  EXPECT_LT(largest, 0.05) << "N s in one step";
 }
 
 TEST(Robot, Fumanoid2009FallsWithTorqueOffUnderTheSamePush) {
