@@ -227,8 +227,8 @@ void WalkEngine<Real>::exchange_legs(const WalkInput<Real>& in) {
   ++state_.steps;
   if (pushed_ != 0) --pushed_;
   caught_ = (caught_ & kCatchStance) ? kCatchOutward : 0;
-  if (sag_ != 0) sag_ = static_cast<uint8_t>(((sag_ & kSagSteps) - 1) | (sag_ & kSagBack));  // lift, first cleared
-  if ((sag_ & kSagSteps) == 0) sag_ = 0;
+  const uint8_t sag_left = sag_ & kSagSteps;  // the sagittal catch's steps: one done, the lift and first flags cleared
+  sag_ = sag_left > 1 ? static_cast<uint8_t>((sag_left - 1) | (sag_ & kSagBack)) : 0;
   if (state_.stance == Side::kLeft) frontal_limiter_.end_cycle(p_.frontal_smoothing);
 }
 
@@ -295,7 +295,7 @@ void WalkEngine<Real>::control(PhaseTerms& t) {
       const uint8_t n = p_.sag_steps >= 3 ? 3 : (p_.sag_steps >= 2 ? 2 : 1);
       sag_ = static_cast<uint8_t>((sag_ & kSagLifted) | kSagFirst | n | (ahead < 0 ? kSagBack : 0));
     }
-    if (sag_ != 0) {
+    if (sag_ & kSagSteps) {
       // The pattern's progress stopped by sag_hold: the reference (eqs.
       // 7.28, 7.31) and the stance leg (leg_pattern) go to the measured
       // stance angle.
@@ -366,7 +366,7 @@ void WalkEngine<Real>::control(PhaseTerms& t) {
       t.side_step -= u * tilt_[1];  // rolled right, the foot lands further right
     }
   }
-  if (sag_ != 0) {
+  if (sag_ & kSagSteps) {
     // The sagittal catch's landing: the capture point (the linear inverted
     // pendulum's, x_com + v / omega_0), here the pattern's landing -A for
     // the pattern's own speed (the stance angle's rate 2A/T) moved by the
@@ -477,7 +477,7 @@ void WalkEngine<Real>::step(const WalkInput<Real>& in, WalkOutput<Real>& out) {
   for (uint8_t b = bits; b; b = static_cast<uint8_t>(b & (b - 1))) ++corners;
   const bool swing_contact = corners >= 3 || (corners >= 2 && last_corners_ >= 2);
   last_corners_ = corners;
-  if (corners == 0 && sag_ != 0) sag_ |= kSagLifted;
+  if (corners == 0 && p_.sag_tilt > 0) sag_ |= kSagLifted;
   state_.phase += phase_step_;
   if (!BumpTable<Real>::kOn) {
     bump_.advance();
@@ -493,7 +493,7 @@ void WalkEngine<Real>::step(const WalkInput<Real>& in, WalkOutput<Real>& out) {
   // A caught step (the lateral catch) ends at the strike whatever the phase.
   const bool caught = (caught_ & (kCatchStance | kCatchSwing)) != 0 && swing_contact;
   // So does a step of the sagittal catch once its swing foot has been up.
-  const bool sag_caught = (sag_ & kSagLifted) != 0 && swing_contact;
+  const bool sag_caught = (sag_ & kSagSteps) != 0 && (sag_ & kSagLifted) != 0 && swing_contact;
   if (caught || sag_caught || step_ends(p_.contact_sync && gate_ > 0, p_.sync, state_.phase, waited_, swing_contact)) exchange_legs(in);
   walk_part_done(WalkPart::kControllers);  // 7.5.1
   PhaseTerms terms;

@@ -282,6 +282,75 @@ TEST(WalkEngine, TheLateralCatchPutsTheSwingFootDownAndStepsOut) {
   }
 }
 
+// The sagittal catch (sag_tilt): the trunk pitched back past sag_tilt in
+// a left stance at phase 0.3 (a push from the front): the right swing
+// foot's landing goes behind the pattern's -A by the capture point's
+// offset and the trunk's pitch (the world's frame), its lift is cut
+// (sag_clearance 0: it comes down), and its strike ends the step long
+// before sync_min_phase; off, none of it.
+struct SagCaught {
+  double landing;      // the swing landing 0.02 s after the pitch (rad, + = back)
+  double knee_after;   // the right (swing) leg's knee servo 0.1 s after it
+  double phase_ended;  // the phase the step ended at
+};
+SagCaught pitch_in_a_left_stance(double sag_tilt, double pitch) {
+  walk::WalkParameters<double> p = open_loop();
+  p.contact_sync = true;
+  p.sag_tilt = sag_tilt;
+  p.sag_clearance = 0;
+  walk::WalkEngine<double> engine(p);
+  engine.set_command({0.2, 0, 0});
+  walk::WalkInput<double> in;
+  in.imu_valid = true;
+  walk::WalkOutput<double> o{};
+  SagCaught c{0, 0, -1};
+  int since = -1;  // cycles since the pitch
+  for (int k = 0; k < 800; ++k) {
+    const walk::WalkState<double>& st = engine.state();
+    if (since < 0 && k > 400 && st.stance == Side::kLeft && st.phase > 0.3 && st.phase < 0.34) since = 0;
+    const bool pitched = since >= 0 && c.phase_ended < 0;
+    in.trunk_pitch = pitched ? pitch : 0.0;
+    in.pitch_rate = pitched ? 3 * pitch : 0.0;
+    // The right foot down from 0.03 s after the pitch (phase 0.42).
+    in.contacts = pitched && since >= 3 ? 0xF0 : 0;
+    const double phase = st.phase;
+    const Side stance = st.stance;
+    engine.step(in, o);
+    if (since >= 0) {
+      if (since == 2) c.landing = engine.state().swing_landing;  // (the strike comes at 3)
+      if (since == 10) c.knee_after = o.joints[1][3];
+      if (c.phase_ended < 0 && pitched && engine.state().stance != stance) c.phase_ended = phase;
+      ++since;
+    }
+    if (since > 60) break;
+  }
+  return c;
+}
+
+TEST(WalkEngine, TheSagittalCatchLandsTheSwingFootBehindAndEndsTheStepAtTheStrike) {
+  walk::WalkParameters<double> p;
+  const SagCaught off = pitch_in_a_left_stance(0.0, -0.2);
+  const double a = -off.landing;  // off: the pattern's landing -A (open loop: no eq. 7.29)
+  EXPECT_GT(a, 0.08);
+  EXPECT_GT(off.knee_after, p.crouch + 0.1) << "off: the swing leg still lifted";
+  EXPECT_GT(off.phase_ended, p.sync.min_phase - 0.04) << "off: no early end";
+  const SagCaught on = pitch_in_a_left_stance(0.25, -0.2);
+  // Pitched back 0.2 rad (0.2 + 0.15 x 0.6 ahead): the 0.2 rad of pitch
+  // taken off and the capture point's offset behind (no stance angle rate
+  // here against the pattern's 2A/T: sag_gain 1 x 0.75 rad/s / omega_0).
+  EXPECT_GT(on.landing, -a + 0.2 + 0.1) << "behind the pattern's landing";
+  EXPECT_NEAR(on.knee_after, p.crouch, 0.02) << "the swing foot down to the crouch, no clearance";
+  ASSERT_GE(on.phase_ended, 0.0);
+  EXPECT_LT(on.phase_ended, 0.48) << "the strike ended the step before sync_min_phase";
+  // Short of sag_tilt (0.1 + 0.15 x 0.3 ahead) it is no push.
+  EXPECT_GT(pitch_in_a_left_stance(0.25, -0.1).phase_ended, p.sync.min_phase - 0.04);
+  // Pitched forward (a push from behind): the landing 0.4 rad further
+  // ahead (the pitch's difference), the swing foot's lift kept.
+  const SagCaught ahead = pitch_in_a_left_stance(0.25, 0.2);
+  EXPECT_NEAR(on.landing - ahead.landing, 0.4, 0.01);
+  EXPECT_GT(ahead.knee_after, p.crouch + 0.1);
+}
+
 TEST(WalkEngine, StopsSmoothlyAndStandsInTheCrouch) {
   walk::WalkEngine<double> engine(open_loop());
   engine.set_command({0.3, 0, 0});

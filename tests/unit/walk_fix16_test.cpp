@@ -105,6 +105,7 @@ struct Loop {
   walk::WalkInput<Real> in;
   walk::WalkOutput<Real> out{};
   double pushed_roll = 0;  // rad on the IMU's roll (and 3 x it on its rate), both feet down
+  double pushed_pitch = 0;  // the same on the pitch
 
   void step(int k, double vx, double vy, double vyaw) {
     walk::WalkCommand<Real> c;
@@ -125,6 +126,11 @@ struct Loop {
     if (pushed_roll != 0) {
       in.trunk_roll = in.trunk_roll + Real(pushed_roll);
       in.roll_rate = in.roll_rate + Real(3 * pushed_roll);
+      in.contacts = 0xFF;
+    }
+    if (pushed_pitch != 0) {
+      in.trunk_pitch = in.trunk_pitch + Real(pushed_pitch);
+      in.pitch_rate = in.pitch_rate + Real(3 * pushed_pitch);
       in.contacts = 0xFF;
     }
     engine.step(in, out);
@@ -177,6 +183,39 @@ TEST(WalkFix16, TheWideStanceAndTheLateralCatchInFix16FollowTheDoubleOnes) {
     const double phase = exact.engine.state().phase;
     fixed.step(k, vx, 0, 0);
     exact.step(k, vx, 0, 0);
+    if (exact.engine.state().steps != steps && phase < 0.55) ++early;
+    ASSERT_EQ(fixed.engine.state().steps, exact.engine.state().steps) << "cycle " << k;
+    for (int s = 0; s < 2; ++s)
+      for (int j = 0; j < walk::kLegServos; ++j)
+        worst = std::max(worst, std::fabs(d(fixed.out.joints[s][j]) - exact.out.joints[s][j]));
+  }
+  EXPECT_GE(early, 1) << "the catch took a push";
+  EXPECT_GE(exact.engine.state().steps, 25u) << "it walked";
+  EXPECT_LT(worst, 2e-3) << "rad, the largest difference of any goal in any cycle";
+}
+
+TEST(WalkFix16, TheSagittalCatchInFix16FollowsTheDoubleOne) {
+  // --walk-set sag_tilt=0.25,sag_clearance=0,sag_gain=0.5,sag_hold=0.5 on
+  // the ATmega128's type: two pushes' pitches, back (from the front) and
+  // forward (from behind), that the catch takes (its capture-point landing
+  // with 1 / omega_0 in Q15.16, the stance leg held towards the measured
+  // stance angle, the caught step ended at the strike), in the same cycles
+  // and within 2 mrad as in double.
+  Loop<Fix16> fixed;
+  Loop<double> exact;
+  walk::WalkParameters<Fix16>& f = fixed.engine.parameters();
+  walk::WalkParameters<double>& e = exact.engine.parameters();
+  f.sag_tilt = Fix16(0.25), f.sag_clearance = Fix16(0), f.sag_gain = Fix16(0.5), f.sag_hold = Fix16(0.5);
+  e.sag_tilt = 0.25, e.sag_clearance = 0, e.sag_gain = 0.5, e.sag_hold = 0.5;
+  double worst = 0;
+  int early = 0;  // exchanges before sync_min_phase: caught steps
+  for (int k = 0; k < 1000; ++k) {
+    const double pitch = k >= 400 && k < 405 ? -0.3 : (k >= 700 && k < 705 ? 0.3 : 0.0);
+    fixed.pushed_pitch = exact.pushed_pitch = pitch;
+    const uint32_t steps = exact.engine.state().steps;
+    const double phase = exact.engine.state().phase;
+    fixed.step(k, 0.3, 0, 0);
+    exact.step(k, 0.3, 0, 0);
     if (exact.engine.state().steps != steps && phase < 0.55) ++early;
     ASSERT_EQ(fixed.engine.state().steps, exact.engine.state().steps) << "cycle " << k;
     for (int s = 0; s < 2; ++s)
