@@ -170,6 +170,36 @@ TEST(WalkRobot, TheWideStanceAndTheLateralCatchSurviveSidePushesTheDefaultsDoNot
   }
 }
 
+// The sagittal catch (--walk-set sag_tilt=0.33,... off by default:
+// docs/walking.md): 2 N s from the front (along the robot's -x) at 0.3
+// m/s, a spike in a left stance at 5.1 s and at 5.0 s at the step's
+// start; the defaults fall under both (from the front they never stood).
+// And a hand's push, the same 2 N s over 0.1 s (--push 5.1:-2,0,0:robot:0.1).
+TEST(WalkRobot, TheSagittalCatchSurvivesAPushFromTheFrontTheDefaultsDoNot) {
+  const char* kSag = "sag_tilt=0.33,sag_clearance=0,sag_gain=0.5,sag_hold=0.25,sag_pitch=0.5";
+  for (double t : {5.0, 5.1}) {
+    for (const char* walk_set : {"", kSag}) {
+      host::Options o = walk(0.3, 0, 0, 7.5);
+      o.walk_set = walk_set;
+      host::PushSpec push;
+      push.time_s = t;
+      push.impulse[0] = -2.0;
+      push.robot_frame = true;
+      o.pushes.push_back(push);
+      host::RobotRunResult r;
+      ASSERT_EQ(host::run_robot(o, &r), 0);
+      ASSERT_EQ(r.pushes.size(), 1u);
+      if (*walk_set == 0) {
+        EXPECT_TRUE(r.fell) << "at " << t << " s: the defaults fall";
+        EXPECT_GE(r.fell_at_s, t);
+      } else {
+        EXPECT_TRUE(r.pushes[0].survived) << "at " << t << " s: fell at " << r.fell_at_s << " s";
+        EXPECT_GT(r.pushes[0].max_tilt_deg, 5.0);  // it was a push
+      }
+    }
+  }
+}
+
 TEST(WalkRobot, WithoutTheGyroTermsTheSameSidePushFellsIt) {
   // The walk's push rule is what saves it: with the gyro terms off the
   // walk itself holds at 0.2 m/s, but not through the same push.

@@ -60,6 +60,16 @@ TEST(Options, PushesAreTimesAndImpulses) {
   ASSERT_EQ(q.options.pushes.size(), 1u);
   EXPECT_TRUE(q.options.pushes[0].robot_frame);
   EXPECT_DOUBLE_EQ(q.options.pushes[0].impulse[1], 2.0);
+  EXPECT_DOUBLE_EQ(q.options.pushes[0].duration_s, 0.0);  // a spike
+  // With a duration (a hand's push), in the robot's frame or the world's.
+  Parsed r = parse({"--world", "field", "--push", "5:-2,0,0:robot:0.1", "--push", "6:0,2,0:0.25"});
+  ASSERT_TRUE(r.ok) << r.error;
+  ASSERT_EQ(r.options.pushes.size(), 2u);
+  EXPECT_TRUE(r.options.pushes[0].robot_frame);
+  EXPECT_DOUBLE_EQ(r.options.pushes[0].duration_s, 0.1);
+  EXPECT_DOUBLE_EQ(r.options.pushes[0].impulse[0], -2.0);
+  EXPECT_FALSE(r.options.pushes[1].robot_frame);
+  EXPECT_DOUBLE_EQ(r.options.pushes[1].duration_s, 0.25);
 }
 
 TEST(Options, LyingStartsOnTheField) {
@@ -82,6 +92,10 @@ TEST(Options, BadArgumentsGetAnErrorNamingThem) {
       {"--push", "1:1,,3"},
       {"--push", "1:1,2,3:trunk"},
       {"--push", "1:1,2,3:"},
+      {"--push", "1:1,2,3:0.1:robot"},  // the frame before the duration
+      {"--push", "1:1,2,3:robot:11"},   // at most 10 s
+      {"--push", "1:1,2,3:robot:-0.1"},
+      {"--push", "1:1,2,3:0.1:0.2"},
       {"--world", "field", "--device", "servo:1"},
       {"--world", "bench", "--robot", "fumanoid2009"},
       {"--push", "1:0,0,0"},  // no robot on the bench
