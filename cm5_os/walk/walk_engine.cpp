@@ -142,7 +142,8 @@ WalkEngine<Real>::WalkEngine(const WalkParameters<Real>& p)
   length_slope_ = K::out((pik_leg_length(crouch + h, p_.geometry) - pik_leg_length(crouch - h, p_.geometry)) / (2 * h));
   shortening_per_m_ = 1 / length_slope_;
   inverse_length_ = 1 / leg_length_;
-  inverse_omega_ = km::sqrt(leg_length_ * Real(1 / 9.81));  // omega_0 = sqrt(g / l), the LIPM's (thesis 7.2)
+  // omega_0 = sqrt(g / l): eq. 7.16 with l' = 0 linearised about the vertical, theta'' = (g / l) theta.
+  inverse_omega_ = km::sqrt(leg_length_ * Real(1 / 9.81));
   stance_kin_ = converted<Real>(stance_kinematics(crouch, p_.geometry));
   angle_for_[0] = angle_for_[1] = angle_for_[2] = -1;  // no speed yet: taken at the first step
   a_ = b_ = width_now_ = 0;
@@ -367,8 +368,9 @@ void WalkEngine<Real>::control(PhaseTerms& t) {
     }
   }
   if (sag_ & kSagSteps) {
-    // The sagittal catch's landing: the capture point (the linear inverted
-    // pendulum's, x_com + v / omega_0), here the pattern's landing -A for
+    // The sagittal catch's landing: the capture point (of the stance's
+    // inverted pendulum, eq. 7.16 with l' = 0 linearised: x_com + v /
+    // omega_0, where the COM comes to rest over the foot), here the pattern's landing -A for
     // the pattern's own speed (the stance angle's rate 2A/T) moved by the
     // rate's error over omega_0 (the COM's velocity error l theta_s' over
     // omega_0, over l as an angle): pushed from the front (slower) the foot
