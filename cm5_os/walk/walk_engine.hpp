@@ -100,15 +100,16 @@ struct WalkParameters {
   // pattern's -A..A; 1 = the pattern's progress stopped, the trunk held
   // upright over the stance leg), the swing foot's lift kept by
   // sag_clearance, and the step ends at the swing foot's strike at any
-  // phase once it has been off the ground. sag_tilt 0 = off.
+  // phase once it has been off the ground. sag_tilt 0 = off (0.33 walks:
+  // docs/walking.md); the rest are a small grid's on the push matrix.
   Real sag_tilt = Real(0);
   Real sag_lead = Real(0.15);      // s
-  Real sag_gain = Real(1);         // 1 = the capture point, (v / omega_0)
+  Real sag_gain = Real(0.5);       // 1 = the capture point, (v / omega_0)
   Real sag_max = Real(0.35);       // rad
-  Real sag_hold = Real(1);
-  Real sag_clearance = Real(1);
+  Real sag_hold = Real(0.25);
+  Real sag_clearance = Real(0);    // pushed from the front only, the step the push came in
   Real sag_steps = Real(2);
-  Real sag_pitch = Real(1);        // the share of the trunk's pitch taken off the landing (1 = the pelvis's)
+  Real sag_pitch = Real(0.5);      // the share of the trunk's pitch taken off the landing (1 = the pelvis's)
   // ... and sideways: past a dead band of the roll rate (the sway's own
   // rocking), the swing foot lands out to the side the body rolls to, far
   // out (capture_roll_max) when that is away from the stance foot, little

@@ -285,7 +285,7 @@ TEST(WalkEngine, TheLateralCatchPutsTheSwingFootDownAndStepsOut) {
 // The sagittal catch (sag_tilt): the trunk pitched back past sag_tilt in
 // a left stance at phase 0.3 (a push from the front): the right swing
 // foot's landing goes behind the pattern's -A by the capture point's
-// offset and the trunk's pitch (the world's frame), its lift is cut
+// offset and half the trunk's pitch (the world's frame), its lift is cut
 // (sag_clearance 0: it comes down), and its strike ends the step long
 // before sync_min_phase; off, none of it.
 struct SagCaught {
@@ -296,8 +296,7 @@ struct SagCaught {
 SagCaught pitch_in_a_left_stance(double sag_tilt, double pitch) {
   walk::WalkParameters<double> p = open_loop();
   p.contact_sync = true;
-  p.sag_tilt = sag_tilt;
-  p.sag_clearance = 0;
+  p.sag_tilt = sag_tilt;  // the other sag_ parameters their defaults (sag_clearance 0)
   walk::WalkEngine<double> engine(p);
   engine.set_command({0.2, 0, 0});
   walk::WalkInput<double> in;
@@ -335,19 +334,21 @@ TEST(WalkEngine, TheSagittalCatchLandsTheSwingFootBehindAndEndsTheStepAtTheStrik
   EXPECT_GT(off.knee_after, p.crouch + 0.1) << "off: the swing leg still lifted";
   EXPECT_GT(off.phase_ended, p.sync.min_phase - 0.04) << "off: no early end";
   const SagCaught on = pitch_in_a_left_stance(0.25, -0.2);
-  // Pitched back 0.2 rad (0.2 + 0.15 x 0.6 ahead): the 0.2 rad of pitch
-  // taken off and the capture point's offset behind (no stance angle rate
-  // here against the pattern's 2A/T: sag_gain 1 x 0.75 rad/s / omega_0).
-  EXPECT_GT(on.landing, -a + 0.2 + 0.1) << "behind the pattern's landing";
+  // Pitched back 0.2 rad (0.2 + 0.15 x 0.6 ahead): sag_pitch 0.5 of the
+  // 0.2 rad of pitch taken off and the capture point's offset behind (no
+  // stance angle rate here against the pattern's 2A/T 0.86 rad/s: sag_gain
+  // 0.5 x 0.86 rad/s / omega_0 0.15 s, 0.066 rad).
+  EXPECT_GT(on.landing, -a + 0.1 + 0.05) << "behind the pattern's landing";
+  EXPECT_LT(on.landing, -a + 0.1 + 0.08);
   EXPECT_NEAR(on.knee_after, p.crouch, 0.02) << "the swing foot down to the crouch, no clearance";
   ASSERT_GE(on.phase_ended, 0.0);
   EXPECT_LT(on.phase_ended, 0.48) << "the strike ended the step before sync_min_phase";
   // Short of sag_tilt (0.1 + 0.15 x 0.3 ahead) it is no push.
   EXPECT_GT(pitch_in_a_left_stance(0.25, -0.1).phase_ended, p.sync.min_phase - 0.04);
-  // Pitched forward (a push from behind): the landing 0.4 rad further
-  // ahead (the pitch's difference), the swing foot's lift kept.
+  // Pitched forward (a push from behind): the landing 0.2 rad further
+  // ahead (half the pitch's difference), the swing foot's lift kept.
   const SagCaught ahead = pitch_in_a_left_stance(0.25, 0.2);
-  EXPECT_NEAR(on.landing - ahead.landing, 0.4, 0.01);
+  EXPECT_NEAR(on.landing - ahead.landing, 0.2, 0.01);
   EXPECT_GT(ahead.knee_after, p.crouch + 0.1);
 }
 
