@@ -139,7 +139,7 @@ WalkEngine<Real>::WalkEngine(const WalkParameters<Real>& p)
   inverse_length_ = 1 / leg_length_;
   stance_kin_ = converted<Real>(stance_kinematics(crouch, p_.geometry));
   angle_for_[0] = angle_for_[1] = angle_for_[2] = -1;  // no speed yet: taken at the first step
-  a_ = b_ = width_now_ = 0;
+  a_ = b_ = width_now_ = width_legs_ = 0;
   width_for_[0] = width_for_[1] = -1;
 }
 
@@ -164,6 +164,8 @@ void WalkEngine<Real>::ramp_command(Real dt) {
   if (v_[1] != vy) v_[1] = toward(v_[1], vy, ramp_step(p_.accel_y * dt));
   if (v_[2] != vyaw) v_[2] = toward(v_[2], vyaw, ramp_step(p_.accel_yaw * dt));
   if (crouched_ != 1) crouched_ = toward(crouched_, Real(1), crouch_step_);
+  // The width only while stepping (gate_ 1): standing, both soles are down.
+  if (width_legs_ != width_now_ && gate_ >= 1) width_legs_ = toward(width_legs_, width_now_, ramp_step(p_.width_rate * dt));
   const bool step = crouched_ >= 1 && (asked || moving);
   const Real gate_target = step ? Real(1) : Real(0);
   if (gate_ != gate_target) gate_ = toward(gate_, gate_target, gate_step_);
@@ -254,8 +256,10 @@ void WalkEngine<Real>::phase_terms(PhaseTerms& t) {
     width_for_[1] = v_[2];
     width_now_ = 0;
     if (p_.width != 0) {
-      const Real over = km::fabs(v_[0]) + p_.width_per_yaw * km::fabs(v_[2]) - p_.width_vx;
-      width_now_ = over <= 0 ? p_.width : p_.width * km::clamp(Real(1) - p_.width_fade * over, Real(0), Real(1));
+      const Real vx = km::fabs(v_[0]), over = vx + p_.width_per_yaw * km::fabs(v_[2]) - p_.width_vx;
+      const Real in = km::clamp(p_.width_fade * (vx - p_.width_from), Real(0), Real(1));
+      const Real out = over <= 0 ? Real(1) : km::clamp(Real(1) - p_.width_fade * over, Real(0), Real(1));
+      width_now_ = p_.width * (in < out ? in : out);
     }
   }
   const Real c = v_[2] * T;
@@ -270,6 +274,7 @@ void WalkEngine<Real>::phase_terms(PhaseTerms& t) {
   if (p_.torso_lean != 0 || p_.lean_per_vx != 0) t.lean = p_.torso_lean * crouched + p_.lean_per_vx * v_[0];
   t.shift = scaled(p_.sway, gate_) * t.bump;
   if (state_.stance == Side::kLeft) t.shift = -t.shift;
+  t.width = width_legs_;
 }
 
 // The controllers' terms (fig. 7.7's Controller block) on the stance angle,
@@ -379,7 +384,11 @@ void WalkEngine<Real>::leg_pattern(Side side, const PhaseTerms& t) {
     q.leg_pitch = mix(f.leg_pitch, a_, phi);
     q.shortening = mix(f.shortening, t.crouch, s) + t.stance_shortening;
     q.foot_pitch = scaled(f.foot_pitch, t.rest_s) + t.stance_foot_pitch;
-    q.leg_roll = (t.roll_step != 0 ? mix(f.leg_roll, -t.roll_step, s) : scaled(f.leg_roll, t.rest_s)) + t.shift;
+    // The feet apart (fig. 8.1's opening angle): the stance leg holds its
+    // own width, out with roll + on the left.
+    const Real w = side == Side::kLeft ? t.width : -t.width;
+    if (t.roll_step != 0) q.leg_roll = mix(f.leg_roll, w - t.roll_step, s) + t.shift;
+    else q.leg_roll = (w != 0 ? mix(f.leg_roll, w, s) : scaled(f.leg_roll, t.rest_s)) + t.shift;
     q.hip_yaw = t.yaw_step != 0 ? mix(f.hip_yaw, -t.yaw_step, s) : scaled(f.hip_yaw, t.rest_s);
     q.foot_roll = scaled(f.foot_roll, t.rest_s) + t.stance_foot_roll;
   } else {
@@ -394,7 +403,7 @@ void WalkEngine<Real>::leg_pattern(Side side, const PhaseTerms& t) {
       q.foot_pitch = scaled(f.foot_pitch, t.rest_swing_s);
       q.foot_roll = scaled(f.foot_roll, t.rest_swing_s);
     }
-    q.leg_roll = mix(f.leg_roll, t.roll_step + t.side_step, swing_s) + t.shift;
+    q.leg_roll = mix(f.leg_roll, t.roll_step + t.side_step + (side == Side::kLeft ? t.width : -t.width), swing_s) + t.shift;
     q.hip_yaw = t.yaw_step != 0 ? mix(f.hip_yaw, t.yaw_step, swing_s) : scaled(f.hip_yaw, t.rest_swing_s);
   }
 }
@@ -466,10 +475,8 @@ void WalkEngine<Real>::step(const WalkInput<Real>& in, WalkOutput<Real>& out) {
     Real* servo = out.joints[s];
     servo[0] = p.hip_yaw;
     servo[1] = p.leg_roll;
-    // The feet apart by `width` (the left leg out with roll +), in with the
-    // crouch; the sole stays parallel to the pelvis. (In and out with the
-    // stepping's gate instead, the push-ready walk fell at 4 s on seed 1.)
-    if (width_now_ != 0) servo[1] += s == 0 ? scaled(width_now_, crouched_) : -scaled(width_now_, crouched_);
+    // (The feet apart by `width` are in the legs' roll, leg_pattern; the
+    // sole stays parallel to the pelvis.)
     servo[2] = p.leg_pitch - p.shortening;
     if (terms.lean != 0) servo[2] -= terms.lean;
     servo[3] = servo[4] = p.shortening;

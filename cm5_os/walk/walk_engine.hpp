@@ -115,8 +115,16 @@ struct WalkParameters {
   // Past width_vx (m/s, a turn's rad/s counting width_per_yaw m/s) it
   // narrows by width_fade per m/s (the wider stance rocks further at speed
   // and turns badly).
+  // Below width_from (m/s forward) none: it ramps in by width_fade per m/s
+  // above it (the attacker's dribble, 0.12 m/s, and its approach slowing
+  // down at the ball stay narrow: wide, a foot lands on the ball).
+  // The width comes and goes through the steps (the swing leg lands out by
+  // it, the stance leg holds its own): at width_rate (rad/s) while
+  // stepping, held while standing, so a sole on the ground never slides.
   Real width = Real(0);
   Real width_vx = Real(0.3), width_fade = Real(6.67), width_per_yaw = Real(0.6);  // m/s, per m/s, m/s per rad/s
+  Real width_from = Real(0.13);  // m/s
+  Real width_rate = Real(0.15);  // rad/s
   // Beyond the thesis: the lateral catch (docs/walking.md). A trunk whose
   // roll catch_lead s ahead (roll + catch_lead x its rate) is past
   // catch_tilt (rad; walking sideways plus the side step's angle: the
@@ -189,6 +197,7 @@ class WalkEngine {
   struct PhaseTerms {
     Real s, rest_s, bump, swing_s, rest_swing_s, lift, ramp_in;  // the phase's courses (leg_pattern); rest = 1 - it
     Real roll_step, yaw_step, crouch, lean, shift;  // shift: the lateral COM shift's leg roll now
+    Real width;                                     // the left leg's roll out (the right's is -)
     // The controllers' (control()).
     Real stance_foot_pitch, stance_foot_roll, stance_shortening;  // rad on the stance leg
     Real landing, side_step, clearance;                           // rad for the swing leg
@@ -220,6 +229,7 @@ class WalkEngine {
   // speeds they were last taken for: taken again only when these change.
   Real angle_for_[3], a_, b_;
   Real width_now_;     // rad, `width` at this speed and turn
+  Real width_legs_;    // rad, the width the legs step to: towards width_now_ at width_rate
   Real width_for_[2];  // the vx and vyaw it was taken for
   // 1 / dt, 1 / T, 1 / swing_end, the phase's step dt / T and the crouch's
   // and the gate's ramp steps, taken again only when dt, T, swing_end,

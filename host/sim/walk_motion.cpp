@@ -47,6 +47,8 @@ const NamedParameter kNamed[] = {
     {"width_vx", &walk::WalkParameters<double>::width_vx},
     {"width_fade", &walk::WalkParameters<double>::width_fade},
     {"width_per_yaw", &walk::WalkParameters<double>::width_per_yaw},
+    {"width_rate", &walk::WalkParameters<double>::width_rate},
+    {"width_from", &walk::WalkParameters<double>::width_from},
     {"catch_tilt", &walk::WalkParameters<double>::catch_tilt},
     {"catch_lead", &walk::WalkParameters<double>::catch_lead},
     {"catch_step", &walk::WalkParameters<double>::catch_step},
