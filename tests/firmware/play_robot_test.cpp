@@ -59,4 +59,23 @@ TEST(PlayRobot, TheAttackerFindsABallBehindItAndWalksToIt) {
   EXPECT_GT(r.distance_walked_m, 0.2);
 }
 
+// The feet apart (width, on by default) only from width_from (0.13 m/s):
+// at the dribble's 0.12 m/s the stance is narrow. From play_start's seed 1
+// (robot_sim --controller attacker --seed 1) the attacker scores at 25.8 s
+// without a fall; wide at the dribble too (width_from=0) its left foot,
+// 11 cm out, comes down on the ball it dribbles and it does not score in
+// 30 s (with the width in the servos' roll, before it went through the
+// steps, it fell at 25.1 s and 22 times in 120 s).
+TEST(PlayRobot, TheAttackerDribblesWithTheFeetNarrowAndScores) {
+  host::Options o = attacker(-1.44837866, 0.95225004, 68.0932909, 0.739758676, 0.570059442, 30.0);
+  host::RobotRunResult r;
+  ASSERT_EQ(host::run_robot(o, &r), 0);
+  EXPECT_TRUE(r.scored) << "ball at " << r.ball_end[0] << "," << r.ball_end[1];
+  EXPECT_EQ(r.falls, 0u);
+  o.walk_set = "width_from=0";
+  host::RobotRunResult wide;
+  ASSERT_EQ(host::run_robot(o, &wide), 0);
+  EXPECT_FALSE(wide.scored) << "wide at the dribble";
+}
+
 }  // namespace

@@ -142,11 +142,11 @@ TEST(WalkRobot, TheUprightLandingCatchesASidePushFromTheRight) {
   EXPECT_GT(r.pushes[0].max_tilt_deg, 8.0);  // past push_tilt: the reflex was on
 }
 
-// The push-ready settings (--walk-set width=0.15,catch_tilt=0.26, off by
-// default: docs/walking.md): the feet apart and the lateral catch. 2 N s to
-// the robot's left in a left stance (towards the stance foot: the
-// defaults' hardest side) and to its right, at 0.3 m/s; the defaults fall
-// under both.
+// The side push recovery, on by default (docs/walking.md): the feet apart
+// (width 0.15 rad, fig. 8.1's opening angle) and the lateral catch. 2 N s
+// to the robot's left in a left stance (towards the stance foot: the
+// narrow walk's hardest side) and to its right, at 0.3 m/s; without them
+// (width=0,catch_tilt=0, the defaults before) the robot falls under both.
 host::RobotRunResult pushed_sideways(const std::string& walk_set, double time_s, double impulse_ns) {
   host::Options o = walk(0.3, 0, 0, 7.5);
   o.walk_set = walk_set;
@@ -157,13 +157,13 @@ host::RobotRunResult pushed_sideways(const std::string& walk_set, double time_s,
   return r;
 }
 
-TEST(WalkRobot, TheWideStanceAndTheLateralCatchSurviveSidePushesTheDefaultsDoNot) {
+TEST(WalkRobot, TheDefaultsSurviveSidePushesTheNarrowWalkWithoutTheCatchDoesNot) {
   for (double impulse : {2.0, -2.0}) {
     const double t = impulse > 0 ? 5.05 : 5.15;  // both in the left stance from 5.0 s
-    host::RobotRunResult defaults = pushed_sideways("", t, impulse);
-    EXPECT_TRUE(defaults.fell) << impulse << " N s: the defaults fall";
-    EXPECT_GE(defaults.fell_at_s, t);
-    host::RobotRunResult r = pushed_sideways("width=0.15,catch_tilt=0.26", t, impulse);
+    host::RobotRunResult narrow = pushed_sideways("width=0,catch_tilt=0", t, impulse);
+    EXPECT_TRUE(narrow.fell) << impulse << " N s: the narrow walk without the catch falls";
+    EXPECT_GE(narrow.fell_at_s, t);
+    host::RobotRunResult r = pushed_sideways("", t, impulse);
     ASSERT_EQ(r.pushes.size(), 1u);
     EXPECT_TRUE(r.pushes[0].survived) << impulse << " N s at " << t << " s: fell at " << r.fell_at_s << " s";
     EXPECT_GT(r.pushes[0].max_tilt_deg, 5.0);  // it was a push

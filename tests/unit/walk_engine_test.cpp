@@ -271,15 +271,47 @@ TEST(WalkEngine, TheLateralCatchPutsTheSwingFootDownAndStepsOut) {
   narrow.width = 0;
   wide.width = 0.1;
   walk::WalkEngine<double> a(narrow), b(wide);
-  a.set_command({0.2, 0, 0});
-  b.set_command({0.2, 0, 0});
-  std::vector<Sample> sa = run(a, 4.0), sb = run(b, 4.0);
+  a.set_command({0.3, 0, 0});
+  b.set_command({0.3, 0, 0});
+  std::vector<Sample> sa = run(a, 5.0), sb = run(b, 5.0);
   for (std::size_t k = sa.size() - 50; k < sa.size(); ++k) {
     EXPECT_NEAR(sb[k].joints[0][1] - sa[k].joints[0][1], 0.1, 1e-9);   // left out (+)
     EXPECT_NEAR(sb[k].joints[1][1] - sa[k].joints[1][1], -0.1, 1e-9);  // right out (-)
     for (int side = 0; side < 2; ++side)  // the soles parallel to the pelvis still
       EXPECT_NEAR(sb[k].joints[side][1] + sb[k].joints[side][6], sa[k].joints[side][1] + sa[k].joints[side][6], 1e-9);
   }
+}
+
+// The width (on by default) comes and goes through the steps: none while
+// the engine crouches and steps in place or below width_from (the
+// attacker's dribble); at 0.3 m/s it ramps in at width_rate, the swing
+// leg landing out by it; stopping, it is held once the stepping dies out
+// (gate_ < 1: both soles down, neither may slide).
+TEST(WalkEngine, TheWidthComesThroughTheStepsAndIsHeldStanding) {
+  walk::WalkParameters<double> narrow = open_loop(), wide = open_loop();
+  narrow.width = 0;
+  walk::WalkEngine<double> a(narrow), b(wide);
+  auto apart = [](const Sample& w, const Sample& n) { return w.joints[0][1] - n.joints[0][1]; };
+  a.set_command({0.1, 0, 0});  // below width_from
+  b.set_command({0.1, 0, 0});
+  std::vector<Sample> sa = run(a, 4.0), sb = run(b, 4.0);
+  for (std::size_t k = 0; k < sa.size(); ++k) ASSERT_NEAR(apart(sb[k], sa[k]), 0.0, 1e-9) << "cycle " << k;
+  a.set_command({0.3, 0, 0});
+  b.set_command({0.3, 0, 0});
+  sa = run(a, 3.0), sb = run(b, 3.0);
+  double fastest = 0;  // rad/s of the difference: the stance leg's share of the ramp and the swing leg's landing
+  for (std::size_t k = 1; k < sa.size(); ++k)
+    fastest = std::max(fastest, std::fabs(apart(sb[k], sa[k]) - apart(sb[k - 1], sa[k - 1])) / kDt);
+  EXPECT_NEAR(apart(sb.back(), sa.back()), wide.width, 1e-9) << "the full width at 0.3 m/s";
+  EXPECT_LT(fastest, 6 * wide.width_rate) << "in over steps, not at once";
+  a.set_command({0, 0, 0});
+  b.set_command({0, 0, 0});
+  sa = run(a, 4.0), sb = run(b, 4.0);
+  ASSERT_DOUBLE_EQ(b.state().gate, 0.0);
+  const double held = apart(sb.back(), sa.back());
+  EXPECT_GT(held, 0.03) << "standing wide: not all of it taken out";
+  for (std::size_t k = sa.size() - 200; k < sa.size(); ++k)  // the last 2 s: stopped at 0.75 s, the gate 0 by 1.75 s
+    ASSERT_NEAR(apart(sb[k], sa[k]), held, 1e-9) << "cycle " << k << ": held standing";
 }
 
 TEST(WalkEngine, StopsSmoothlyAndStandsInTheCrouch) {
