@@ -140,8 +140,6 @@ WalkEngine<Real>::WalkEngine(const WalkParameters<Real>& p)
   stance_kin_ = converted<Real>(stance_kinematics(crouch, p_.geometry));
   angle_for_[0] = angle_for_[1] = angle_for_[2] = -1;  // no speed yet: taken at the first step
   a_ = b_ = width_now_ = width_legs_ = 0;
-  for (uint8_t s = 0; s < 2; ++s)
-    for (uint8_t k = 0; k < kRollBins; ++k) own_roll_[s][k] = 0;
   width_for_[0] = width_for_[1] = -1;
 }
 
@@ -360,15 +358,8 @@ void WalkEngine<Real>::control(PhaseTerms& t) {
     const Real toward = stance_left ? -ahead : ahead;
     // Walking sideways the body rocks further by the side step's angle.
     const Real level = p_.catch_tilt + km::fabs(b_);
-    // Over the walk's own roll at this phase (catch_learn): where it rocks
-    // that way, the level is that much higher; never lower than catch_tilt.
-    uint8_t bin = 0;
-    while (bin + 1 < kRollBins && state_.phase >= (bin + 1) * Real(1.0 / kRollBins)) ++bin;
-    Real& own = own_roll_[index(state_.stance)][bin];
-    const Real stance_level = own > 0 ? level + own : level, swing_level = own < 0 ? level - own : level;
-    if (toward > stance_level && !(caught_ & kCatchOutward)) caught_ |= kCatchStance;
-    if (toward < -swing_level) caught_ |= kCatchSwing;
-    if (p_.catch_learn != 0 && caught_ == 0) own += p_.catch_learn * (toward - own);
+    if (toward > level && !(caught_ & kCatchOutward)) caught_ |= kCatchStance;
+    if (toward < -level) caught_ |= kCatchSwing;
     if (caught_ & kCatchStance) clearance = 0;  // the swing foot straight down
     if (caught_ & (kCatchSwing | kCatchOutward)) t.side_step += stance_left ? -p_.catch_step : p_.catch_step;
   }

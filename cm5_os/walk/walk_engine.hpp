@@ -134,14 +134,9 @@ struct WalkParameters {
   // phase; the next swing leg, on the side the body goes, steps out by
   // catch_step (rad of leg roll). Towards the swing side that foot lands
   // out by catch_step and its strike ends the step. catch_tilt 0 = off.
-  // The walk's own roll ahead, learned per stance side and sixth of a step
-  // (catch_learn: the share a cycle; 0 = none) raises catch_tilt where the
-  // walk itself rocks that way at that phase: a push is the roll past the
-  // pattern's own, not past one level (the own rocking trips a fixed one).
   Real catch_tilt = Real(0.22);
   Real catch_lead = Real(0.08);  // s
   Real catch_step = Real(0.3);   // rad
-  Real catch_learn = Real(0);
   bool frontal_limit = true;
   Real frontal_gain = Real(1.551);    // rad of clearance per rad of peak-to-peak
   Real frontal_smoothing = Real(0.3);
@@ -235,10 +230,6 @@ class WalkEngine {
   Real angle_for_[3], a_, b_;
   Real width_now_;     // rad, `width` at this speed and turn
   Real width_legs_;    // rad, the width the legs step to: towards width_now_ at width_rate
-  // The lateral catch's learned own roll ahead (rad, towards the stance
-  // side +), per stance side and sixth of a step (catch_learn).
-  static constexpr uint8_t kRollBins = 6;
-  Real own_roll_[2][kRollBins];
   Real width_for_[2];  // the vx and vyaw it was taken for
   // 1 / dt, 1 / T, 1 / swing_end, the phase's step dt / T and the crouch's
   // and the gate's ramp steps, taken again only when dt, T, swing_end,

@@ -322,11 +322,14 @@ TEST(WalkEngine, StopsSmoothlyAndStandsInTheCrouch) {
   std::vector<Sample> s = run(engine, 4.0);
   EXPECT_DOUBLE_EQ(engine.state().vx, 0.0);
   EXPECT_DOUBLE_EQ(engine.state().gate, 0.0);
-  // Both legs back at the crouch, level, still.
+  // Both legs back at the crouch, level, still; apart by the width held
+  // standing (the left out +, the right as far -: the soles level).
   const Sample& last = s.back();
+  EXPECT_NEAR(last.joints[0][1], -last.joints[1][1], 1e-6);
+  EXPECT_GE(last.joints[0][1], 0.0);
+  EXPECT_LE(last.joints[0][1], engine.parameters().width + 1e-9);
   for (int side = 0; side < 2; ++side) {
-    EXPECT_NEAR(last.joints[side][1], 0.0, 1e-3);
-    EXPECT_NEAR(last.joints[side][6], 0.0, 1e-3);
+    EXPECT_NEAR(last.joints[side][1] + last.joints[side][6], 0.0, 1e-3);
     EXPECT_NEAR(last.joints[side][3], engine.parameters().crouch, 1e-3);
     EXPECT_NEAR(last.joints[side][3], s[s.size() - 2].joints[side][3], 1e-6);
   }
