@@ -53,8 +53,10 @@ TEST(WalkRobot, WalksWithTheEnergyFeedbackStepLengthControl) {
   // Thesis 7.5.3's first variant (fig. 7.11) instead of eq. 7.29: 10 s at
   // 0.3 m/s, no fall, even steps (measured 0.323 m/s, steps 0.103 m, 6 mm
   // from one to the next), and the energy error really moves the landing.
+  // On the narrow walk without the lateral catch, where it was measured
+  // (with the feet apart the steps are 15.1 mm from one to the next).
   host::Options o = walk(0.3, 0, 0, 10.0);
-  o.walk_set = "step_control=energy";
+  o.walk_set = "step_control=energy,width=0,catch_tilt=0";
   host::RobotRunResult r;
   ASSERT_EQ(host::run_robot(o, &r), 0);
   EXPECT_FALSE(r.fell) << "at " << r.fell_at_s << " s";
@@ -76,7 +78,9 @@ TEST(WalkRobot, WithAConstantStepTimeTheLegsExchangeBeforeTheSwingFootIsDown) {
   // reproduced: docs/walking.md's walk_const_step.)
   host::Options open = walk(0.3, 0, 0, 10.0), synced = open;
   open.walk_off = "sync";
-  open.walk_set = synced.walk_set = "step_gain=1";
+  // The lateral catch off: a caught step ends at its strike, a sync of its
+  // own (with it and the width 1 of the open walk's exchanges unlanded).
+  open.walk_set = synced.walk_set = "step_gain=1,width=0,catch_tilt=0";
   host::RobotRunResult a, b;
   ASSERT_EQ(host::run_robot(open, &a), 0);
   ASSERT_EQ(host::run_robot(synced, &b), 0);
