@@ -53,8 +53,10 @@ TEST(WalkRobot, WalksWithTheEnergyFeedbackStepLengthControl) {
   // Thesis 7.5.3's first variant (fig. 7.11) instead of eq. 7.29: 10 s at
   // 0.3 m/s, no fall, even steps (measured 0.323 m/s, steps 0.103 m, 6 mm
   // from one to the next), and the energy error really moves the landing.
+  // On the narrow walk without the lateral catch, where it was measured
+  // (with the feet apart the steps are 15.1 mm from one to the next).
   host::Options o = walk(0.3, 0, 0, 10.0);
-  o.walk_set = "step_control=energy";
+  o.walk_set = "step_control=energy,width=0,catch_tilt=0";
   host::RobotRunResult r;
   ASSERT_EQ(host::run_robot(o, &r), 0);
   EXPECT_FALSE(r.fell) << "at " << r.fell_at_s << " s";
@@ -76,7 +78,9 @@ TEST(WalkRobot, WithAConstantStepTimeTheLegsExchangeBeforeTheSwingFootIsDown) {
   // reproduced: docs/walking.md's walk_const_step.)
   host::Options open = walk(0.3, 0, 0, 10.0), synced = open;
   open.walk_off = "sync";
-  open.walk_set = synced.walk_set = "step_gain=1";
+  // The lateral catch off: a caught step ends at its strike, a sync of its
+  // own (with it and the width 1 of the open walk's exchanges unlanded).
+  open.walk_set = synced.walk_set = "step_gain=1,width=0,catch_tilt=0";
   host::RobotRunResult a, b;
   ASSERT_EQ(host::run_robot(open, &a), 0);
   ASSERT_EQ(host::run_robot(synced, &b), 0);
@@ -142,11 +146,11 @@ TEST(WalkRobot, TheUprightLandingCatchesASidePushFromTheRight) {
   EXPECT_GT(r.pushes[0].max_tilt_deg, 8.0);  // past push_tilt: the reflex was on
 }
 
-// The push-ready settings (--walk-set width=0.15,catch_tilt=0.26, off by
-// default: docs/walking.md): the feet apart and the lateral catch. 2 N s to
-// the robot's left in a left stance (towards the stance foot: the
-// defaults' hardest side) and to its right, at 0.3 m/s; the defaults fall
-// under both.
+// The side push recovery, on by default (docs/walking.md): the feet apart
+// (width 0.15 rad, fig. 8.1's opening angle) and the lateral catch. 2 N s
+// to the robot's left in a left stance (towards the stance foot: the
+// narrow walk's hardest side) and to its right, at 0.3 m/s; without them
+// (width=0,catch_tilt=0, the defaults before) the robot falls under both.
 host::RobotRunResult pushed_sideways(const std::string& walk_set, double time_s, double impulse_ns) {
   host::Options o = walk(0.3, 0, 0, 7.5);
   o.walk_set = walk_set;
@@ -157,13 +161,13 @@ host::RobotRunResult pushed_sideways(const std::string& walk_set, double time_s,
   return r;
 }
 
-TEST(WalkRobot, TheWideStanceAndTheLateralCatchSurviveSidePushesTheDefaultsDoNot) {
+TEST(WalkRobot, TheDefaultsSurviveSidePushesTheNarrowWalkWithoutTheCatchDoesNot) {
   for (double impulse : {2.0, -2.0}) {
     const double t = impulse > 0 ? 5.05 : 5.15;  // both in the left stance from 5.0 s
-    host::RobotRunResult defaults = pushed_sideways("", t, impulse);
-    EXPECT_TRUE(defaults.fell) << impulse << " N s: the defaults fall";
-    EXPECT_GE(defaults.fell_at_s, t);
-    host::RobotRunResult r = pushed_sideways("width=0.15,catch_tilt=0.26", t, impulse);
+    host::RobotRunResult narrow = pushed_sideways("width=0,catch_tilt=0", t, impulse);
+    EXPECT_TRUE(narrow.fell) << impulse << " N s: the narrow walk without the catch falls";
+    EXPECT_GE(narrow.fell_at_s, t);
+    host::RobotRunResult r = pushed_sideways("", t, impulse);
     ASSERT_EQ(r.pushes.size(), 1u);
     EXPECT_TRUE(r.pushes[0].survived) << impulse << " N s at " << t << " s: fell at " << r.fell_at_s << " s";
     EXPECT_GT(r.pushes[0].max_tilt_deg, 5.0);  // it was a push
@@ -176,9 +180,12 @@ TEST(WalkRobot, TheWideStanceAndTheLateralCatchSurviveSidePushesTheDefaultsDoNot
 // start; the defaults fall under both (from the front they never stood).
 // And a hand's push, the same 2 N s over 0.1 s (--push 5.1:-2,0,0:robot:0.1).
 TEST(WalkRobot, TheSagittalCatchSurvivesAPushFromTheFrontTheDefaultsDoNot) {
-  const char* kSag = "sag_tilt=0.33,sag_clearance=0,sag_gain=0.5,sag_hold=0.25,sag_pitch=0.5";
+  // On the narrow walk without the lateral catch (the defaults before it,
+  // which fall under both; the feet apart survive the one at 5.1 s).
+  const char* kNarrow = "width=0,catch_tilt=0";
+  const char* kSag = "width=0,catch_tilt=0,sag_tilt=0.33,sag_clearance=0,sag_gain=0.5,sag_hold=0.25,sag_pitch=0.5";
   for (double t : {5.0, 5.1}) {
-    for (const char* walk_set : {"", kSag}) {
+    for (const char* walk_set : {kNarrow, kSag}) {
       host::Options o = walk(0.3, 0, 0, 7.5);
       o.walk_set = walk_set;
       host::PushSpec push;
@@ -189,8 +196,8 @@ TEST(WalkRobot, TheSagittalCatchSurvivesAPushFromTheFrontTheDefaultsDoNot) {
       host::RobotRunResult r;
       ASSERT_EQ(host::run_robot(o, &r), 0);
       ASSERT_EQ(r.pushes.size(), 1u);
-      if (*walk_set == 0) {
-        EXPECT_TRUE(r.fell) << "at " << t << " s: the defaults fall";
+      if (walk_set == kNarrow) {
+        EXPECT_TRUE(r.fell) << "at " << t << " s: the narrow walk falls";
         EXPECT_GE(r.fell_at_s, t);
       } else {
         EXPECT_TRUE(r.pushes[0].survived) << "at " << t << " s: fell at " << r.fell_at_s << " s";
