@@ -343,18 +343,8 @@ class Slave {
     }
     if (has_byte_ranges<Table>(0)) {
       if (check_byte_ranges<Table>(address, data, count, 0)) return kRangeError;
-    } else {
-      const uint8_t* map = Table::byte_map();
-      for (uint8_t a = address; a <= last;) {
-        uint8_t index = mcu::flash_read(&map[a]);
-        if (index == kNoRegister) return kRangeError;
-        Register r = mcu::flash_read(&Table::registers()[index]);
-        if (!(r.flags & kWritable)) return kRangeError;
-        uint16_t v = value_after_write(regs_, address, data, count, r.address, r.size);
-        if (v < r.min || v > r.max) return kRangeError;
-        a = static_cast<uint8_t>(r.address + r.size);
-        if (a == 0) break;  // the table ends at 255
-      }
+    } else if (check_by_register(address, data, count)) {
+      return kRangeError;
     }
     uint8_t errors = Table::check_write(regs_, address, data, count);
     if ((errors & kRangeError) || !apply) return errors;
