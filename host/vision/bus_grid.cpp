@@ -1,5 +1,6 @@
 #include "host/vision/bus_grid.hpp"
 
+#include "host/vision/bus_regions.hpp"
 #include "vision_fw/control_table.hpp"
 #include "vision_fw/grid.hpp"
 
@@ -22,15 +23,11 @@ BusGridHalf read_bus_grid_half(Master& master, uint8_t id) {
   out.first_row = static_cast<uint8_t>(head[1] - vision_fw::kGridHalfRows);
   out.cells.resize(vision_fw::kGridHalfRows * vision_fw::kGridColumns);
   for (uint8_t r = 0; r < vision_fw::kGridHalfRows; ++r) {
-    if ((out.result = master.write_byte(id, reg::result_index, static_cast<uint8_t>(out.first_row + r))) != dxl::Result::kOk)
-      return out;
-    if ((out.result = master.read(id, reg::results, vision_fw::kGridColumns, &out.cells[r * vision_fw::kGridColumns])) !=
-        dxl::Result::kOk)
+    if ((out.result = read_window(master, id, static_cast<uint8_t>(out.first_row + r), vision_fw::kGridColumns,
+                                  &out.cells[r * vision_fw::kGridColumns])) != dxl::Result::kOk)
       return out;
   }
-  uint8_t after[2];
-  if ((out.result = master.read(id, reg::frame_counter, 2, after)) != dxl::Result::kOk) return out;
-  out.torn = after[0] != head[0] || after[1] != head[1];
+  out.result = read_moved(master, id, head, &out.torn);
   return out;
 }
 

@@ -16,6 +16,18 @@ vision_fw::RegionResult region_of_window(const uint8_t* b) {
   return r;
 }
 
+dxl::Result read_window(Master& master, uint8_t id, uint8_t index, uint8_t length, uint8_t* bytes) {
+  dxl::Result r = master.write_byte(id, reg::result_index, index);
+  return r != dxl::Result::kOk ? r : master.read(id, reg::results, length, bytes);
+}
+
+dxl::Result read_moved(Master& master, uint8_t id, const uint8_t head[2], bool* moved) {
+  uint8_t after[2];
+  dxl::Result r = master.read(id, reg::frame_counter, 2, after);
+  if (r == dxl::Result::kOk) *moved = after[0] != head[0] || after[1] != head[1];
+  return r;
+}
+
 BusRegions read_bus_regions(Master& master, uint8_t id) {
   BusRegions out;
   uint8_t head[2];  // frame_counter, result_count
@@ -29,17 +41,14 @@ BusRegions read_bus_regions(Master& master, uint8_t id) {
   uint8_t count = head[1] < vision_fw::kMaxResults ? head[1] : vision_fw::kMaxResults;
   constexpr uint8_t kPerWindow = vision_fw::kWindowSize / vision_fw::kRegionRecordBytes;
   for (uint8_t first = 0; first < count; first = static_cast<uint8_t>(first + kPerWindow)) {
-    if ((out.result = master.write_byte(id, reg::result_index, first)) != dxl::Result::kOk) return out;
     uint8_t n = static_cast<uint8_t>(count - first < kPerWindow ? count - first : kPerWindow);
     uint8_t bytes[vision_fw::kWindowSize];
     uint8_t length = static_cast<uint8_t>(n * vision_fw::kRegionRecordBytes);
-    if ((out.result = master.read(id, reg::results, length, bytes)) != dxl::Result::kOk) return out;
+    if ((out.result = read_window(master, id, first, length, bytes)) != dxl::Result::kOk) return out;
     for (uint8_t i = 0; i < n; ++i) out.regions.push_back(region_of_window(bytes + i * vision_fw::kRegionRecordBytes));
   }
   // A frame that began meanwhile zeroed result_count; one that ended moved the counter.
-  uint8_t after[2];
-  if ((out.result = master.read(id, reg::frame_counter, 2, after)) != dxl::Result::kOk) return out;
-  out.torn = after[0] != head[0] || after[1] != head[1];
+  out.result = read_moved(master, id, head, &out.torn);
   return out;
 }
 

@@ -27,5 +27,13 @@ BusRegions read_bus_regions(Master& master, uint8_t id);
 // x and y, x_min, x_max, y_min, y_max).
 vision_fw::RegionResult region_of_window(const uint8_t* bytes);
 
+// The results window, for every algorithm's list: WRITE result_index =
+// `index`, then READ `length` bytes at `results`.
+dxl::Result read_window(Master& master, uint8_t id, uint8_t index, uint8_t length, uint8_t* bytes);
+
+// frame_counter and result_count read again after a list: `*moved` when
+// they are not `head`'s (a frame began or ended meanwhile: the list is torn).
+dxl::Result read_moved(Master& master, uint8_t id, const uint8_t head[2], bool* moved);
+
 }  // namespace vision
 }  // namespace host
