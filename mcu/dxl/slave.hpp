@@ -220,12 +220,7 @@ class Slave {
       defaults_from_image<Table>(regs_, 0);
       return;
     }
-    for (uint8_t i = 0; i < Table::kRegisterCount; ++i) {
-      Register r = mcu::flash_read(&Table::registers()[i]);
-      if (!(r.flags & (kWritable | kEeprom))) continue;
-      regs_[r.address] = static_cast<uint8_t>(r.initial);
-      if (r.size == 2) regs_[r.address + 1] = static_cast<uint8_t>(r.initial >> 8);
-    }
+    factory_defaults_by_register();
   }
   // The same from the registers, whatever the table (the tests compare).
   void factory_defaults_by_register() {
