@@ -34,6 +34,15 @@ constexpr uint32_t kBlockSpeedWindowMs = 250;
 constexpr uint8_t kBlockComingWindows = 3;
 constexpr float kBlockSmoothing = 0.05f;
 
+// A ball lined up on a foot: its centre over the foot's inner edge (the
+// 2009 sole is 10 cm wide), half the ball in front of the toes. Squarely in
+// front of the foot's centre the swinging sole, 5 cm up at mid-swing, rides
+// up onto the ball and the robot falls; between the feet apart (a 9-12 cm
+// gap) the ball goes through (docs/playing.md, "The kick"). At the hips'
+// width alone (the narrow walk, the keyframe kick) that is 1.5 cm off the
+// middle, as the ball was before.
+constexpr float kKickInset = 0.05f;
+
 float clamp(float v, float limit) { return v > limit ? limit : v < -limit ? -limit : v; }
 float distance_of(const world::Point2& p) { return sqrtf(p.x * p.x + p.y * p.y); }
 float bearing_of(const world::Point2& p) { return atan2f(p.y, p.x); }
@@ -52,10 +61,19 @@ void stop(BehaviourLayer& b) { b.motion_ticket = switch_motion(*b.motion, kMotio
 bool motion_done(const BehaviourLayer& b) { return finished(motion_status(*b.motion), b.motion_ticket); }
 Status motion(const BehaviourLayer& b) { return motion_status(*b.motion); }
 
-bool at_ball(const BehaviourLayer& b) {
-  return distance_of(ball(b).relative) < b.tuning.at_ball_distance &&
-         fabsf(bearing_of(ball(b).relative)) < b.tuning.at_ball_bearing;
+// The ball in front of a point `line` m left of the robot's centre (a
+// foot's centre; 0: between the feet), near enough and straight enough
+// ahead of it to kick or dribble.
+bool at_ball(const BehaviourLayer& b, float line) {
+  const world::Point2 r{ball(b).relative.x, ball(b).relative.y - line};
+  return distance_of(r) < b.tuning.at_ball_distance && fabsf(bearing_of(r)) < b.tuning.at_ball_bearing;
 }
+
+// Where a ball lined up on a foot lies across the robot (m, + left): foot
+// +1 the left, -1 the right, 0 between the feet. The foot's centre as the
+// walk puts it now (the feet apart at speed: cm5_os/walk's `width`, through
+// the Motion layer), less kKickInset towards the middle.
+float foot_line(const BehaviourLayer& b, int8_t foot) { return foot * (motion_foot_offset(*b.motion) - kKickInset); }
 
 // Walks towards a point of the robot's frame, turning to face `facing`
 // (a bearing) on the way in.
@@ -96,12 +114,24 @@ Outcome search_ball(BehaviourLayer& b) {
 }
 
 // Walks to the ball, coming round it so that the opponent goal is behind
-// it, until the ball is at the feet.
+// it, until the ball is at the feet: between them (to dribble), or, when
+// the Kick follows (params.kick), in front of one foot, the one on the
+// robot's side of the line from the goal through the ball. With the feet
+// apart (the kick's speed) a ball between them goes through the gap
+// (docs/playing.md, "The kick").
 Outcome go_to_ball(BehaviourLayer& b) {
   SCENARIO_BEGIN(b.engine);
   if (!ball(b).known) SCENARIO_FAIL(b.engine, Reason::kBallLost);
   b.locals.approach.start_distance = distance_of(ball(b).relative);
-  while (!at_ball(b)) {
+  b.locals.approach.foot = 0;
+  if (b.params.kick) {
+    const world::Point2 goal = world::to_robot_frame(b.world->pose.mean, world::opponent_goal(*b.world));
+    const world::Point2& r = ball(b).relative;
+    // The robot left of the line (looking along it to the goal): the ball
+    // goes on its right foot.
+    b.locals.approach.foot = (goal.y - r.y) * r.x - (goal.x - r.x) * r.y > 0 ? -1 : 1;
+  }
+  while (!at_ball(b, foot_line(b, b.locals.approach.foot))) {
     BEHAVIOUR_FAIL_ON_FALL(b);
     if (!ball(b).known) SCENARIO_FAIL(b.engine, Reason::kBallLost);
     {
@@ -112,15 +142,18 @@ Outcome go_to_ball(BehaviourLayer& b) {
       // Aim a little behind the ball on the line from the goal through it,
       // also when near but coming from the side (more than 25 degrees off
       // that line): walking straight in would push the ball sideways
-      // (found on the ODE robot, whose feet roll the ball away).
-      world::Point2 aim = ball(b).relative;
-      const float gx = goal.x - aim.x, gy = goal.y - aim.y, g = sqrtf(gx * gx + gy * gy) + 1e-3f;
-      const float aligned = (aim.x * gx + aim.y * gy) / (g * (d + 1e-3f));
+      // (found on the ODE robot, whose feet roll the ball away). For a
+      // kick the robot's centre goes beside that line by the foot's offset.
+      const world::Point2& r = ball(b).relative;
+      const float gx = goal.x - r.x, gy = goal.y - r.y, g = sqrtf(gx * gx + gy * gy) + 1e-3f;
+      const float line = foot_line(b, b.locals.approach.foot);
+      world::Point2 aim{r.x + line * gy / g, r.y - line * gx / g};
+      const float aligned = (aim.x * gx + aim.y * gy) / (g * (distance_of(aim) + 1e-3f));
       if (d > 0.4f || aligned < 0.9f) {
         aim.x -= 0.2f * gx / g;
         aim.y -= 0.2f * gy / g;
       }
-      walk_towards(b, aim, bearing_of(ball(b).relative), b.tuning.walk_speed);
+      walk_towards(b, aim, bearing_of(world::Point2{r.x, r.y - line}), b.tuning.walk_speed);
     }
     SCENARIO_YIELD(b.engine);
   }
@@ -152,19 +185,25 @@ Outcome dribble(BehaviourLayer& b) {
 }
 
 // Kicks with the foot on the ball's side; the motion's failure (a fall)
-// passes up with its reason.
+// passes up with its reason. The walking kick keeps the ball in front of
+// that foot's centre (the feet apart at the kick's speed: the ball between
+// them would go through) and heads for the goal's centre along that foot's
+// line.
 Outcome kick(BehaviourLayer& b) {
   SCENARIO_BEGIN(b.engine);
   if (!ball(b).known || distance_of(ball(b).relative) > 1.5f * b.tuning.at_ball_distance)
     SCENARIO_FAIL(b.engine, Reason::kBallLost);
+  b.locals.kick.foot = ball(b).relative.y > 0 ? 1 : -1;
   // The walking kick: through the ball at speed, aimed at the goal's centre.
   while (b.tuning.kick_walk_ms > 0 && engine_elapsed_ms(b.engine) < b.tuning.kick_walk_ms) {
     BEHAVIOUR_FAIL_ON_FALL(b);
     b.engine.status.progress = static_cast<uint8_t>(engine_elapsed_ms(b.engine) * 100 / b.tuning.kick_walk_ms);
     {
-      const float goal_bearing = bearing_of(world::to_robot_frame(b.world->pose.mean, world::opponent_goal(*b.world)));
-      const float ball_y = ball(b).known ? ball(b).relative.y : 0.0f;
-      walk_at(b, b.tuning.kick_speed, clamp(0.8f * ball_y, 0.08f), clamp(goal_bearing, 0.3f));
+      const float line = foot_line(b, b.locals.kick.foot);
+      const world::Point2 goal = world::to_robot_frame(b.world->pose.mean, world::opponent_goal(*b.world));
+      const float off = ball(b).known ? ball(b).relative.y - line : 0.0f;
+      walk_at(b, b.tuning.kick_speed, clamp(0.8f * off, 0.08f),
+              clamp(bearing_of(world::Point2{goal.x, goal.y - line}), 0.3f));
     }
     SCENARIO_YIELD(b.engine);
   }
@@ -172,7 +211,7 @@ Outcome kick(BehaviourLayer& b) {
     stop(b);
     SCENARIO_SUCCEED(b.engine);
   }
-  b.motion_ticket = switch_motion(*b.motion, ball(b).relative.y > 0 ? kMotionKickLeft : kMotionKickRight);
+  b.motion_ticket = switch_motion(*b.motion, b.locals.kick.foot > 0 ? kMotionKickLeft : kMotionKickRight);
   while (!motion_done(b)) {
     b.engine.status.progress = motion(b).ticket == b.motion_ticket ? motion(b).progress : 0;
     SCENARIO_YIELD(b.engine);
@@ -313,7 +352,9 @@ void behaviour_step(BehaviourLayer& layer, uint32_t now_ms) {
     mcu::CriticalSection cs;
     layer.engine.status.outcome = outcome;
   }
-  layer.has_ball = layer.world->ball.known && at_ball(layer);
+  // At the feet: between them or in front of the one on its side.
+  layer.has_ball = layer.world->ball.known &&
+                   (at_ball(layer, 0) || at_ball(layer, foot_line(layer, layer.world->ball.relative.y > 0 ? 1 : -1)));
 }
 
 }  // namespace csbp

@@ -15,6 +15,10 @@ namespace csbp {
 
 struct BehaviourParams {
   world::Pose2 target;  // kBehaviourGoToPosition: where, facing where (field frame)
+  // kBehaviourGoToBall: the Kick follows, so the ball is lined up in front
+  // of a foot (its centre, motion_foot_offset off the robot's centre line),
+  // not between the feet (the Dribble's).
+  bool kick;
 };
 
 // The tuning of the skills, in one place.
@@ -56,7 +60,11 @@ struct BehaviourLayer {
     } block;
     struct {
       float start_distance;
+      int8_t foot;  // +1 the left, -1 the right (for a kick), 0 between the feet
     } approach;
+    struct {
+      int8_t foot;  // the kicking foot: +1 the left, -1 the right
+    } kick;
   } locals;
 };
 

@@ -97,6 +97,10 @@ Status motion_status(const MotionLayer& layer) {
   return layer.engine.status;
 }
 
+float motion_foot_offset(const MotionLayer& layer) {
+  return layer.walk.foot_offset ? layer.walk.foot_offset(layer.walk.context) : kHipHalfWidth;
+}
+
 void motion_step(MotionLayer& layer, uint32_t now_ms) {
   {
     mcu::CriticalSection cs;

@@ -33,6 +33,9 @@ void motion_init(MotionLayer& layer, world::WorldModel& world, const WalkInterfa
 // switchMotion(): from the Behavior layer. Returns the run's ticket.
 uint8_t switch_motion(MotionLayer& layer, uint8_t motion, const MotionParams& params = MotionParams{});
 Status motion_status(const MotionLayer& layer);
+// Each foot's centre from the robot's centre line now (m): the walk's
+// (WalkInterface::foot_offset), or the hips' half-width if it does not tell.
+float motion_foot_offset(const MotionLayer& layer);
 // One control cycle, on the motion engine's thread.
 void motion_step(MotionLayer& layer, uint32_t now_ms);
 

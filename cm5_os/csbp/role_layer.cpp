@@ -10,6 +10,9 @@ namespace {
 
 const world::BallState& ball(const RoleLayer& r) { return r.world->ball; }
 
+// The attacker kicks a ball this near the opponent goal (m), else dribbles.
+constexpr float kKickRange = 1.5f;
+
 void behave(RoleLayer& r, uint8_t behaviour, const BehaviourParams& params = BehaviourParams{}) {
   r.behaviour_ticket = switch_behaviour(*r.behaviour, behaviour, params);
 }
@@ -48,9 +51,19 @@ Outcome attacker(RoleLayer& r) {
       ROLE_RUN(r, kBehaviourSearchBall);
       continue;
     }
-    ROLE_RUN(r, kBehaviourGoToBall);
+    // Near the goal a kick follows, the ball lined up on a foot for it;
+    // decided before the approach, as the approach lines the ball up (the
+    // ball's distance to the goal is the pose's: a jump of the estimate at
+    // the ball would dribble a ball lined up for the kick).
+    r.kicking = ball_to_goal(r, world::opponent_goal(*r.world)) < kKickRange;
+    {
+      BehaviourParams p{};
+      p.kick = r.kicking;
+      behave(r, kBehaviourGoToBall, p);
+    }
+    SCENARIO_AWAIT(r.engine, behaviour_done(r));
     if (!behaviour_succeeded(r)) continue;
-    if (ball_to_goal(r, world::opponent_goal(*r.world)) < 1.5f) ROLE_RUN(r, kBehaviourKick);
+    if (r.kicking) ROLE_RUN(r, kBehaviourKick);
     else ROLE_RUN(r, kBehaviourDribble);
   }
   SCENARIO_END(r.engine);
@@ -61,13 +74,18 @@ Outcome defender(RoleLayer& r) {
   SCENARIO_BEGIN(r.engine);
   for (;;) {
     if (ball_in_own_half(r)) {
-      ROLE_RUN(r, kBehaviourGoToBall);
+      {
+        BehaviourParams p{};  // the clearance is a kick: the ball on a foot
+        p.kick = true;
+        behave(r, kBehaviourGoToBall, p);
+      }
+      SCENARIO_AWAIT(r.engine, behaviour_done(r));
       if (behaviour_succeeded(r)) ROLE_RUN(r, kBehaviourKick);
       continue;
     }
     {
       const world::Point2 goal = world::own_goal(*r.world);
-      BehaviourParams p;
+      BehaviourParams p{};
       p.target = world::Pose2{0.6f * goal.x, ball(r).known ? 0.4f * ball(r).field.y : 0.0f, goal.x > 0 ? world::kPi : 0.0f};
       behave(r, kBehaviourGoToPosition, p);
     }
@@ -83,7 +101,7 @@ Outcome goal_keeper(RoleLayer& r) {
   for (;;) {
     {
       const world::Point2 goal = world::own_goal(*r.world);
-      BehaviourParams p;
+      BehaviourParams p{};
       p.target = world::Pose2{goal.x + (goal.x > 0 ? -0.25f : 0.25f), 0, goal.x > 0 ? world::kPi : 0.0f};
       behave(r, kBehaviourGoToPosition, p);
     }

@@ -26,6 +26,7 @@ struct RoleLayer {
   uint8_t falls;        // since start, saturating
   uint8_t stand_up_failures;
   bool lying;               // the posture is not upright ...
+  bool kicking;             // the attacker's GoToBall lines the ball up for the Kick that follows
   uint32_t lying_since_ms;  // ... since then
 };
 

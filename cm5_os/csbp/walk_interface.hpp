@@ -24,7 +24,16 @@ struct WalkInterface {
   // The displacement of a step that ended since the last call (odometry
   // for the world model); false if none did.
   bool (*take_step)(void* context, world::Odometry& step);
+  // Each foot's centre from the robot's centre line now (m): the hips'
+  // half-width, plus the legs rolled out when the walk puts the feet apart
+  // (cm5_os/walk's `width`). The Behavior layer lines the ball up on a foot
+  // with it (the walking kick). Null: the walk does not tell, the feet are
+  // taken at the hips' width (kHipHalfWidth).
+  float (*foot_offset)(void* context);
 };
+
+// The 2009 robot's hips, 130 mm apart (cm5_os/walk/dh.hpp's kFumanoid2009Leg).
+constexpr float kHipHalfWidth = 0.065f;
 
 // Where the joint goals of a static motion go each control cycle (the bus
 // master's sync write).

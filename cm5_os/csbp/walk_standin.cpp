@@ -64,7 +64,7 @@ void standin_init(WalkStandIn& walk) {
 }
 
 WalkInterface standin_interface(WalkStandIn& walk) {
-  return WalkInterface{&walk, set_velocity, control_cycle, is_standing, take_step};
+  return WalkInterface{&walk, set_velocity, control_cycle, is_standing, take_step, nullptr};  // no feet: the hips' width
 }
 
 }  // namespace csbp

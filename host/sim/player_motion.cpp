@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "cm5_os/walk/dh.hpp"
 #include "host/models/servo_model.hpp"
 #include "host/vision/bus_regions.hpp"
 #include "host/world/robot_camera.hpp"
@@ -116,8 +117,12 @@ PlayerMotion::PlayerMotion(world::Robot& robot, world::Field& field, const walk:
   world_.camera.focal_px = float(intrinsics_.focal_px());
   world_.camera.height_m = float(kCameraHeightM);
 
-  const csbp::WalkInterface walk{this, &PlayerMotion::set_velocity, &PlayerMotion::control_cycle,
-                                 &PlayerMotion::is_standing, &PlayerMotion::take_step};
+  const csbp::WalkInterface walk{this,
+                                 &PlayerMotion::set_velocity,
+                                 &PlayerMotion::control_cycle,
+                                 &PlayerMotion::is_standing,
+                                 &PlayerMotion::take_step,
+                                 &PlayerMotion::foot_offset};
   const csbp::JointSink sink{this, &PlayerMotion::write_goals};
   uint16_t initial[csbp::kMotionJoints];
   for (uint16_t& g : initial) g = 512;
@@ -165,6 +170,13 @@ void PlayerMotion::control_cycle(void* self, uint16_t dt_ms) {
       p.walk_angles_[static_cast<std::size_t>(p.goal_index_[s][j])] = out.joints[s][j];
   for (int s = 0; s < 2; ++s)
     if (p.shoulder_index_[s] >= 0) p.walk_angles_[static_cast<std::size_t>(p.shoulder_index_[s])] = out.shoulder_pitch[s];
+  // Where the goals put the feet (the sole frames in the pelvis's, D-H):
+  // half the soles' distance across, the width the engine rolls the legs
+  // out by as it stands now (the sway's shift moves both feet alike).
+  walk::Pose<double> left, right;
+  walk::leg_fk_servos(walk::Side::kLeft, out.joints[0], left, p.engine_.parameters().geometry);
+  walk::leg_fk_servos(walk::Side::kRight, out.joints[1], right, p.engine_.parameters().geometry);
+  p.foot_offset_ = 0.5 * (left.p[1] - right.p[1]);
   // The Motion layer's goals "as last written" are where a static motion
   // starts from: the walk's, in Dynamixel units (slot i is id i + 1).
   for (std::size_t i = 0; i < p.servos_; ++i) {
@@ -187,6 +199,8 @@ void PlayerMotion::control_cycle(void* self, uint16_t dt_ms) {
     p.odometry_[0] = p.odometry_[1] = p.odometry_[2] = 0;
   }
 }
+
+float PlayerMotion::foot_offset(void* self) { return static_cast<float>(static_cast<PlayerMotion*>(self)->foot_offset_); }
 
 bool PlayerMotion::is_standing(void* self) {
   const walk::WalkState<double>& w = static_cast<PlayerMotion*>(self)->engine_.state();

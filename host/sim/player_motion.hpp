@@ -95,6 +95,7 @@ class PlayerMotion : public Motion {
   static bool is_standing(void* self);
   static bool take_step(void* self, ::world::Odometry& step);
   static void write_goals(void* self, const uint16_t* goals);
+  static float foot_offset(void* self);
 
   void render(uint32_t now_ms);
   void see(uint32_t now_ms);
@@ -122,6 +123,7 @@ class PlayerMotion : public Motion {
   bool keyframe_written_ = false;       // this period
   bool keyframes_played_ = false;       // since the walking engine last ran: it starts afresh
   double odometry_[3] = {0, 0, 0};      // since the last step report, robot frame at its start
+  double foot_offset_ = csbp::kHipHalfWidth;  // the soles of the engine's last goals: each from the centre line
   uint32_t reported_steps_ = 0;
   bool step_ready_ = false;
   ::world::Odometry step_{};

@@ -41,8 +41,9 @@ TEST(SimavrRobot, SquatsAndLeansWithEveryDeviceInSimavr) {
 // the real images: the ball 0.8 m before the yellow goal, the robot 0.6 m
 // behind it, as tests/firmware/play_robot_test.cpp on the host build. The
 // walk's reads and the SYNC_WRITE of every period meet the real firmware.
-// On the narrow walk, as there: with the feet apart this scene's walking
-// kick sends the ball between them (docs/walking.md, short of the target).
+// With the feet apart (the default walk), as there: the walking kick lines
+// the ball up on a foot (before, on the narrow walk: between the feet apart
+// it went through the gap).
 TEST(SimavrRobot, TheAttackerScoresWithEveryDeviceInSimavr) {
   host::Options o;
   o.world = "field";
@@ -54,7 +55,6 @@ TEST(SimavrRobot, TheAttackerScoresWithEveryDeviceInSimavr) {
   o.ball_given = true;
   o.duration_s = 20.0;
   o.backend = host::Backend::kSimavr;
-  o.walk_set = "width=0";
   host::RobotRunResult r;
   ASSERT_EQ(host::run_robot(o, &r), 0);
   EXPECT_TRUE(r.scored) << "ball at " << r.ball_end[0] << "," << r.ball_end[1];

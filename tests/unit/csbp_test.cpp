@@ -11,6 +11,7 @@
 // input, set by each test.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -325,6 +326,62 @@ TEST(CsbpBehaviour, GoToBallReachesTheBallWithTheGoalBehindIt) {
   const uint8_t t2 = switch_behaviour(rig.planner.behaviour, kBehaviourGoToBall);
   ASSERT_TRUE(rig.run_until(5000, [&] { return finished(behaviour_status(rig.planner.behaviour), t2); }));
   EXPECT_EQ(behaviour_status(rig.planner.behaviour).reason, Reason::kBallLost);
+}
+
+// The feet apart (the walk reports each foot's centre 0.11 m off the
+// robot's centre line: the walking engine's width at the kick's speed,
+// docs/walking.md): GoToBall for a kick lines the ball up on the foot on
+// the robot's side of the line from the goal through the ball, its centre
+// over that foot's inner edge (0.11 - 0.05 m off the middle; the sole is
+// 10 cm wide), not between the feet, where it would go through the 12 cm
+// gap; for the dribble, between them. The walking kick then keeps it there
+// as it walks the ball towards the goal (docs/playing.md, "The kick").
+TEST(CsbpBehaviour, ForAKickTheBallIsLinedUpOnAFootNotBetweenTheFeet) {
+  for (const bool kick : {true, false}) {
+    SCOPED_TRACE(kick ? "for a kick" : "for the dribble");
+    Rig rig;
+    rig.planner.motion.walk.foot_offset = [](void*) { return 0.11f; };
+    rig.planner.behaviour.tuning.kick_walk_ms = 2500;
+    // Left of the line from the yellow goal's centre (3, 0) through the
+    // ball: the ball goes on the right foot.
+    rig.truth = world::Pose2{1.0f, 0.3f, 0.0f};
+    rig.place_ball(1.6f, 0.1f);
+    rig.see();
+    BehaviourParams p{};
+    p.kick = kick;
+    const uint8_t ticket = switch_behaviour(rig.planner.behaviour, kBehaviourGoToBall, p);
+    ASSERT_TRUE(rig.run_until(30000, [&] { return finished(behaviour_status(rig.planner.behaviour), ticket); }));
+    ASSERT_EQ(behaviour_status(rig.planner.behaviour).outcome, Outcome::kSucceeded);
+    EXPECT_TRUE(rig.planner.behaviour.has_ball);
+    const world::Point2 at = world::to_robot_frame(rig.truth, rig.ball);
+    EXPECT_LT(at.x, 0.25f);
+    if (kick) {
+      EXPECT_NEAR(at.y, -0.06f, 0.03f) << "in front of the right foot's inner edge";
+      EXPECT_LT(at.y, -0.03f) << "not between the feet";
+    } else {
+      EXPECT_NEAR(at.y, 0.0f, 0.03f) << "between the feet";
+    }
+    if (!kick) continue;
+    // The walking kick: the ball stays on the right foot's line while the
+    // robot walks it on (the rig's feet push a ball they walk into).
+    const uint8_t k = switch_behaviour(rig.planner.behaviour, kBehaviourKick);
+    float sum = 0, lo = 1, hi = -1;
+    int n = 0;
+    ASSERT_TRUE(rig.run_until(5000, [&] {
+      const world::Point2 r = world::to_robot_frame(rig.truth, rig.ball);
+      if (r.x < 0.3f) {
+        sum += r.y, ++n;
+        lo = std::min(lo, r.y), hi = std::max(hi, r.y);
+      }
+      return finished(behaviour_status(rig.planner.behaviour), k);
+    }));
+    EXPECT_EQ(behaviour_status(rig.planner.behaviour).outcome, Outcome::kSucceeded);
+    ASSERT_GT(n, 100) << "the ball at the feet through the kick";
+    EXPECT_NEAR(sum / n, -0.06f, 0.02f);
+    EXPECT_LT(hi, -0.03f) << "never between the feet";
+    EXPECT_GT(lo, -0.11f) << "never beyond the foot's centre";
+    EXPECT_GT(rig.ball.x, 2.0f) << "walked on towards the goal";
+  }
 }
 
 // The test: a fall interrupts Kick, the failure passes up, and the
