@@ -185,10 +185,9 @@ Outcome dribble(BehaviourLayer& b) {
 }
 
 // Kicks with the foot on the ball's side; the motion's failure (a fall)
-// passes up with its reason. The walking kick keeps the ball in front of
-// that foot's centre (the feet apart at the kick's speed: the ball between
-// them would go through) and heads for the goal's centre along that foot's
-// line.
+// passes up with its reason. The walking kick keeps the ball on that
+// foot's line (foot_line: the feet come apart as it speeds up, and a ball
+// between them would go through) and heads for the goal's centre along it.
 Outcome kick(BehaviourLayer& b) {
   SCENARIO_BEGIN(b.engine);
   if (!ball(b).known || distance_of(ball(b).relative) > 1.5f * b.tuning.at_ball_distance)

@@ -16,8 +16,9 @@ namespace csbp {
 struct BehaviourParams {
   world::Pose2 target;  // kBehaviourGoToPosition: where, facing where (field frame)
   // kBehaviourGoToBall: the Kick follows, so the ball is lined up in front
-  // of a foot (its centre, motion_foot_offset off the robot's centre line),
-  // not between the feet (the Dribble's).
+  // of a foot (its centre over the foot's inner edge: the foot's
+  // motion_foot_offset off the robot's centre line, less 5 cm), not between
+  // the feet (the Dribble's).
   bool kick;
 };
 
