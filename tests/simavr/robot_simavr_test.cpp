@@ -24,6 +24,7 @@ TEST(SimavrRobot, SquatsAndLeansWithEveryDeviceInSimavr) {
   o.script = "scripted";
   o.duration_s = 9.0;  // stand, squat 25 deg, lean 8 deg, back
   o.backend = host::Backend::kSimavr;
+  o.walk_set = "width=0";
   host::RobotRunResult r;
   ASSERT_EQ(host::run_robot(o, &r), 0);
   EXPECT_FALSE(r.fell);
@@ -41,9 +42,12 @@ TEST(SimavrRobot, SquatsAndLeansWithEveryDeviceInSimavr) {
 // the real images: the ball 0.8 m before the yellow goal, the robot 0.6 m
 // behind it, as tests/firmware/play_robot_test.cpp on the host build. The
 // walk's reads and the SYNC_WRITE of every period meet the real firmware.
-// With the feet apart (the default walk), as there: the walking kick lines
-// the ball up on a foot (before, on the narrow walk: between the feet apart
-// it went through the gap).
+// On the narrow walk (width=0), unlike there: in simavr the vision's
+// frames take 300 ms and mix two of the camera's, the approach ends with
+// the ball 4-5 cm off the foot's line (on the right foot's centre, where
+// the kick lines it 1 cm inside the inner edge), the sole rides up onto
+// it and the robot falls (docs/playing.md, "The kick"); narrow, the line
+// is 0.5 cm off the middle and it scores at 5.5 s.
 TEST(SimavrRobot, TheAttackerScoresWithEveryDeviceInSimavr) {
   host::Options o;
   o.world = "field";
