@@ -34,14 +34,14 @@ constexpr uint32_t kBlockSpeedWindowMs = 250;
 constexpr uint8_t kBlockComingWindows = 3;
 constexpr float kBlockSmoothing = 0.05f;
 
-// A ball lined up on a foot: its centre 1 cm inside the foot's inner edge
-// (the 2009 sole is 10 cm wide), a third of the ball in front of the toes.
-// Squarely in front of the foot's centre the swinging sole, 5 cm up at
-// mid-swing, rides up onto the ball and the robot falls; between the feet
-// apart (a 9-12 cm gap) the ball goes through (docs/playing.md, "The
-// kick"). At the hips' width alone (the narrow walk, the keyframe kick)
-// that is 0.5 cm off the middle, as the ball was before.
-constexpr float kKickInset = 0.06f;
+// A ball lined up on a foot: its centre over the foot's inner edge (the
+// 2009 sole is 10 cm wide), half the ball in front of the toes. Squarely in
+// front of the foot's centre the swinging sole, 5 cm up at mid-swing, rides
+// up onto the ball and the robot falls; between the feet apart (a 9-12 cm
+// gap) the ball goes through (docs/playing.md, "The kick"). At the hips'
+// width alone (the narrow walk, the keyframe kick) that is 1.5 cm off the
+// middle, as the ball was before.
+constexpr float kKickInset = 0.05f;
 
 float clamp(float v, float limit) { return v > limit ? limit : v < -limit ? -limit : v; }
 float distance_of(const world::Point2& p) { return sqrtf(p.x * p.x + p.y * p.y); }

@@ -16,8 +16,8 @@ namespace csbp {
 struct BehaviourParams {
   world::Pose2 target;  // kBehaviourGoToPosition: where, facing where (field frame)
   // kBehaviourGoToBall: the Kick follows, so the ball is lined up in front
-  // of a foot (its centre 1 cm inside the foot's inner edge: the foot's
-  // motion_foot_offset off the robot's centre line, less 6 cm), not between
+  // of a foot (its centre over the foot's inner edge: the foot's
+  // motion_foot_offset off the robot's centre line, less 5 cm), not between
   // the feet (the Dribble's).
   bool kick;
 };

@@ -90,8 +90,8 @@ TEST(PlayRobot, TheAttackerScoresABallInFrontOfTheGoal) {
   ASSERT_EQ(host::run_robot(o, &r), 0);
   // The first touch: the kicking foot's toes meet the ball, at least 1 cm
   // of it in front of the 10 cm sole (centre to centre under 5 + 3.25 - 1
-  // cm): 6.8 cm here, the ball 1.2 cm left of the trunk's centre line, the
-  // left foot 8.0 cm (the width coming in: 6.5 cm at the hips alone, 11
+  // cm): 6.5 cm here, the ball 1.8 cm right of the trunk's centre line, the
+  // right foot 8.2 cm (the width coming in: 6.5 cm at the hips alone, 11
   // cm in full). Centred between the feet, as before, it was 7.8 cm from
   // the nearer foot, brushed and went through.
   const Touch touch = first_touch(o.scene_path);

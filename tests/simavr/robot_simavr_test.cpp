@@ -45,9 +45,9 @@ TEST(SimavrRobot, SquatsAndLeansWithEveryDeviceInSimavr) {
 // On the narrow walk (width=0), unlike there: in simavr the vision's
 // frames take 300 ms and mix two of the camera's, the approach ends with
 // the ball 4-5 cm off the foot's line (on the right foot's centre, where
-// the kick lines it 1 cm inside the inner edge), the sole rides up onto
-// it and the robot falls (docs/playing.md, "The kick"); narrow, the line
-// is 0.5 cm off the middle and it scores at 5.5 s.
+// the kick lines it up over the inner edge), the sole rides up onto it and
+// the robot falls (docs/playing.md, "The kick"); narrow, the line is 1.5
+// cm off the middle and it scores.
 TEST(SimavrRobot, TheAttackerScoresWithEveryDeviceInSimavr) {
   host::Options o;
   o.world = "field";

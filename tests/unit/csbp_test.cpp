@@ -332,9 +332,9 @@ TEST(CsbpBehaviour, GoToBallReachesTheBallWithTheGoalBehindIt) {
 // robot's centre line: the walking engine's width at the kick's speed,
 // docs/walking.md): GoToBall for a kick lines the ball up on the foot on
 // the robot's side of the line from the goal through the ball, its centre
-// 1 cm inside that foot's inner edge (0.11 - 0.06 m off the middle; the
-// sole is 10 cm wide), not between the feet, where it would go through the
-// 12 cm gap; for the dribble, between them. The walking kick then keeps it there
+// over that foot's inner edge (0.11 - 0.05 m off the middle; the sole is
+// 10 cm wide), not between the feet, where it would go through the 12 cm
+// gap; for the dribble, between them. The walking kick then keeps it there
 // as it walks the ball towards the goal (docs/playing.md, "The kick").
 TEST(CsbpBehaviour, ForAKickTheBallIsLinedUpOnAFootNotBetweenTheFeet) {
   for (const bool kick : {true, false}) {
@@ -356,7 +356,7 @@ TEST(CsbpBehaviour, ForAKickTheBallIsLinedUpOnAFootNotBetweenTheFeet) {
     const world::Point2 at = world::to_robot_frame(rig.truth, rig.ball);
     EXPECT_LT(at.x, 0.25f);
     if (kick) {
-      EXPECT_NEAR(at.y, -0.05f, 0.03f) << "in front of the right foot's inner edge";
+      EXPECT_NEAR(at.y, -0.06f, 0.03f) << "in front of the right foot's inner edge";
       EXPECT_LT(at.y, -0.03f) << "not between the feet";
     } else {
       EXPECT_NEAR(at.y, 0.0f, 0.03f) << "between the feet";
@@ -377,7 +377,7 @@ TEST(CsbpBehaviour, ForAKickTheBallIsLinedUpOnAFootNotBetweenTheFeet) {
     }));
     EXPECT_EQ(behaviour_status(rig.planner.behaviour).outcome, Outcome::kSucceeded);
     ASSERT_GT(n, 100) << "the ball at the feet through the kick";
-    EXPECT_NEAR(sum / n, -0.05f, 0.02f);
+    EXPECT_NEAR(sum / n, -0.06f, 0.02f);
     EXPECT_LT(hi, -0.03f) << "never between the feet";
     EXPECT_GT(lo, -0.11f) << "never beyond the foot's centre";
     EXPECT_GT(rig.ball.x, 2.0f) << "walked on towards the goal";
