@@ -59,6 +59,7 @@ TEST(SimavrRobot, TheAttackerScoresWithEveryDeviceInSimavr) {
   o.ball_given = true;
   o.duration_s = 20.0;
   o.backend = host::Backend::kSimavr;
+  o.walk_set = "width=0";
   host::RobotRunResult r;
   ASSERT_EQ(host::run_robot(o, &r), 0);
   EXPECT_TRUE(r.scored) << "ball at " << r.ball_end[0] << "," << r.ball_end[1];
