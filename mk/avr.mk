@@ -56,7 +56,7 @@ endef
 # servo_fw is the AX-12 build; the RX boards differ only in their board
 # header. io_fw is the IO board (thesis 3.2.6). vision_fw is the vision
 # module (thesis 10): its 4 KB colour LUT counts in its flash.
-FIRMWARES := servo_fw servo_fw_rx28 servo_fw_rx64 io_fw vision_fw vision_grid_bench boot_spm_test vision_edges_bench cm5_os cm5_os_test cm5_csbp
+FIRMWARES := servo_fw servo_fw_rx28 servo_fw_rx64 io_fw vision_fw vision_fw_edges vision_grid_bench boot_spm_test vision_edges_bench cm5_os cm5_os_test cm5_csbp
 $(eval $(call atmega8_image,servo_fw,$(SERVO_SRC),-Iservo_fw -Iservo_fw/boards/ax12))
 $(eval $(call atmega8_image,servo_fw_rx28,$(SERVO_SRC),-Iservo_fw -Iservo_fw/boards/rx28))
 $(eval $(call atmega8_image,servo_fw_rx64,$(SERVO_SRC),-Iservo_fw -Iservo_fw/boards/rx64))
@@ -70,14 +70,23 @@ $(eval $(call atmega8_image,io_fw,$(IO_SRC),-Iio_fw -Iio_fw/boards/gpio))
 VISION_FLASH_BLOCK := -DMCU_FLASH_BLOCK_START=0x1700 -DMCU_FLASH_BLOCK_SIZE=0x800
 VISION_FLASH_LAYOUT := -Wl,--section-start=.flash_block=0x1700 -Wl,--section-start=.boot=0x1f00
 # The vision module takes short packets in: a 4-byte receive ring (RAM).
-$(eval $(call atmega8_image,vision_fw,$(VISION_SRC),-Ivision_fw -Ivision_fw/boards/camera -DMCU_RX_RING_SIZE=4 -DMCU_TICK_HZ=250 -DMCU_UART_ARMED=0 -DMCU_UART_SKIP=1 $(VISION_FLASH_BLOCK)))
+VISION_INC := -Ivision_fw -Ivision_fw/boards/camera -DMCU_RX_RING_SIZE=4 -DMCU_TICK_HZ=250 -DMCU_UART_ARMED=0 -DMCU_UART_SKIP=1 $(VISION_FLASH_BLOCK)
+$(eval $(call atmega8_image,vision_fw,$(VISION_SRC),$(VISION_INC)))
 vision_fw.asm := mcu/avr/boot_spm.S
 vision_fw.ldflags := $(VISION_FLASH_LAYOUT)
+# vision_fw_edges: the same module built from the same sources with the
+# edge clustering instead of region growing and the grid (the one image
+# has no room for it: docs/vision_fw.md "The edges on the bus"); the same
+# board, bootloader, memory map, fuses and lock byte (vision_fw/variant.hpp).
+$(eval $(call atmega8_image,vision_fw_edges,$(VISION_SRC),$(VISION_INC) -DVISION_FW_EDGES=1))
+vision_fw_edges.asm := mcu/avr/boot_spm.S
+vision_fw_edges.ldflags := $(VISION_FLASH_LAYOUT)
 # The vision module's boot section holds the SPM routine; BLB1 mode 2 (lock
 # byte 0xEF: BLB11 programmed) keeps SPM off the boot section itself. The
 # lock byte goes after the flash (a chip erase clears it; ISP is not
 # locked: LB1 and LB2 stay unprogrammed). docs/flashing.md.
 vision_fw.lock := -U lock:w:0xef:m
+vision_fw_edges.lock := $(vision_fw.lock)
 # vision_grid_bench: vision_fw's region and grid frames in turn without the
 # bus slave, for the grid's cycles in simavr (tests/avr/vision_grid_bench).
 VISION_FRAMES_SRC := $(addprefix vision_fw/,frames.cpp regions.cpp grid.cpp colour_lut.cpp) $(wildcard vision_fw/avr/*.cpp)
@@ -90,7 +99,7 @@ boot_spm_test.asm := mcu/avr/boot_spm.S
 boot_spm_test.ldflags := $(VISION_FLASH_LAYOUT)
 # vision_edges_bench: vision_fw's edge clustering on the camera's stream in
 # simavr, an ATmega128 test image (tests/avr/vision_edges_bench/main.cpp).
-$(eval $(call atmega128_image,vision_edges_bench,tests/avr/vision_edges_bench/main.cpp vision_fw/edges.cpp,-Ivision_fw -Itests/avr/cm5_board))
+$(eval $(call atmega128_image,vision_edges_bench,tests/avr/vision_edges_bench/main.cpp vision_fw/edges.cpp vision_fw/avr/edge_scan.cpp,-Ivision_fw -Itests/avr/cm5_board))
 # cm5_os (docs/cm5_os.md); cm5_os_test is the scheduler's test image for
 # simavr (tests/avr/cm5_os_test: the scenario is read from port A at reset).
 # os/ is the portable kernel, os/avr its AVR port (os/host the host's, mk/host.mk).

@@ -71,14 +71,26 @@ using namespace dxl::def;
 using vision_fw::kCameraLastRegister;
 using vision_fw::kFirmwareVersion;
 using vision_fw::kModelNumber;
-using vision_fw::kGrid;
-using vision_fw::kRegions;
+using Image = vision_fw::GridImage;
 const Row kRows[] = {
 #define DXL_REGISTER REGMAP_ROW
 #include "vision_fw/control_table.def"
 #undef DXL_REGISTER
 };
 }  // namespace vision
+// The edges image (vision_fw_edges): the same table, its rows' values.
+namespace vision_edges {
+using namespace dxl::def;
+using vision_fw::kCameraLastRegister;
+using vision_fw::kFirmwareVersion;
+using vision_fw::kModelNumber;
+using Image = vision_fw::EdgesImage;
+const Row kRows[] = {
+#define DXL_REGISTER REGMAP_ROW
+#include "vision_fw/control_table.def"
+#undef DXL_REGISTER
+};
+}  // namespace vision_edges
 #undef REGMAP_ROW
 
 static_assert(sizeof rx28::kRows == sizeof ax12::kRows && sizeof rx64::kRows == sizeof ax12::kRows, "one table");

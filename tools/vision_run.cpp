@@ -9,7 +9,12 @@
 //                     the stream on its pins (host/simavr/camera_part.hpp);
 //                     regions (read from its RAM) or the grid (read over the
 //                     bus: algorithm 1, both halves), with the image's
-//                     built-in LUT, and the frames' cycles
+//                     built-in LUT, and the frames' cycles; edges: the edges
+//                     image (build/avr/vision_fw_edges.elf), its segments
+//                     read over the bus, the frame of segments' cycles and
+//                     the camera frames it took (the edges take the raw
+//                     nibbles: --lut is read and changes nothing, on either
+//                     backend)
 //
 //   build/host/vision_run [--image F.ppm|F.png] [--lut F] [--algo regions|grid|edges]
 //       [--backend host|simavr] [--min-pixels N] [--threshold N (grid)] [--edge-threshold N]
@@ -114,12 +119,11 @@ Options parse(int argc, char** argv) {
       o.noise.y_sigma = o.noise.chroma_sigma = sigma;
     } else throw Usage{"unknown option '" + a + "'"};
   }
-  if (o.backend == "simavr" && o.algo == "edges")
-    throw Usage{"--backend simavr runs regions and the grid: edge clustering is not in the module's image "
-                "(docs/vision_fw.md)"};
-  if (o.backend == "simavr" && o.min_pixels != 4)
+  if (o.backend == "simavr" && o.algo == "edges" && o.min_pixels > 255)
+    throw Usage{"--backend simavr --algo edges: --min-pixels is the module's register, 0-255"};
+  if (o.backend == "simavr" && o.algo != "edges" && o.min_pixels != 4)
     throw Usage{"--backend simavr: the firmware keeps regions of 4 pixels or more (--min-pixels 4)"};
-  if (o.backend == "simavr" && !o.lut.empty())
+  if (o.backend == "simavr" && o.algo != "edges" && !o.lut.empty())
     throw Usage{"--backend simavr uses the image's built-in LUT (no bootloader to upload --lut yet)"};
   return o;
 }
@@ -199,6 +203,7 @@ int run(const Options& o) {
   std::vector<vision_fw::EdgeResult> segments;
   host::vision::SimavrVisionRun sim;
   host::vision::SimavrGridRun sim_grid;
+  host::vision::SimavrEdgesRun sim_edges;
   if (o.backend == "simavr") {
     // libsimavr's loader prints on stdout: sent to stderr, the JSON stays clean.
     std::fflush(stdout);
@@ -206,6 +211,9 @@ int run(const Options& o) {
     dup2(2, 1);
     try {
       if (o.algo == "grid") sim_grid = host::vision::run_grid_simavr_bus(stream, static_cast<uint8_t>(o.threshold));
+      else if (o.algo == "edges")
+        sim_edges = host::vision::run_edges_simavr_bus(stream, static_cast<uint8_t>(o.edge_threshold),
+                                                       static_cast<uint8_t>(o.min_pixels));
       else sim = host::vision::run_vision_simavr(host::vision::vision_fw_elf(), stream, 2);
     } catch (...) {
       std::fflush(stdout);
@@ -217,6 +225,7 @@ int run(const Options& o) {
     dup2(saved_stdout, 1);
     close(saved_stdout);
     if (o.algo == "grid") grid = sim_grid.cells;
+    else if (o.algo == "edges") segments = sim_edges.segments;
     else regions = sim.frames.back().results;
   } else if (o.algo == "grid") {
     grid = host::vision::stream_grid(stream, lut, static_cast<uint8_t>(o.threshold));
@@ -233,6 +242,11 @@ int run(const Options& o) {
                 static_cast<unsigned long long>(sim_grid.top_cycles + sim_grid.bottom_cycles),
                 static_cast<unsigned long long>(sim_grid.top_cycles), static_cast<unsigned long long>(sim_grid.bottom_cycles),
                 static_cast<unsigned long long>(sim_grid.worst_line_cycles), sim_grid.late_lines);
+  } else if (o.backend == "simavr" && o.algo == "edges") {
+    // A frame of segments over the bus: a band of lines a camera frame.
+    std::printf(", \"cycles\": %llu, \"camera_frames\": %llu, \"longest_line_cycles\": %llu, \"late_lines\": %u",
+                static_cast<unsigned long long>(sim_edges.busy_cycles), static_cast<unsigned long long>(sim_edges.camera_frames),
+                static_cast<unsigned long long>(sim_edges.worst_line_cycles), sim_edges.late_lines);
   } else if (o.backend == "simavr") {
     const host::vision::SimavrRegionFrame& f = sim.frames.back();
     std::printf(", \"cycles\": %llu, \"longest_line_cycles\": %llu, \"late_lines\": %u",

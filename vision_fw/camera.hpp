@@ -49,5 +49,28 @@ void wait_frame();
 // for HREF to the line's last byte; they stay off.
 bool read_line(uint8_t* classes, const uint8_t* lut, uint8_t* hints);
 
+// The camera's byte clock in the edges image (vision_fw_edges: docs/vision_fw.md
+// "The edges on the bus"): CLKRC 3, the camera's clock / 8, a byte every 16
+// MCU cycles (camera_config.cpp; the OV-series rule as read: 4 x (CLKRC +
+// 1)), and with it every line twice as long as at CLKRC 1, so that a
+// line's edges have the time. read_raw_line reads at this rate.
+constexpr uint8_t kRawCyclesPerByte = 24;
+// The camera's CLKRC for a byte every `cycles` MCU cycles.
+constexpr uint8_t clock_prescaler(uint8_t cycles) { return static_cast<uint8_t>(cycles / 4 - 1); }
+
+// READ Line for the edges: the line's 320 raw nibbles, no LUT, packed two a byte into
+// the 160 bytes at `packed` (edges.hpp: stream byte 2i in the low nibble
+// of byte i, 2i + 1 in the high one). Returns false, reading nothing, when
+// the line had started already (the caller was late: the edges take no
+// other line in its place). Called with interrupts off, as read_line.
+bool read_raw_line(uint8_t* packed);
+
+// A free-running clock of kLineClockCycles MCU cycles a tick (the AVR's
+// Timer1, started by the first read_raw_line), to tell whether the next
+// line has begun: its ticks from one line's end to the next's are the
+// camera's line period. Always 0 on the host, whose lines are never late.
+constexpr uint8_t kLineClockCycles = 8;
+uint16_t line_clock();
+
 }  // namespace camera
 }  // namespace vision_fw

@@ -1,11 +1,16 @@
 #include "camera_config.hpp"
 
+#include "camera.hpp"
 #include "control_table.hpp"
 #include "mcu/hal/system.hpp"
 #include "mcu/hal/twi.hpp"
 
 namespace vision_fw {
 namespace {
+
+// The camera's byte clock: READ Line's 8 cycles, the edges image's 16 (camera.hpp).
+constexpr uint8_t kClockPrescaler = camera::clock_prescaler(VISION_FW_EDGES ? camera::kRawCyclesPerByte : camera::kCyclesPerByte);
+static_assert(camera::clock_prescaler(camera::kCyclesPerByte) == 0x01, "READ Line's byte clock is CLKRC 1");
 
 // The start-up table, (register, value) in the order sent (docs/vision_fw.md
 // gives each one's source): a soft reset first, so a module reset starts
@@ -15,7 +20,7 @@ constexpr uint8_t kStartup[] MCU_FLASH = {
     0x12, 0x24,  // COMA: YCrCb (not RGB), AGC and AWB on
     0x13, 0x21,  // COMB: the 8-bit bus (Cb Y Cr Y on Y7..Y0, one byte a PCLK), auto exposure
     0x14, 0x24,  // COMC: QCIF, 176 x 144
-    0x11, 0x01,  // CLKRC: the clock / 2, a byte every 8 cycles of the MCU's 16 MHz
+    0x11, kClockPrescaler,  // CLKRC: the clock / 2, a byte every 8 cycles of the MCU's 16 MHz (the edges image: / 8, 16)
     0x17, 0x40,  // HREFST: QCIF's 0x38 + 8, the centred 160 columns
     0x18, 0xE2,  // HREFEND: 0x3A + 8 + 160
     0x19, 0x11,  // VSTRT: QCIF's 0x05 + 12, the centred 120 lines

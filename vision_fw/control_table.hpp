@@ -3,6 +3,7 @@
 #pragma once
 #include <stdint.h>
 #include "mcu/dxl/table.hpp"
+#include "variant.hpp"
 
 namespace vision_fw {
 
@@ -11,10 +12,29 @@ constexpr uint8_t kFirmwareVersion = 1;
 // board 0x5101 and this module 0x5102 (cm5_os/bus/master.hpp's kModelVision).
 constexpr uint16_t kModelNumber = 0x5102;
 
-// algorithm values (thesis 10.2.1-10.2.3). This image runs region growing
+// algorithm values (thesis 10.2.1-10.2.3). vision_fw runs region growing
 // and the grid: its table's range for algorithm is 0..kGrid, a write of
-// edges a range error (docs/vision_fw.md).
+// edges a range error; vision_fw_edges runs the edges alone: 2..2
+// (docs/vision_fw.md).
 enum Algorithm : uint8_t { kRegions = 0, kGrid = 1, kEdges = 2 };
+
+// The rows whose values are the image's (control_table.def; variant.hpp):
+// algorithm's default and range, and the threshold register's (19,
+// grid_threshold: in the edges image an edge point's |G|, eq. 10.3 summed
+// over Y, Cr and Cb, whose largest is 90).
+struct GridImage {
+  static constexpr uint8_t kAlgorithm = kRegions, kAlgorithmMin = kRegions, kAlgorithmMax = kGrid;
+  static constexpr uint8_t kThreshold = 3, kThresholdMax = 15;
+};
+struct EdgesImage {
+  static constexpr uint8_t kAlgorithm = kEdges, kAlgorithmMin = kEdges, kAlgorithmMax = kEdges;
+  static constexpr uint8_t kThreshold = 6, kThresholdMax = 90;
+};
+#if VISION_FW_EDGES
+using Image = EdgesImage;
+#else
+using Image = GridImage;
+#endif
 
 // The camera's registers (camera_config.hpp): an OV6620's file ends at
 // 0x4F, camera_register's range. camera_status's values: a request waits
@@ -37,14 +57,20 @@ enum : uint8_t {
 #include "control_table.def"
 #undef DXL_REGISTER
 };
+// The edges image's name for register 19 (the table's is grid_threshold).
+constexpr uint8_t edge_threshold = grid_threshold;
 }  // namespace reg
 
 // The results window (vision.cpp), 32 bytes: for region growing the last
 // frame's regions from record result_index on, 9 bytes a region, zeros
 // past the last (three whole regions and the fourth's first 5 bytes); for
 // the grid the 32 cells of grid row result_index when the last frame made
-// it, else zeros (docs/vision_fw.md "Gridding on the bus").
+// it, else zeros (docs/vision_fw.md "Gridding on the bus"); for the edges
+// the last frame of segments' from record result_index on, 7 bytes a
+// segment (x0, y0, x1, y1, direction, pixels low and high: edges.hpp's
+// EdgeResult), zeros past the last (four whole and the fifth's first 4).
 constexpr uint8_t kRegionRecordBytes = 9;
+constexpr uint8_t kSegmentRecordBytes = 7;
 constexpr uint8_t kWindowSize = 32;
 
 // result_count while a frame's regions grow: the window is not one frame's.

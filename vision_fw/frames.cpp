@@ -26,6 +26,7 @@ void run_regions_frame(RegionsWork& w, uint8_t min_pixels, uint8_t& late_lines, 
   regions_end_frame(w.regions);
 }
 
+#if !VISION_FW_EDGES
 void run_frame(FrameWork& w, bool grid, uint8_t setting, bool bottom, uint8_t& late_lines, LineRead line_read) {
   static_assert(offsetof(RegionsWork, line) == 0 && offsetof(GridCameraWork, line) == 0, "one line buffer");
   camera::wait_frame();
@@ -59,6 +60,46 @@ void run_frame(FrameWork& w, bool grid, uint8_t setting, bool bottom, uint8_t& l
     if (y == kGridHalfLines - 1 && first == 0) break;  // the top half ends with line 59
   }
   if (!grid) regions_end_frame(w.regions.regions);
+}
+#endif
+
+bool run_edges_band(EdgeState& s, EdgeBand& band, const EdgeSettings& settings, uint8_t& late_lines,
+                    LineRead line_read) {
+  camera::wait_frame();
+  if (band.next == 0) {
+    if (line_read) line_read(kFrameStart);
+    edges_begin_frame(s, settings);
+  }
+  uint16_t last_end = 0;
+  for (uint8_t y = 0; y < kImageHeight; ++y) {
+    bool on_time;
+    uint16_t end;
+    {
+      mcu::CriticalSection line_read_off;  // READ Line counts cycles (camera.hpp)
+      // Lines before the band go where this line goes: the line above stays.
+      on_time = camera::read_raw_line(edges_next_line(s));
+      end = camera::line_clock();
+      if (line_read) line_read(y);
+    }
+    if (on_time && y == 1) band.line_ticks = static_cast<uint16_t>(end - last_end);
+    last_end = end;
+    if (on_time && y >= band.next) {
+      edges_add_packed_line(s);  // line y: s.line == y
+      band.next = static_cast<uint8_t>(y + 1);
+      // Line 0 takes no time (no line above); from line 1 on the period is known.
+      if (y == 0 || static_cast<uint16_t>(camera::line_clock() - end) < static_cast<uint16_t>(band.line_ticks - kEdgeLineMarginTicks))
+        continue;
+      if (y == kImageHeight - 1) break;
+      on_time = false;  // line y + 1 would be late: the next band starts with it
+    }
+    if (!on_time) {
+      if (late_lines != 0xFF) ++late_lines;
+      return false;
+    }
+  }
+  edges_end_frame(s);
+  band.next = 0;
+  return true;
 }
 
 namespace {

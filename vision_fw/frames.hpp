@@ -6,10 +6,12 @@
 // on the bus) and tests/avr/vision_grid_bench (the grid's cycles) run them.
 #pragma once
 #include <stdint.h>
+#include "edges.hpp"
 #include "grid.hpp"
 #include "image_format.hpp"
 #include "regions.hpp"
 #include "run_encoder.hpp"
+#include "variant.hpp"
 
 namespace vision_fw {
 
@@ -41,11 +43,41 @@ struct GridCameraWork {
 constexpr uint8_t kFrameStart = 0xFF;
 using LineRead = void (*)(uint8_t y);
 
+// The edges from the camera, a band of lines a camera frame (docs/vision_fw.md
+// "The edges on the bus"): a line's edges take longer than a camera line, so
+// each camera frame takes the lines it can in order, from `next` on, until
+// one would come before the last is done; the next camera frame reads the
+// lines before `next` and takes no part of them (the line above is still
+// in the state), then goes on from `next`. For a still scene the segments
+// are those of one frame.
+struct EdgeBand {
+  uint8_t next;         // the line the next band starts with; 0: a new frame of segments
+  uint16_t line_ticks;  // the camera's line period in camera::line_clock ticks (lines 0 and 1)
+};
+// Ticks a line's end must leave before the next line's HREF for that line
+// to be read on time (the loop's way back to READ Line, with margin).
+constexpr uint16_t kEdgeLineMarginTicks = 8;
+// Waits for the frame (VSYNC), then one band. A frame of segments begins
+// with band.next 0 (line_read(kFrameStart) then). Returns true when the
+// band reached line 119 and the frame of segments ended (edges_end_frame:
+// the results are whole); false when the band ended early (band.next is
+// the next band's first line). A line that came too soon, or was late, is
+// counted in `late_lines` (saturating): each costs a camera frame.
+bool run_edges_band(EdgeState& s, EdgeBand& band, const EdgeSettings& settings, uint8_t& late_lines,
+                    LineRead line_read);
+
 // Waits for the frame (VSYNC), then grows the regions of its 120 lines. A
 // line that came before the last one was done is lost and counted in
 // `late_lines` (saturating); the next one takes its place.
 void run_regions_frame(RegionsWork& w, uint8_t min_pixels, uint8_t& late_lines, LineRead line_read);
 
+#if VISION_FW_EDGES
+// The edges image's frame memory: the edge clustering's state, whose
+// lines READ Line fills (edges_next_line).
+union FrameWork {
+  EdgeState edges;
+};
+#else
 // The module's frame memory: one algorithm's at a time (the line first
 // in both, at the same address).
 union FrameWork {
@@ -60,6 +92,7 @@ union FrameWork {
 // lines 0-59 are read and not counted, so the rows are the camera's).
 // One loop for both, so READ Line is inlined once (flash).
 void run_frame(FrameWork& w, bool grid, uint8_t setting, bool bottom, uint8_t& late_lines, LineRead line_read);
+#endif
 
 // A grid frame of the test pattern with `threshold` pixels a cell.
 void run_grid_frame(GridWork& w, uint8_t threshold);

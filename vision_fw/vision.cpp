@@ -25,6 +25,7 @@ __attribute__((always_inline)) inline void check_bus_after_line(uint8_t y) {
   else if (mcu::uart::take_overrun()) bus.resync();
 }
 
+#if !VISION_FW_EDGES
 // Byte `at` (0..8) of region `index` in the window: object, pixels (low
 // byte first), centroid x, y, x_min, x_max, y_min, y_max; 0 past the last
 // region. Byte by byte, with no copy on the stack: it runs in the receive
@@ -44,9 +45,33 @@ uint8_t region_byte(const RegionState& s, uint8_t index, uint8_t at) {
     default: return r.y_max;
   }
 }
+#endif
 
 }  // namespace
 
+#if VISION_FW_EDGES
+// In the receive interrupt, as the slave answers a READ: the last frame of
+// segments' from record result_index on, 7 bytes each (EdgeResult's, in
+// memory in the window's order), zeros past the last. They are whole from
+// the frame of segments' end until the next one starts (result_count
+// says: 255 meanwhile).
+void ControlTable::read_into(const uint8_t* regs, uint8_t address, uint8_t count, uint8_t* out) {
+  static_assert(sizeof(EdgeResult) == kSegmentRecordBytes, "EdgeResult is the window's record, byte for byte");
+  uint8_t i = 0;
+  for (; i < count && address < reg::results; ++i, ++address) out[i] = regs[address];
+  uint8_t index = regs[reg::result_index];
+  uint8_t at = static_cast<uint8_t>(address - reg::results);
+  const EdgeState& s = state().work.edges;
+  for (; at >= kSegmentRecordBytes; at = static_cast<uint8_t>(at - kSegmentRecordBytes)) ++index;
+  for (; i < count; ++i) {
+    out[i] = index < s.result_count ? reinterpret_cast<const uint8_t*>(&s.results[index])[at] : 0;
+    if (++at == kSegmentRecordBytes) {
+      at = 0;
+      ++index;
+    }
+  }
+}
+#else
 // In the receive interrupt, as the slave answers a READ. The window shows
 // the last frame's results until the next frame starts (through the
 // vertical blanking); frame_counter says which frame they are. The grid's:
@@ -75,6 +100,7 @@ void ControlTable::read_into(const uint8_t* regs, uint8_t address, uint8_t count
     }
   }
 }
+#endif
 
 // Every rule is a register's range (algorithm's too: region growing is
 // the only one in this image, docs/vision_fw.md), but the LUT upload's,
@@ -121,10 +147,23 @@ void App::poll() {
     bus.set_byte(reg::result_count, kGrowing);
     asm volatile("" ::: "memory");
     s.running = algorithm;
+#if !VISION_FW_EDGES
     s.grid_bottom = false;
+#endif
   }
   uint8_t late = bus.byte(reg::late_lines);
   board::FrameDone::clear();
+#if VISION_FW_EDGES
+  // A band of the frame of segments a camera frame (frames.hpp).
+  const EdgeSettings settings = {bus.byte(reg::edge_threshold), bus.byte(reg::min_pixels)};
+  bool whole = run_edges_band(s.work.edges, s.band, settings, late, check_bus_after_line);
+  bus.set_byte(reg::late_lines, late);
+  if (whole) {
+    bus.set_byte(reg::result_count, s.work.edges.result_count);
+    bus.set_byte(reg::frame_counter, static_cast<uint8_t>(bus.byte(reg::frame_counter) + 1));
+    board::FrameDone::set();
+  }
+#else
   bool grid = algorithm == kGrid;
   bool bottom = s.grid_bottom;
   run_frame(s.work, grid, bus.byte(grid ? reg::grid_threshold : reg::min_pixels), bottom, late, check_bus_after_line);
@@ -137,6 +176,7 @@ void App::poll() {
   bus.set_byte(reg::result_count, count);
   bus.set_byte(reg::frame_counter, static_cast<uint8_t>(bus.byte(reg::frame_counter) + 1));
   board::FrameDone::set();
+#endif
   mcu::wake();
 }
 

@@ -23,7 +23,11 @@ struct State {
   FrameWork work;
   LutUpload lut;
   uint8_t running;     // the algorithm of the frame in `work`
+#if VISION_FW_EDGES
+  EdgeBand band;       // where the frame of segments is (frames.hpp)
+#else
   bool grid_bottom;    // the grid's next frame grids rows 12-23
+#endif
 };
 using Slave = dxl::Slave<ControlTable>;
 

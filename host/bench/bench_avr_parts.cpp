@@ -3,8 +3,14 @@
 //     vision_fw.grid_cycles_per_frame (its built-in test pattern; target
 //     533,000 = 30 fps), vision_fw.regions_longest_line_cycles
 //     (READ Line and one line's growing: the camera's line period must be longer),
-//     vision_fw.edges_cycles_per_frame (edge clustering, on the ATmega128 test
-//     image tests/avr/vision_edges_bench: not in the module's flash yet)
+//     vision_fw.edges_cycles_per_frame (edge clustering's C on the ATmega128
+//     test image tests/avr/vision_edges_bench, the raw line in RAM)
+//   vision_fw_edges.cycles_per_frame (the module's edges image, vision_fw_edges,
+//     on the busy view at its camera clock, the segments read over the bus: the
+//     PB2-high cycles of a frame of segments, all its bands),
+//     vision_fw_edges.camera_frames_per_frame (the camera frames it spanned),
+//     vision_fw_edges.longest_line_cycles, the same on vision_run's default
+//     view (vision_fw_edges.default_view_*: lines that outlast a camera line)
 //   vision_fw.lut_upload_ms (the LUT upload over the bus at 1 Mbps, return
 //     delay 250, the camera running: simulated time; simavr's SPM takes no
 //     time, the chip adds some 9 ms a page)
@@ -32,6 +38,7 @@
 #include "host/vision/frame_regions.hpp"
 #include "host/vision/lut_upload.hpp"
 #include "host/vision/simavr_frames.hpp"
+#include "host/world/camera.hpp"
 #include "tests/avr/cm5_os_test/report.hpp"
 
 namespace {
@@ -65,6 +72,19 @@ void vision() {
   slow.line_cycles = 100000;
   auto edges = host::vision::run_edges_simavr(host::vision::busy_field_frame(1).stream, 2, slow);
   result("vision_fw.edges_cycles_per_frame", static_cast<double>(edges.back().busy_cycles), "cycles", "533000");
+  // The edges image: a frame of segments over the bus, a band of lines a camera frame.
+  host::vision::SimavrEdgesRun busy_edges = host::vision::run_edges_simavr_bus(host::vision::busy_field_frame(1).stream);
+  result("vision_fw_edges.cycles_per_frame", static_cast<double>(busy_edges.busy_cycles), "cycles", "533000");
+  result("vision_fw_edges.camera_frames_per_frame", static_cast<double>(busy_edges.camera_frames), "frames", "null");
+  result("vision_fw_edges.longest_line_cycles", static_cast<double>(busy_edges.worst_line_cycles), "cycles", "null");
+  result("vision_fw_edges.ram_margin_bytes", busy_edges.stack_margin, "bytes", "null");
+  host::world::CameraScene scene;
+  scene.ball[2] = scene.geometry.ball_diameter / 2;
+  const auto pose = host::world::camera_looking(-1.0, 0, 0.57, 0, 20 * 3.14159265358979323846 / 180);
+  host::vision::SimavrEdgesRun default_edges = host::vision::run_edges_simavr_bus(
+      host::world::render(host::world::pinhole_camera(), pose, scene, host::world::CameraNoise{}).stream);
+  result("vision_fw_edges.default_view_cycles_per_frame", static_cast<double>(default_edges.busy_cycles), "cycles", "533000");
+  result("vision_fw_edges.default_view_camera_frames", static_cast<double>(default_edges.camera_frames), "frames", "null");
   result("vision_fw.stack_bytes", run.stack_high_water, "bytes", "null");
   result("vision_fw.ram_margin_bytes", run.stack_margin, "bytes", "null");
 

@@ -7,7 +7,9 @@
 #include "host/simavr/avr_chip.hpp"
 #include "host/simavr/pin_meter.hpp"
 #include "host/simavr/probe.hpp"
+#include "host/vision/bus_edges.hpp"
 #include "host/vision/bus_grid.hpp"
+#include "vision_fw/camera.hpp"
 #include "vision_fw/control_table.hpp"
 #include "vision_fw/grid.hpp"
 
@@ -170,6 +172,85 @@ SimavrGridRun run_grid_simavr_bus(const std::vector<uint8_t>& stream, uint8_t th
   };
   done.on_edge = nullptr;
   if (!(have[0] && have[1])) throw std::runtime_error(elf + ": no whole grid read over the bus in 5 s");
+  run.late_lines = read_byte(vision_fw::reg::late_lines);
+  run.static_ram = chip.static_ram();
+  run.stack_high_water = chip.stack_high_water();
+  run.stack_margin = chip.stack_margin();
+  return run;
+}
+
+std::string vision_fw_edges_elf() { return simavr::avr_image_dir() + "/vision_fw_edges.elf"; }
+
+simavr::CameraTiming edges_camera_timing() {
+  simavr::CameraTiming t;
+  t.cycles_per_byte = vision_fw::camera::kRawCyclesPerByte;
+  t.line_cycles = t.line_cycles * vision_fw::camera::kRawCyclesPerByte / vision_fw::camera::kCyclesPerByte;
+  return t;
+}
+
+SimavrEdgesRun run_edges_simavr_bus(const std::vector<uint8_t>& stream, uint8_t threshold, uint8_t min_pixels,
+                                    const simavr::CameraTiming& timing) {
+  const std::string elf = vision_fw_edges_elf();
+  mcu::host::Scheduler scheduler;
+  host::Bus bus(scheduler);
+  host::BusMaster port(scheduler, bus);
+  host::Master master(port);
+  simavr::AvrChip chip(scheduler, elf, "vision_edges");
+  simavr::CameraPart camera(chip, timing);
+  camera.set_frame(stream);
+  simavr::PinMeter busy(chip, 'B', 2);
+  simavr::PinMeter done(chip, 'B', 1);
+  chip.attach(bus);
+  chip.power_on();
+  master.timeout_us = 2000;
+  master.retries = 80;
+  auto run_for = [&](mcu::host::Time t) { scheduler.run_until(scheduler.now() + t); };
+  run_for(5 * mcu::host::kMs);
+  constexpr uint8_t kId = 200;
+  auto read_byte = [&](uint8_t address) {
+    uint8_t v = 0;
+    if (master.read(kId, address, 1, &v) != dxl::Result::kOk) throw std::runtime_error(elf + ": no answer");
+    return v;
+  };
+  // Return delay 0: the segments are read in the blanking after their frame.
+  if (master.write_byte(kId, vision_fw::reg::return_delay_time, 0) != dxl::Result::kOk ||
+      master.write_byte(kId, vision_fw::reg::edge_threshold, threshold) != dxl::Result::kOk || master.last_error() != 0 ||
+      master.write_byte(kId, vision_fw::reg::min_pixels, min_pixels) != dxl::Result::kOk || master.last_error() != 0)
+    throw std::runtime_error(elf + ": the module did not take its settings");
+  if (read_byte(vision_fw::reg::algorithm) != vision_fw::kEdges) throw std::runtime_error(elf + ": not the edges image");
+  // The settings count from the next frame of segments (the one under way
+  // may have begun before them), whose cycles run from that one's end.
+  const uint8_t written = read_byte(vision_fw::reg::frame_counter);
+  const uint8_t first_frame = static_cast<uint8_t>(written + 2);
+  uint64_t frame_start = 0, last_cycles = 0, last_worst = 0, last_span = 0;
+  int frames_ended = 0;
+  done.on_edge = [&](const simavr::PinEdge& e) {
+    if (!e.level) return;
+    last_cycles = busy.high_cycles(frame_start, e.cycle);
+    last_worst = longest_high(busy.edges(), frame_start, e.cycle);
+    last_span = (e.cycle - frame_start + camera.timing().frame_cycles() / 2) / camera.timing().frame_cycles();
+    frame_start = e.cycle;
+    ++frames_ended;
+  };
+  SimavrEdgesRun run;
+  bool have = false;
+  const mcu::host::Time limit = scheduler.now() + 120 * mcu::host::kS;
+  while (!have && scheduler.now() < limit) {
+    int ended = frames_ended;
+    while (frames_ended == ended && scheduler.now() < limit) run_for(100 * mcu::host::kUs);
+    uint64_t cycles = last_cycles, worst = last_worst, span = last_span;
+    BusSegments got = read_bus_segments(master, kId);
+    if (got.result != dxl::Result::kOk || got.torn || static_cast<uint8_t>(got.frame - first_frame) >= 0x80) continue;
+    run.segments = got.segments;
+    run.result_count = got.count;
+    run.frame = got.frame;
+    run.busy_cycles = cycles;
+    run.worst_line_cycles = worst;
+    run.camera_frames = span;
+    have = true;
+  }
+  done.on_edge = nullptr;
+  if (!have) throw std::runtime_error(elf + ": no frame of segments read over the bus in 120 s");
   run.late_lines = read_byte(vision_fw::reg::late_lines);
   run.static_ram = chip.static_ram();
   run.stack_high_water = chip.stack_high_water();

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "host/simavr/camera_part.hpp"
+#include "vision_fw/control_table.hpp"
 #include "vision_fw/edges.hpp"
 #include "vision_fw/regions.hpp"
 
@@ -59,9 +60,37 @@ struct SimavrGridRun {
 SimavrGridRun run_grid_simavr_bus(const std::vector<uint8_t>& stream, uint8_t threshold,
                                   const simavr::CameraTiming& timing = {});
 
+// vision_fw_edges.elf (the module's edges image: docs/vision_fw.md "The
+// edges on the bus") on a virtual bus with the camera on its pins: a master
+// writes return_delay_time 0 and the settings, then reads the segments of
+// the first frame of segments that began after them over the bus
+// (host/vision/bus_edges.hpp), as soon as it ended (PB1). The frame of
+// segments' PB2-high cycles (all its bands, from the last frame's end to
+// its own), the camera frames it spanned, its longest PB2-high stretch.
+std::string vision_fw_edges_elf();
+// The camera as the edges image sets it (CLKRC 3: vision_fw/camera.hpp
+// kRawCyclesPerByte): a byte every 16 cycles, and every line and frame
+// twice as long as CameraTiming's defaults (28,000-cycle lines, 140 a
+// frame: 3.92 M cycles, 4.1 frames/s).
+simavr::CameraTiming edges_camera_timing();
+struct SimavrEdgesRun {
+  std::vector<vision_fw::EdgeResult> segments;  // as the window gave them (unordered)
+  uint8_t result_count = 0;                     // the register, as read
+  uint8_t frame = 0;                            // frame_counter of those segments
+  uint64_t busy_cycles = 0;
+  uint64_t camera_frames = 0;
+  uint64_t worst_line_cycles = 0;
+  uint8_t late_lines = 0;  // the register after the read: each band that ended early counted one
+  uint16_t static_ram = 0, stack_high_water = 0;
+  int stack_margin = 0;
+};
+SimavrEdgesRun run_edges_simavr_bus(const std::vector<uint8_t>& stream, uint8_t threshold = vision_fw::EdgesImage::kThreshold,
+                                    uint8_t min_pixels = 4, const simavr::CameraTiming& timing = edges_camera_timing());
+
 // The edge clustering test image (tests/avr/vision_edges_bench, an
-// ATmega128: no room in the module's flash yet) on the camera's stream:
-// each frame's segments and its PB2-high cycles.
+// ATmega128 with the raw 320-byte line: the C's cycles without the
+// module's bands) on the camera's stream: each frame's segments and its
+// PB2-high cycles.
 struct SimavrEdgeFrame {
   std::vector<vision_fw::EdgeResult> segments;
   uint64_t busy_cycles = 0;

@@ -2,14 +2,19 @@
 // and on the simulated camera's view of the field with known geometry.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <functional>
+#include <memory>
 #include <random>
 #include <vector>
 
+#include "host/vision/frame_feed.hpp"
+#include "host/vision/frame_regions.hpp"
 #include "host/world/camera.hpp"
 #include "vision_fw/edges.hpp"
+#include "vision_fw/frames.hpp"
 
 namespace {
 
@@ -158,6 +163,79 @@ TEST(VisionEdges, NoiseNeverWritesPastTheStateAndKeeps16) {
       ASSERT_LT(g.s.results[i].y1, 120);
       ASSERT_LT(g.s.results[i].direction, 16);
     }
+  }
+}
+
+// The pixel parts on the packed lines (vision_fw/host/edge_scan.cpp; the
+// AVR's assembly is held to the same by the simavr tests) against the plain
+// Roberts cross on the stream's nibbles: eq. 10.3 for every block, and the
+// strongest channel's direction at each point.
+TEST(VisionEdges, TheScanAndThePointDirectionOnPackedLinesAreTheStreamsRobertsCross) {
+  std::mt19937 rng(11);
+  std::vector<uint8_t> above(320), line(320);
+  uint8_t packed[2][vision_fw::kPackedLineBytes];
+  uint8_t points[vision_fw::kEdgePointBytes];
+  int marked = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const int spread = 1 + trial % 16;  // nibbles within +- spread of a base: few and many points
+    const int base = static_cast<int>(rng() % 16);
+    for (auto* v : {&above, &line})
+      for (auto& n : *v) n = static_cast<uint8_t>(std::min(15, std::max(0, base + static_cast<int>(rng() % (2 * spread + 1)) - spread)));
+    for (int i = 0; i < 160; ++i) {
+      packed[0][i] = static_cast<uint8_t>(above[2 * i] | above[2 * i + 1] << 4);
+      packed[1][i] = static_cast<uint8_t>(line[2 * i] | line[2 * i + 1] << 4);
+    }
+    const uint8_t threshold = static_cast<uint8_t>(1 + trial % 20);
+    vision_fw::edge_scan(packed[0], packed[1], threshold, points);
+    for (int x = 0; x < 160; ++x) {
+      // Pixel x: its Y at stream byte 4p + 1 + 2 (x & 1), its pair's Cb at 4p, Cr at 4p + 2.
+      auto y_of = [](const std::vector<uint8_t>& s, int px) { return s[4 * (px / 2) + 1 + 2 * (px & 1)]; };
+      auto c_of = [](const std::vector<uint8_t>& s, int px, int c) { return s[4 * (px / 2) + 2 * c]; };
+      bool expected = false;
+      int best = 0, gx = 0, gy = 0;
+      if (x < 159) {
+        int m = 0;
+        for (int channel = 0; channel < 3; ++channel) {  // Y, Cr, Cb
+          auto at = [&](const std::vector<uint8_t>& s, int px) { return channel == 0 ? y_of(s, px) : c_of(s, px, channel == 1 ? 1 : 0); };
+          int a = at(above, x), b = at(above, x + 1), c = at(line, x), d = at(line, x + 1);
+          int mc = std::abs(a - d) + std::abs(b - c);
+          m += mc;
+          if (mc > best) best = mc, gx = a - d, gy = b - c;
+        }
+        expected = m >= threshold;
+      }
+      ASSERT_EQ((points[x / 8] >> (x % 8)) & 1, expected ? 1 : 0) << "trial " << trial << " x " << x;
+      if (!expected) continue;
+      ++marked;
+      ASSERT_EQ(vision_fw::edge_point_direction(packed[0], packed[1], static_cast<uint8_t>(x)),
+                vision_fw::edge_direction(static_cast<int8_t>(gy - gx), static_cast<int8_t>(gx + gy)))
+          << "trial " << trial << " x " << x;
+    }
+  }
+  EXPECT_GT(marked, 5000);
+}
+
+// The module's frame loop (vision_fw/frames.cpp run_edges_band) on the host
+// build's camera: lines are never late there, so one band takes the frame,
+// and its segments are the stream's.
+TEST(VisionEdges, TheModulesBandOnTheHostCameraIsOneFrameOfTheStreamsSegments) {
+  const auto stream = host::vision::busy_field_frame(1).stream;
+  host::vision::FrameFeed feed(stream);
+  vision_fw::camera::set_feed(&feed);
+  auto s = std::make_unique<vision_fw::EdgeState>();
+  vision_fw::EdgeBand band = {};
+  uint8_t late = 0;
+  const vision_fw::EdgeSettings settings = {6, 4};
+  EXPECT_TRUE(vision_fw::run_edges_band(*s, band, settings, late, nullptr));
+  vision_fw::camera::set_feed(nullptr);
+  EXPECT_EQ(band.next, 0) << "the next band starts a frame of segments";
+  EXPECT_EQ(late, 0);
+  const auto expected = host::vision::stream_edges(stream, settings);
+  ASSERT_EQ(s->result_count, expected.size());
+  for (size_t i = 0; i < expected.size(); ++i) {
+    EXPECT_EQ(s->results[i].x0, expected[i].x0) << i;
+    EXPECT_EQ(s->results[i].y1, expected[i].y1) << i;
+    EXPECT_EQ(s->results[i].pixels, expected[i].pixels) << i;
   }
 }
 

@@ -166,7 +166,7 @@ std::string regions_part(const std::string& json) {
 
 TEST(VisionRunTool, BadArgumentsExitWith2AndBadFilesWith1) {
   for (const char* args : {"--algo hough", "--backend fpga", "--threshold 16", "--threshold x", "--edge-threshold 0",
-                           "--backend simavr --algo edges", "--backend simavr --min-pixels 2", "--image", "--bogus 1"}) {
+                           "--backend simavr --algo edges --min-pixels 300", "--backend simavr --min-pixels 2", "--image", "--bogus 1"}) {
     ToolRun r = vision_run(args);
     EXPECT_EQ(r.status, 2) << args;
     EXPECT_EQ(r.out, "") << args << ": nothing on stdout";
@@ -221,6 +221,12 @@ TEST(VisionRunTool, ImageLutAndBothBackendsAgree) {
   ASSERT_EQ(edges.status, 0);
   EXPECT_NE(edges.out.find("\"segments\": [\n  {\"from\": [3"), std::string::npos) << edges.out;
   EXPECT_EQ(edges.out.find("\"from\": [1"), std::string::npos) << "no segment outside the ball: " << edges.out;
+  // The edges image over the bus in simavr: the same segments, in the same order.
+  // (The edges take the raw nibbles: a --lut changes nothing.)
+  ToolRun sim_edges = vision_run("--image " + temp_path("tool.png") + " --lut " + temp_path("tool.lut") + " --algo edges --backend simavr");
+  ASSERT_EQ(sim_edges.status, 0);
+  EXPECT_NE(sim_edges.out.find("\"camera_frames\": "), std::string::npos);
+  EXPECT_EQ(sim_edges.out.substr(sim_edges.out.find("\"segments\": [")), edges.out.substr(edges.out.find("\"segments\": [")));
 }
 
 }  // namespace

@@ -145,5 +145,51 @@ bool read_line(uint8_t* classes, const uint8_t* lut, uint8_t* hints) {
   return on_time;
 }
 
+// The raw nibbles for the edges: byte k of the line at cycle k x
+// kRawCyclesPerByte after HREF (the reads 3..5 cycles into their byte, as
+// above), two bytes a pass: the even byte's nibble swapped down, the odd
+// one's kept up, or'ed and stored; Busy set again in each pass's spare
+// cycles (where the first pass would otherwise idle), the rest of them
+// waited out (rjmp .+0: 2 cycles a word). 5,121 cycles from HREF to the end.
+bool read_raw_line(uint8_t* packed) {
+  TCCR1B = 1 << CS11;  // line_clock: Timer1 at clk/8 (idempotent)
+  static_assert(kLineClockCycles == 8, "Timer1's prescaler");
+  constexpr uint8_t kFirstWait = kRawCyclesPerByte - 5, kSecondWait = kRawCyclesPerByte - 8;  // c5.., c(N + 5)..
+  static_assert(kRawCyclesPerByte >= 8 && kRawCyclesPerByte % 2 == 0, "a pass of 2 x 8 cycles or more");
+  if (board::CameraHref::read()) return false;  // late: this line is lost
+  board::Busy::clear();
+  register uint8_t bytes asm("r25") = kBytesPerLine / 2;
+  asm volatile(
+      "1: sbis %[pind], %[href]\n\t"
+      "rjmp 1b\n\t"
+      "nop\n"
+      "2: in r18, %[pind]\n\t"             // c0 Cb or Cr
+      "swap r18\n\t"                       // c1
+      "andi r18, 0x0F\n\t"                 // c2
+      "sbi %[busy_port], %[busy_bit]\n\t"  // c3..c4 reading is work
+      ".rept %[first] / 2\n\t"
+      "rjmp .+0\n\t"
+      ".endr\n\t"
+      ".if %[first] %% 2\n\t"
+      "nop\n\t"
+      ".endif\n\t"
+      "in r19, %[pind]\n\t"                // cN Y
+      "andi r19, 0xF0\n\t"
+      "or r18, r19\n\t"
+      "st X+, r18\n\t"
+      ".rept %[second] / 2\n\t"
+      "rjmp .+0\n\t"
+      ".endr\n\t"
+      "dec %[bytes]\n\t"
+      "brne 2b\n\t"                        // c(2N - 2)..c(2N - 1)
+      : "+x"(packed), [bytes] "+r"(bytes)
+      : [pind] "I"(_SFR_IO_ADDR(PIND)), [href] "I"(board::CameraHref::kBit), [busy_port] "I"(_SFR_IO_ADDR(PORTB)),
+        [busy_bit] "I"(board::Busy::kBit), [first] "i"(kFirstWait), [second] "i"(kSecondWait)
+      : "r18", "r19", "memory");
+  return true;
+}
+
+uint16_t line_clock() { return TCNT1; }
+
 }  // namespace camera
 }  // namespace vision_fw

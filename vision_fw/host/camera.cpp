@@ -83,5 +83,20 @@ bool read_line(uint8_t* classes, const uint8_t* lut, uint8_t*) {
   return true;
 }
 
+bool read_raw_line(uint8_t* packed) {
+  Feed* feed = current_feed();
+  const uint8_t* bytes = nullptr;
+  if (feed) {
+    uint8_t& next = FeedCursor::next_line(*feed);
+    bytes = feed->line(next);
+    if (next < kImageHeight) ++next;
+  }
+  for (uint16_t i = 0; i < kBytesPerLine / 2; ++i)
+    packed[i] = bytes ? static_cast<uint8_t>((bytes[2 * i] & 0x0F) | (bytes[2 * i + 1] & 0x0F) << 4) : 0;
+  return true;
+}
+
+uint16_t line_clock() { return 0; }
+
 }  // namespace camera
 }  // namespace vision_fw

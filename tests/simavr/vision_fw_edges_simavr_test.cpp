@@ -1,0 +1,311 @@
+// The module's edges image (build/avr/vision_fw_edges.elf: vision_fw built
+// with -DVISION_FW_EDGES=1) in simavr on the virtual bus, the simulated
+// camera on its pins at the image's clock (CLKRC 5: a byte every 24 cycles,
+// 42,000-cycle lines): its frames of segments read over the bus through the
+// window equal the host build's edge clustering of the same stream, over
+// one camera frame or many (a band of lines a camera frame), never more
+// than 16; what it refuses; the stack under the bus's interrupts
+// (docs/vision_fw.md "The edges on the bus").
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <memory>
+#include <tuple>
+#include <vector>
+
+#include "host/bus/bus.hpp"
+#include "host/bus/bus_master.hpp"
+#include "host/simavr/avr_chip.hpp"
+#include "host/simavr/camera_part.hpp"
+#include "host/vision/bus_edges.hpp"
+#include "host/vision/frame_regions.hpp"
+#include "host/vision/simavr_frames.hpp"
+#include "host/world/camera.hpp"
+#include "support/packets.hpp"
+#include "vision_fw/control_table.hpp"
+#include "vision_fw/edges.hpp"
+
+namespace {
+
+using mcu::host::kMs;
+namespace reg = vision_fw::reg;
+using Segment = vision_fw::EdgeResult;
+
+std::tuple<int, int, int, int, int, int> key(const Segment& s) {
+  return std::make_tuple(s.x0, s.y0, s.x1, s.y1, s.direction, s.pixels);
+}
+std::vector<std::tuple<int, int, int, int, int, int>> keys(const std::vector<Segment>& segments) {
+  std::vector<std::tuple<int, int, int, int, int, int>> out;
+  for (const Segment& s : segments) out.push_back(key(s));
+  return out;  // in the results' order: the window's is the host build's
+}
+
+// A stream from a scene (x, y) -> Y, Cr, Cb nibbles; a pixel pair's Cr and
+// Cb are its left pixel's (the unit tests' stream_of).
+struct Nibbles {
+  uint8_t y, cr, cb;
+};
+constexpr Nibbles kGreen = {6, 5, 6}, kWhite = {13, 8, 8}, kOrange = {9, 12, 4};
+std::vector<uint8_t> stream_of(const std::function<Nibbles(int, int)>& scene) {
+  std::vector<uint8_t> s(120 * 320);
+  for (int y = 0; y < 120; ++y)
+    for (int p = 0; p < 80; ++p) {
+      Nibbles a = scene(2 * p, y), b = scene(2 * p + 1, y);
+      uint8_t* o = &s[static_cast<size_t>(y) * 320 + 4 * p];
+      o[0] = a.cb, o[1] = a.y, o[2] = a.cr, o[3] = b.y;
+    }
+  return s;
+}
+
+// vision_run's default view: 1 m behind the centre spot, facing the goal
+// 20 deg down, the ball 1 m ahead (the field's lines seen edge-on: lines of
+// 150 edge points that outlast a camera line).
+std::vector<uint8_t> default_view() {
+  host::world::CameraScene scene;
+  scene.ball[2] = scene.geometry.ball_diameter / 2;
+  auto pose = host::world::camera_looking(-1.0, 0, 0.57, 0, 20 * 3.14159265358979323846 / 180);
+  return host::world::render(host::world::pinhole_camera(), pose, scene, host::world::CameraNoise{}).stream;
+}
+
+void expect_host_segments(const host::vision::SimavrEdgesRun& run, const std::vector<uint8_t>& stream, uint8_t threshold,
+                          uint8_t min_pixels, const char* what) {
+  const auto expected = host::vision::stream_edges(stream, vision_fw::EdgeSettings{threshold, min_pixels});
+  EXPECT_LE(run.result_count, vision_fw::kMaxEdgeResults) << what;
+  EXPECT_EQ(run.result_count, run.segments.size()) << what;
+  EXPECT_EQ(keys(run.segments), keys(expected)) << what;
+  std::printf("vision_fw_edges simavr, %s: %zu segments (host %zu); %llu busy cycles a frame of segments over %llu camera "
+              "frame(s), longest stretch %llu; late_lines %u; static RAM %u B, stack high-water %u B, margin %d B\n",
+              what, run.segments.size(), expected.size(), static_cast<unsigned long long>(run.busy_cycles),
+              static_cast<unsigned long long>(run.camera_frames), static_cast<unsigned long long>(run.worst_line_cycles),
+              run.late_lines, run.static_ram, run.stack_high_water, run.stack_margin);
+}
+
+TEST(SimavrVisionEdges, TheBusyViewsSegmentsReadOverTheBusAreTheHostBuildsInOneCameraFrame) {
+  const auto stream = host::vision::busy_field_frame(1).stream;
+  auto run = host::vision::run_edges_simavr_bus(stream);
+  expect_host_segments(run, stream, vision_fw::EdgesImage::kThreshold, 4, "busy view");
+  EXPECT_EQ(run.segments.size(), vision_fw::kMaxEdgeResults) << "the busy view has more than 16";
+  EXPECT_EQ(run.camera_frames, 1u) << "every line's edges within its 42,000-cycle line";
+  EXPECT_EQ(run.late_lines, 0);
+  EXPECT_GT(run.stack_margin, 0);
+}
+
+TEST(SimavrVisionEdges, LinesThatOutlastACameraLineEndABandAndTheNextCameraFrameGoesOn) {
+  // The default view's edge-on field lines take 50,000-60,000 cycles: each
+  // ends a band, and the next camera frame takes the line it lost. The
+  // segments are still the host build's.
+  const auto stream = default_view();
+  auto run = host::vision::run_edges_simavr_bus(stream);
+  expect_host_segments(run, stream, vision_fw::EdgesImage::kThreshold, 4, "default view");
+  EXPECT_GT(run.camera_frames, 1u);
+  EXPECT_LE(run.camera_frames, 6u);
+  EXPECT_GT(run.late_lines, 0) << "each band's end counted";
+  EXPECT_GT(run.worst_line_cycles, host::vision::edges_camera_timing().line_cycles) << "a line longer than a camera line";
+}
+
+TEST(SimavrVisionEdges, ShortCameraLinesGiveTheSameSegmentsOverManyCameraFrames) {
+  // Lines of 24,000 cycles (7,680 of them READ Line's): most of the busy
+  // view's lines end a band; the frame of segments spans dozens of camera
+  // frames and equals the host build's.
+  host::simavr::CameraTiming timing = host::vision::edges_camera_timing();
+  timing.line_cycles = 24000;
+  const auto stream = host::vision::busy_field_frame(1).stream;
+  auto run = host::vision::run_edges_simavr_bus(stream, vision_fw::EdgesImage::kThreshold, 4, timing);
+  expect_host_segments(run, stream, vision_fw::EdgesImage::kThreshold, 4, "busy view, 24,000-cycle lines");
+  EXPECT_GT(run.camera_frames, 10u);
+  EXPECT_GT(run.stack_margin, 0);
+}
+
+TEST(SimavrVisionEdges, TestPatternsAndSettingsGiveTheHostBuildsSegments) {
+  // Boundaries at 0, 30, 90 and 135 degrees, a white band and an orange
+  // disc: thick, slanted, short and curved edges.
+  const auto stream = stream_of([](int x, int y) {
+    if (x < 20) return kGreen;
+    if (x < 24) return kWhite;                                        // a vertical band
+    if (y > 100) return kWhite;                                       // a horizontal boundary
+    if (std::hypot(x - 110, y - 40) < 15) return kOrange;             // a disc
+    if (x > 60 && x < 90 && y > 0.577 * (x - 60) + 50) return kWhite;  // 30 degrees
+    if (x + y > 190) return kWhite;                                   // 135 degrees
+    return kGreen;
+  });
+  auto run = host::vision::run_edges_simavr_bus(stream);
+  expect_host_segments(run, stream, vision_fw::EdgesImage::kThreshold, 4, "test pattern");
+  EXPECT_GE(run.segments.size(), 6u);
+  // Other settings through the registers: a higher threshold, every segment.
+  auto other = host::vision::run_edges_simavr_bus(stream, 12, 0);
+  expect_host_segments(other, stream, 12, 0, "test pattern, threshold 12, min_pixels 0");
+}
+
+TEST(SimavrVisionEdges, NeverMoreThanSixteenSegments) {
+  // 48 short slanted strokes: more segments finish than the list holds; the
+  // 16 of most points are kept, as on the host.
+  const auto stream = stream_of([](int x, int y) {
+    int cx = x % 20, cy = y % 20;
+    return cx > 4 && cx < 8 && cy > 2 + cx && cy < 12 + cx ? kWhite : kGreen;
+  });
+  const auto all = host::vision::stream_edges(stream, vision_fw::EdgeSettings{vision_fw::EdgesImage::kThreshold, 0});
+  ASSERT_EQ(all.size(), vision_fw::kMaxEdgeResults);
+  auto run = host::vision::run_edges_simavr_bus(stream, vision_fw::EdgesImage::kThreshold, 0);
+  expect_host_segments(run, stream, vision_fw::EdgesImage::kThreshold, 0, "48 strokes");
+  EXPECT_EQ(run.result_count, vision_fw::kMaxEdgeResults);
+}
+
+// The edges image on the bus with the busy view, for the register and
+// stack tests.
+class SimavrVisionEdgesBus : public ::testing::Test {
+ protected:
+  static constexpr uint8_t kId = 200;
+  SimavrVisionEdgesBus() : bus(scheduler), master_port(scheduler, bus), master(master_port) {
+    chip = std::make_unique<host::simavr::AvrChip>(scheduler, host::vision::vision_fw_edges_elf(), "vision_edges");
+    camera = std::make_unique<host::simavr::CameraPart>(*chip, host::vision::edges_camera_timing());
+    camera->set_frame(host::vision::busy_field_frame(1).stream);
+    chip->attach(bus);
+    chip->power_on();
+    // The module hears the bus between camera lines: retries over a frame (370 ms).
+    master.timeout_us = 5000;
+    master.retries = 100;
+    run_for(5 * kMs);
+  }
+  void run_for(mcu::host::Time t) { scheduler.run_until(scheduler.now() + t); }
+  uint8_t read_byte(uint8_t address) {
+    uint8_t v = 0xEE;
+    EXPECT_EQ(master.read(kId, address, 1, &v), dxl::Result::kOk) << "address " << int(address);
+    return v;
+  }
+  // Waits for frame_counter to move, then reads the segments (in the blanking).
+  host::vision::BusSegments next_segments() {
+    host::vision::BusSegments got;
+    for (int attempts = 0; attempts < 4; ++attempts) {
+      uint8_t start = read_byte(reg::frame_counter);
+      while (read_byte(reg::frame_counter) == start) run_for(2 * kMs);
+      got = host::vision::read_bus_segments(master, kId);
+      if (got.result == dxl::Result::kOk && !got.torn) break;
+    }
+    return got;
+  }
+
+  mcu::host::Scheduler scheduler;
+  host::Bus bus;
+  host::BusMaster master_port;
+  host::Master master;
+  std::unique_ptr<host::simavr::AvrChip> chip;
+  std::unique_ptr<host::simavr::CameraPart> camera;
+};
+
+TEST_F(SimavrVisionEdgesBus, IsTheVisionModuleWithAlgorithm2FromReset) {
+  EXPECT_EQ(master.ping(kId), dxl::Result::kOk);
+  uint16_t model = 0;
+  ASSERT_EQ(master.read_word(kId, reg::model_number, model), dxl::Result::kOk);
+  EXPECT_EQ(model, vision_fw::kModelNumber);
+  EXPECT_EQ(read_byte(reg::algorithm), vision_fw::kEdges) << "how a master tells the images apart";
+  EXPECT_EQ(read_byte(reg::edge_threshold), vision_fw::EdgesImage::kThreshold);
+  EXPECT_EQ(read_byte(reg::min_pixels), 4);
+  EXPECT_EQ(read_byte(reg::lut_status), 1) << "the same LUT block and its checksum";
+}
+
+TEST_F(SimavrVisionEdgesBus, RefusesWhatItCannotRunAndGoesOn) {
+  for (uint8_t bad : {uint8_t(vision_fw::kRegions), uint8_t(vision_fw::kGrid), uint8_t(3), uint8_t(255)}) {
+    ASSERT_EQ(master.write_byte(kId, reg::algorithm, bad), dxl::Result::kOk);
+    EXPECT_EQ(master.last_error(), dxl::kRangeError) << int(bad);
+  }
+  for (uint8_t bad : {uint8_t(0), uint8_t(vision_fw::EdgesImage::kThresholdMax + 1)}) {
+    ASSERT_EQ(master.write_byte(kId, reg::edge_threshold, bad), dxl::Result::kOk);
+    EXPECT_EQ(master.last_error(), dxl::kRangeError) << int(bad);
+  }
+  ASSERT_EQ(master.write_byte(kId, reg::result_index, 24), dxl::Result::kOk);
+  EXPECT_EQ(master.last_error(), dxl::kRangeError);
+  EXPECT_EQ(read_byte(reg::algorithm), vision_fw::kEdges);
+  EXPECT_EQ(read_byte(reg::edge_threshold), vision_fw::EdgesImage::kThreshold);
+  EXPECT_EQ(read_byte(reg::result_index), 0);
+  // Frames of segments go on, the list the host build's.
+  host::vision::BusSegments got = next_segments();
+  ASSERT_EQ(got.result, dxl::Result::kOk);
+  ASSERT_FALSE(got.torn);
+  const auto expected = host::vision::stream_edges(host::vision::busy_field_frame(1).stream,
+                                                   vision_fw::EdgeSettings{vision_fw::EdgesImage::kThreshold, 4});
+  EXPECT_EQ(keys(got.segments), keys(expected));
+  EXPECT_LE(got.count, vision_fw::kMaxEdgeResults);
+}
+
+TEST_F(SimavrVisionEdgesBus, TheWindowIsSevenByteRecordsAndZerosPastTheLast) {
+  host::vision::BusSegments got = next_segments();
+  ASSERT_EQ(got.result, dxl::Result::kOk);
+  ASSERT_FALSE(got.torn);
+  ASSERT_EQ(got.count, vision_fw::kMaxEdgeResults);
+  // One 32-byte READ from record 11: records 11-14 and record 15's first 4
+  // bytes; from record 14: 14, 15 and zeros.
+  uint8_t start = read_byte(reg::frame_counter);
+  uint8_t window[vision_fw::kWindowSize];
+  ASSERT_EQ(master.write_byte(kId, reg::result_index, 11), dxl::Result::kOk);
+  ASSERT_EQ(master.read(kId, reg::results, sizeof window, window), dxl::Result::kOk);
+  for (int r = 0; r < 4; ++r) EXPECT_EQ(key(host::vision::segment_of_window(window + 7 * r)), key(got.segments[11 + r]));
+  EXPECT_EQ(window[28], got.segments[15].x0);
+  EXPECT_EQ(window[31], got.segments[15].y1);
+  ASSERT_EQ(master.write_byte(kId, reg::result_index, 14), dxl::Result::kOk);
+  ASSERT_EQ(master.read(kId, reg::results, sizeof window, window), dxl::Result::kOk);
+  EXPECT_EQ(key(host::vision::segment_of_window(window + 7)), key(got.segments[15]));
+  for (int i = 14; i < 32; ++i) EXPECT_EQ(window[i], 0) << "byte " << i;
+  EXPECT_EQ(read_byte(reg::frame_counter), start) << "all in one blanking";
+}
+
+TEST_F(SimavrVisionEdgesBus, AnsweredWritesAndWindowReadsThroughFramesOfSegmentsKeepTheStackClear) {
+  // The deepest the interrupts go (as for the grid image): WRITEs answered
+  // at return delay 0 and window READs back to back for two camera frames,
+  // on top of the edges' lines. Such traffic takes most of the CPU: the
+  // busy view's heavy lines then outlast a camera line each (a band of one
+  // line a camera frame there); once it stops, the frame of segments goes
+  // on and is the host build's.
+  ASSERT_EQ(master.write_byte(kId, reg::return_delay_time, 0), dxl::Result::kOk);
+  const mcu::host::Time end = scheduler.now() + 800 * kMs;
+  int answered = 0;
+  uint8_t window[vision_fw::kWindowSize];
+  uint8_t index = 0;
+  while (scheduler.now() < end) {
+    answered += master.write_byte(kId, reg::result_index, index) == dxl::Result::kOk;
+    answered += master.read(kId, reg::results, sizeof window, window) == dxl::Result::kOk;
+    index = static_cast<uint8_t>((index + 4) % vision_fw::kMaxEdgeResults);
+  }
+  EXPECT_GT(answered, 100);
+  std::printf("vision_fw_edges under answered traffic: %d transactions in 800 ms, %u band ends; static RAM %u B, stack "
+              "high-water %u B, margin %d B\n",
+              answered, read_byte(reg::late_lines), chip->static_ram(), chip->stack_high_water(), chip->stack_margin());
+  EXPECT_GE(chip->stack_margin(), 8);
+  const mcu::host::Time quiet = scheduler.now();
+  host::vision::BusSegments got = next_segments();
+  ASSERT_EQ(got.result, dxl::Result::kOk);
+  ASSERT_FALSE(got.torn);
+  const auto expected = host::vision::stream_edges(host::vision::busy_field_frame(1).stream,
+                                                   vision_fw::EdgeSettings{vision_fw::EdgesImage::kThreshold, 4});
+  EXPECT_EQ(keys(got.segments), keys(expected));
+  std::printf("  the frame of segments ended %.0f ms after the traffic\n", static_cast<double>(scheduler.now() - quiet) / kMs);
+}
+
+TEST_F(SimavrVisionEdgesBus, PacketsCutByLineReadsAreDroppedNeverExecuted) {
+  // As the grid image's flood: bad-checksum WRITEs of min_pixels 99 and
+  // good ones of 7, back to back; min_pixels only ever takes 7.
+  ASSERT_EQ(master.write_byte(kId, reg::status_return_level, 1), dxl::Result::kOk);
+  test::Bytes good = test::instruction(kId, dxl::kWrite, {reg::min_pixels, 7});
+  test::Bytes bad = test::instruction(kId, dxl::kWrite, {reg::min_pixels, 99});
+  bad.back() = static_cast<uint8_t>(bad.back() ^ 0x5A);
+  test::Bytes burst;
+  for (int i = 0; i < 4; ++i) burst.insert(burst.end(), bad.begin(), bad.end());
+  burst.insert(burst.end(), good.begin(), good.end());
+  const mcu::host::Time end = scheduler.now() + 400 * kMs;
+  while (scheduler.now() < end) {
+    master_port.send(burst.data(), static_cast<uint8_t>(burst.size()));
+    run_for(burst.size() * 10 * mcu::host::kUs + 20 * mcu::host::kUs);
+    master_port.discard_input();
+  }
+  EXPECT_GT(chip->overruns(), 10u) << "the flood should have met line reads";
+  run_for(5 * kMs);
+  EXPECT_EQ(read_byte(reg::min_pixels), 7);
+  EXPECT_EQ(master.ping(kId), dxl::Result::kOk);
+  std::printf("vision_fw_edges flood: %llu bytes lost to line reads; stack high-water %u B, margin %d B\n",
+              static_cast<unsigned long long>(chip->overruns()), chip->stack_high_water(), chip->stack_margin());
+  EXPECT_GE(chip->stack_margin(), 16);
+}
+
+}  // namespace
