@@ -102,8 +102,8 @@ void ControlTable::read_into(const uint8_t* regs, uint8_t address, uint8_t count
 }
 #endif
 
-// Every rule is a register's range (algorithm's too: region growing is
-// the only one in this image, docs/vision_fw.md), but the LUT upload's,
+// Every rule is a register's range (algorithm's too: 0..1 in this image,
+// 2..2 in the edges image, docs/vision_fw.md), but the LUT upload's,
 // whose writes go into flash here, before the answer (lut_upload.hpp). A
 // WRITE taken that covers the camera's registers is a request for the
 // main loop (camera_config.hpp).

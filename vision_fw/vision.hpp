@@ -1,8 +1,9 @@
 // vision_fw: the colour vision module (thesis chapter 10) as a slave on the
 // servo bus: region growing or the grid on the camera (frames.hpp, the
 // `algorithm` register) and the control table (control_table.def) that
-// sets them and shows their results. The edge clustering is not in this
-// image (flash: docs/vision_fw.md).
+// sets them and shows their results; built with VISION_FW_EDGES
+// (variant.hpp), the edge clustering instead (vision_fw_edges: the one
+// image has no flash for it, docs/vision_fw.md "The edges on the bus").
 #pragma once
 #include <stdint.h>
 #include "control_table.hpp"

@@ -1,6 +1,7 @@
 // A test image for simavr: vision_fw's on-line edge clustering (10.2.3) on
-// the camera's stream, to measure its cycles on the AVR core while the
-// vision module's flash has no room for it (docs/vision_fw.md). Built for
+// the camera's stream, its code's cycles on the AVR core with a raw
+// 320-byte line and no bands (the module's own image is vision_fw_edges:
+// docs/vision_fw.md "The edges on the bus"). Built for
 // the ATmega128 (4 KB RAM: the raw 320-byte line and the 639 B state), with
 // the vision module's pins: the stream on PIND's upper nibble (HREF PD3,
 // VSYNC PD2, host/simavr/camera_part.hpp), PB2 high while working, PB1
