@@ -10,6 +10,7 @@
 #include <stddef.h>
 #include <string.h>
 
+#include "in_register.hpp"
 #include "mcu/hal/system.hpp"
 
 namespace vision_fw {
@@ -17,16 +18,7 @@ namespace {
 
 constexpr uint8_t kRunTolerance = 2;  // bins: see add_runs
 
-// With LTO avr-gcc knows the state's static address and reaches a
-// segment's fields as that address plus i x 18, recomputed at each access;
-// a pointer passed through an empty asm it cannot fold stays in Y or Z.
-template <typename T>
-inline T* in_register(T* p) {
-#if defined(__AVR__)
-  asm("" : "+b"(p));
-#endif
-  return p;
-}
+// in_register (in_register.hpp): a segment's fields through Y or Z.
 
 // (a + b) / 2 of two bytes, the sum in 9 bits.
 uint8_t half_sum(uint8_t a, uint8_t b) { return static_cast<uint8_t>((static_cast<uint16_t>(a) + b) >> 1); }

@@ -4,6 +4,7 @@
 #include "regions.hpp"
 
 #include "colour_lut.hpp"
+#include "in_register.hpp"
 #include "run_encoder.hpp"
 
 #include <stddef.h>
@@ -13,18 +14,7 @@ namespace {
 
 constexpr uint8_t kInUse = kRegionInUse;
 
-// The pointer, its value hidden from the optimiser. With LTO avr-gcc knows
-// the state's static address and reaches each field of regions[i] as that
-// address plus i x 15, recomputed at every access (add_run's updates took
-// some 180 cycles a run); a pointer it cannot fold stays in Y or Z and
-// each field is one ldd/std with a displacement.
-template <typename T>
-inline T* in_register(T* p) {
-#if defined(__AVR__)
-  asm("" : "+b"(p));
-#endif
-  return p;
-}
+// in_register (in_register.hpp): regions[i]'s fields through Y or Z.
 
 uint8_t root_of(const RegionState& s, uint8_t index) {
   // Fathers always lead to a root in fewer than kMaxRegions steps; the bound
