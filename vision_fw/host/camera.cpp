@@ -66,14 +66,20 @@ void wait_frame() {
   FeedCursor::next_line(*feed) = 0;
 }
 
-bool read_line(uint8_t* classes, const uint8_t* lut, uint8_t*) {
+namespace {
+// The camera's next line of the frame: 320 nibbles, or nullptr (no camera).
+const uint8_t* next_feed_line() {
   Feed* feed = current_feed();
-  const uint8_t* bytes = nullptr;
-  if (feed) {
-    uint8_t& next = FeedCursor::next_line(*feed);
-    bytes = feed->line(next);
-    if (next < kImageHeight) ++next;
-  }
+  if (!feed) return nullptr;
+  uint8_t& next = FeedCursor::next_line(*feed);
+  const uint8_t* bytes = feed->line(next);
+  if (next < kImageHeight) ++next;
+  return bytes;
+}
+}  // namespace
+
+bool read_line(uint8_t* classes, const uint8_t* lut, uint8_t*) {
+  const uint8_t* bytes = next_feed_line();
   for (uint8_t pair = 0; pair < kImageWidth / 2; ++pair) {
     const uint8_t* b = bytes ? bytes + 4 * pair : nullptr;
     uint8_t cb = b ? b[0] : 0, y0 = b ? b[1] : 0, cr = b ? b[2] : 0, y1 = b ? b[3] : 0;
@@ -84,13 +90,7 @@ bool read_line(uint8_t* classes, const uint8_t* lut, uint8_t*) {
 }
 
 bool read_raw_line(uint8_t* packed) {
-  Feed* feed = current_feed();
-  const uint8_t* bytes = nullptr;
-  if (feed) {
-    uint8_t& next = FeedCursor::next_line(*feed);
-    bytes = feed->line(next);
-    if (next < kImageHeight) ++next;
-  }
+  const uint8_t* bytes = next_feed_line();
   for (uint16_t i = 0; i < kBytesPerLine / 2; ++i)
     packed[i] = bytes ? static_cast<uint8_t>((bytes[2 * i] & 0x0F) | (bytes[2 * i + 1] & 0x0F) << 4) : 0;
   return true;
