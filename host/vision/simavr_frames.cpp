@@ -66,6 +66,40 @@ uint64_t longest_high(const std::vector<simavr::PinEdge>& edges, uint64_t from, 
   return longest;
 }
 
+// The module's image on a virtual bus with its camera, a master at id 200
+// (the run_*_simavr_bus runs), powered on and 5 ms past its start-up; the
+// module answers between camera lines, so the master retries over more
+// than a frame.
+struct ModuleOnBus {
+  static constexpr uint8_t kId = 200;
+  std::string elf;
+  mcu::host::Scheduler scheduler;
+  host::Bus bus{scheduler};
+  host::BusMaster port{scheduler, bus};
+  host::Master master{port};
+  simavr::AvrChip chip;
+  simavr::CameraPart camera;
+  simavr::PinMeter busy{chip, 'B', 2};  // PB2 high while working
+  simavr::PinMeter done{chip, 'B', 1};  // PB1 high at a frame's end
+
+  ModuleOnBus(const std::string& image, const char* name, const std::vector<uint8_t>& stream,
+              const simavr::CameraTiming& timing)
+      : elf(image), chip(scheduler, image, name), camera(chip, timing) {
+    camera.set_frame(stream);
+    chip.attach(bus);
+    chip.power_on();
+    master.timeout_us = 2000;
+    master.retries = 80;
+    run_for(5 * mcu::host::kMs);
+  }
+  void run_for(mcu::host::Time t) { scheduler.run_until(scheduler.now() + t); }
+  uint8_t read_byte(uint8_t address) {
+    uint8_t v = 0;
+    if (master.read(kId, address, 1, &v) != dxl::Result::kOk) throw std::runtime_error(elf + ": no answer");
+    return v;
+  }
+};
+
 }  // namespace
 
 std::string vision_fw_elf() { return simavr::avr_image_dir() + "/vision_fw.elf"; }
@@ -116,24 +150,14 @@ SimavrVisionRun run_vision_simavr(const std::string& elf, const std::vector<uint
 
 SimavrGridRun run_grid_simavr_bus(const std::vector<uint8_t>& stream, uint8_t threshold,
                                   const simavr::CameraTiming& timing) {
-  const std::string elf = vision_fw_elf();
-  mcu::host::Scheduler scheduler;
-  host::Bus bus(scheduler);
-  host::BusMaster port(scheduler, bus);
-  host::Master master(port);
-  simavr::AvrChip chip(scheduler, elf, "vision");
-  simavr::CameraPart camera(chip, timing);
-  camera.set_frame(stream);
-  simavr::PinMeter busy(chip, 'B', 2);
-  simavr::PinMeter done(chip, 'B', 1);
-  chip.attach(bus);
-  chip.power_on();
-  // The module answers between camera lines: retries over more than a frame.
-  master.timeout_us = 2000;
-  master.retries = 80;
-  auto run_for = [&](mcu::host::Time t) { scheduler.run_until(scheduler.now() + t); };
-  run_for(5 * mcu::host::kMs);
-  constexpr uint8_t kId = 200;
+  ModuleOnBus m(vision_fw_elf(), "vision", stream, timing);
+  const std::string& elf = m.elf;
+  mcu::host::Scheduler& scheduler = m.scheduler;
+  host::Master& master = m.master;
+  simavr::AvrChip& chip = m.chip;
+  simavr::PinMeter &busy = m.busy, &done = m.done;
+  constexpr uint8_t kId = ModuleOnBus::kId;
+  auto run_for = [&](mcu::host::Time t) { m.run_for(t); };
   // Return delay 0: rows 12-23 are read in the blanking after their frame.
   if (master.write_byte(kId, vision_fw::reg::return_delay_time, 0) != dxl::Result::kOk ||
       master.write_byte(kId, vision_fw::reg::grid_threshold, threshold) != dxl::Result::kOk || master.last_error() != 0 ||
@@ -165,11 +189,7 @@ SimavrGridRun run_grid_simavr_bus(const std::vector<uint8_t>& stream, uint8_t th
     (half.first_row ? run.bottom_cycles : run.top_cycles) = cycles;
     run.worst_line_cycles = std::max(run.worst_line_cycles, worst);
   }
-  auto read_byte = [&](uint8_t address) {
-    uint8_t v = 0;
-    if (master.read(kId, address, 1, &v) != dxl::Result::kOk) throw std::runtime_error(elf + ": no answer");
-    return v;
-  };
+  auto read_byte = [&](uint8_t address) { return m.read_byte(address); };
   done.on_edge = nullptr;
   if (!(have[0] && have[1])) throw std::runtime_error(elf + ": no whole grid read over the bus in 5 s");
   run.late_lines = read_byte(vision_fw::reg::late_lines);
@@ -190,28 +210,16 @@ simavr::CameraTiming edges_camera_timing() {
 
 SimavrEdgesRun run_edges_simavr_bus(const std::vector<uint8_t>& stream, uint8_t threshold, uint8_t min_pixels,
                                     const simavr::CameraTiming& timing) {
-  const std::string elf = vision_fw_edges_elf();
-  mcu::host::Scheduler scheduler;
-  host::Bus bus(scheduler);
-  host::BusMaster port(scheduler, bus);
-  host::Master master(port);
-  simavr::AvrChip chip(scheduler, elf, "vision_edges");
-  simavr::CameraPart camera(chip, timing);
-  camera.set_frame(stream);
-  simavr::PinMeter busy(chip, 'B', 2);
-  simavr::PinMeter done(chip, 'B', 1);
-  chip.attach(bus);
-  chip.power_on();
-  master.timeout_us = 2000;
-  master.retries = 80;
-  auto run_for = [&](mcu::host::Time t) { scheduler.run_until(scheduler.now() + t); };
-  run_for(5 * mcu::host::kMs);
-  constexpr uint8_t kId = 200;
-  auto read_byte = [&](uint8_t address) {
-    uint8_t v = 0;
-    if (master.read(kId, address, 1, &v) != dxl::Result::kOk) throw std::runtime_error(elf + ": no answer");
-    return v;
-  };
+  ModuleOnBus m(vision_fw_edges_elf(), "vision_edges", stream, timing);
+  const std::string& elf = m.elf;
+  mcu::host::Scheduler& scheduler = m.scheduler;
+  host::Master& master = m.master;
+  simavr::AvrChip& chip = m.chip;
+  simavr::CameraPart& camera = m.camera;
+  simavr::PinMeter &busy = m.busy, &done = m.done;
+  constexpr uint8_t kId = ModuleOnBus::kId;
+  auto run_for = [&](mcu::host::Time t) { m.run_for(t); };
+  auto read_byte = [&](uint8_t address) { return m.read_byte(address); };
   // Return delay 0: the segments are read in the blanking after their frame.
   if (master.write_byte(kId, vision_fw::reg::return_delay_time, 0) != dxl::Result::kOk ||
       master.write_byte(kId, vision_fw::reg::edge_threshold, threshold) != dxl::Result::kOk || master.last_error() != 0 ||
