@@ -120,6 +120,19 @@ constexpr uint8_t kSagLifted = 8;   // this step's swing foot has been off the g
 constexpr uint8_t kSagFirst = 16;   // this step is the one the push came in
 constexpr uint8_t kSagBack = 32;    // pushed from the front: pitched back
 
+// The phase's bin of the sagittal catch's course (8 bins), phase in [0, 1]
+// (1, the wait for the strike, in the last bin); in Fix16 a shift.
+constexpr uint8_t kBins = 8;
+template <typename Real>
+inline uint8_t course_bin(Real phase) {
+  const int b = static_cast<int>(phase * Real(kBins));
+  return static_cast<uint8_t>(b < 0 ? 0 : (b >= kBins ? kBins - 1 : b));
+}
+inline uint8_t course_bin(Fix16 phase) {
+  const int32_t b = phase.raw >> 13;  // / (2^16 / 8)
+  return static_cast<uint8_t>(b < 0 ? 0 : (b >= kBins ? kBins - 1 : b));
+}
+
 inline Side other(Side s) { return s == Side::kLeft ? Side::kRight : Side::kLeft; }
 inline uint8_t index(Side s) { return s == Side::kLeft ? 0 : 1; }
 
@@ -127,9 +140,11 @@ inline uint8_t index(Side s) { return s == Side::kLeft ? 0 : 1; }
 
 template <typename Real>
 WalkEngine<Real>::WalkEngine(const WalkParameters<Real>& p)
-    : p_(p), v_{0, 0, 0}, gate_(0), crouched_(0), waited_(0), last_corners_(0), pushed_(0), caught_(0), sag_(0), tilt_{0, 0}, rate_{0, 0}, theta_rate_(0),
+    : p_(p), v_{0, 0, 0}, gate_(0), crouched_(0), waited_(0), swing_phase_(0), last_corners_(0), pushed_(0), caught_(0), sag_(0), course_steps_(0), tilt_{0, 0}, rate_{0, 0}, theta_rate_(0),
       ref_rate_(0), phase_for_{-1, -1, -1, -1, -1}, per_dt_(0), per_period_(0), per_swing_end_(1), phase_step_(0),
       crouch_step_(0), gate_step_(0), from_{}, last_{} {
+  static_assert(kCourseBins == kBins, "course_bin's bins");
+  for (uint8_t b = 0; b < kCourseBins; ++b) course_[b] = spread_[b] = 0;
   bump_.start();
   lift_.start();
   take_rates(WalkInput<Real>().dt);
@@ -222,13 +237,16 @@ void WalkEngine<Real>::exchange_legs(const WalkInput<Real>& in) {
   }
   for (uint8_t s = 0; s < 2; ++s) from_[s] = last_[s];
   state_.stance = other(state_.stance);
-  state_.phase = 0;
+  state_.phase = swing_phase_ = 0;
   bump_.start();
   lift_.start();
   waited_ = 0;
   last_corners_ = 0;
   ++state_.steps;
   if (pushed_ != 0) --pushed_;
+  // The course is learned over the steps of a walk; it arms once learned.
+  if (gate_ <= 0) course_steps_ = 0;
+  else if (course_steps_ < 255) ++course_steps_;
   caught_ = (caught_ & kCatchStance) ? kCatchOutward : 0;
   const uint8_t sag_left = sag_ & kSagSteps;  // the sagittal catch's steps: one done, the lift and first flags cleared
   sag_ = sag_left > 1 ? static_cast<uint8_t>((sag_left - 1) | (sag_ & kSagBack)) : 0;
@@ -241,7 +259,7 @@ void WalkEngine<Real>::phase_terms(PhaseTerms& t) {
   t.s = smooth_unit(phi);  // the phase is in [0, 1]
   t.rest_s = 1 - t.s;
   t.bump = BumpTable<Real>::kOn ? BumpTable<Real>::sine(phi) : bump_.sin;
-  Real swing_u = phi * per_swing_end_;
+  Real swing_u = swing_phase_ * per_swing_end_;  // the phase but for a hurried swing (sag_hurry)
   if (swing_u > 1) swing_u = 1;  // (the phase is never negative)
   t.swing_s = smooth_unit(swing_u);
   t.rest_swing_s = 1 - t.swing_s;
@@ -294,12 +312,33 @@ void WalkEngine<Real>::control(PhaseTerms& t) {
   const Real a = a_, theta_s = state_.theta_s;
   state_.theta_ref = -a + 2 * a * state_.phase;
   t.hold = 0;
-  if (p_.sag_tilt > 0 && gate_ >= 1) {
-    // The sagittal catch: the pitch ahead past sag_tilt, forward or back.
+  if (p_.sag_tilt > 0 && gate_ > 0) {
+    // The sagittal catch: the pitch ahead off the walk's own course at
+    // this phase by more than its level, forward or back.
     const Real ahead = tilt_[0] - t.lean + p_.sag_lead * rate_[0];
-    if ((sag_ & kSagSteps) == 0 && (ahead > p_.sag_tilt || ahead < -p_.sag_tilt)) {
+    Real deviation = ahead, level = p_.sag_tilt;
+    bool armed = true;
+    if (p_.sag_learn > 0) {
+      const uint8_t b = course_bin(state_.phase);
+      deviation = ahead - course_[b];
+      level += p_.sag_spread * spread_[b];
+      armed = course_steps_ >= kCourseWarm;
+      if ((sag_ & kSagSteps) == 0 && (caught_ & (kCatchStance | kCatchSwing)) == 0) {
+        // Learned while no catch runs, by at most the level: a push the
+        // catch misses moves the course and its spread only a little.
+        const Real d = km::clamp(deviation, -level, level);
+        course_[b] += p_.sag_learn * d;
+        spread_[b] += p_.sag_learn * (km::fabs(d) - spread_[b]);
+      }
+    }
+    state_.sag_deviation = deviation;
+    state_.sag_level = level;
+    // Not while the lateral catch takes a push from the side (its step
+    // and the one out after it): the trunk pitches in that catch too.
+    if (gate_ >= 1 && armed && (sag_ & kSagSteps) == 0 && caught_ == 0 && (deviation > level || deviation < -level)) {
       const uint8_t n = p_.sag_steps >= 3 ? 3 : (p_.sag_steps >= 2 ? 2 : 1);
-      sag_ = static_cast<uint8_t>((sag_ & kSagLifted) | kSagFirst | n | (ahead < 0 ? kSagBack : 0));
+      sag_ = static_cast<uint8_t>((sag_ & kSagLifted) | kSagFirst | n | (deviation < 0 ? kSagBack : 0));
+      ++state_.sag_catches;
     }
     if (sag_ & kSagSteps) {
       // The pattern's progress stopped by sag_hold: the reference (eqs.
@@ -399,8 +438,10 @@ void WalkEngine<Real>::control(PhaseTerms& t) {
     const Real toward = stance_left ? -ahead : ahead;
     // Walking sideways the body rocks further by the side step's angle.
     const Real level = p_.catch_tilt + km::fabs(b_);
+    const uint8_t was = caught_;
     if (toward > level && !(caught_ & kCatchOutward)) caught_ |= kCatchStance;
     if (toward < -level) caught_ |= kCatchSwing;
+    if ((caught_ & (kCatchStance | kCatchSwing)) != (was & (kCatchStance | kCatchSwing))) ++state_.side_catches;
     if (caught_ & kCatchStance) clearance = 0;  // the swing foot straight down
     if (caught_ & (kCatchSwing | kCatchOutward)) t.side_step += stance_left ? -p_.catch_step : p_.catch_step;
   }
@@ -489,12 +530,24 @@ void WalkEngine<Real>::step(const WalkInput<Real>& in, WalkOutput<Real>& out) {
   const bool swing_contact = corners >= 3 || (corners >= 2 && last_corners_ >= 2);
   last_corners_ = corners;
   if (corners == 0 && p_.sag_tilt > 0) sag_ |= kSagLifted;
+  // Caught by the sagittal catch the swing hurries (sag_hurry): the
+  // capture step lands sooner; the stance leg keeps the pattern's pace.
+  const bool hurried = (sag_ & kSagSteps) != 0 && p_.sag_hurry > 0;
   state_.phase += phase_step_;
+  swing_phase_ += hurried ? phase_step_ + phase_step_ * p_.sag_hurry : phase_step_;
   if (!BumpTable<Real>::kOn) {
     bump_.advance();
-    const bool swung = state_.phase * per_swing_end_ >= 1;
-    if (swung) lift_.stop();
-    else lift_.advance();
+    const Real swing_u = swing_phase_ * per_swing_end_;
+    if (swing_u >= 1) {
+      lift_.stop();
+    } else if (hurried) {
+      // Not the fixed turn: taken anew at the hurried swing's phase (the
+      // host's double engine; Fix16's are a table).
+      lift_.sin = km::sin(Real(km::kPi) * swing_u);
+      lift_.cos = km::cos(Real(km::kPi) * swing_u);
+    } else {
+      lift_.advance();
+    }
   }
   if (state_.phase >= 1) {
     state_.phase = 1;

@@ -89,27 +89,47 @@ struct WalkParameters {
   // 0.45 m/s walk and the sideways steps do not (docs/walking.md).
   Real capture_pitch = Real(0);  // rad of landing per rad/s of stance angle rate error (s)
   Real capture_max = Real(0.25);   // rad
-  // Beyond the thesis, off by default: the sagittal catch (docs/walking.md).
-  // A trunk whose pitch sag_lead s ahead (pitch - lean + sag_lead x its
-  // rate) is past sag_tilt (rad) either way is pushed from the front or
-  // from behind (the push, on the trunk above the COM, turns it): for this
-  // step and sag_steps - 1 more, the swing foot lands at the capture point
-  // (the landing -A minus sag_gain x (theta_s' - 2A/T) / omega_0, at most
-  // sag_max either way) in the world's frame (the trunk's pitch taken off),
-  // the stance leg follows the measured stance angle by sag_hold (0 = the
+  // Beyond the thesis: the sagittal catch (docs/walking.md), on by default.
+  // The trigger is phase-relative: the trunk's pitch sag_lead s ahead
+  // (pitch - lean + sag_lead x its rate) against the walk's own course at
+  // this phase of the step. The course (the mean of that pitch ahead) and
+  // its spread (the mean absolute deviation from it) are learned online in
+  // kCourseBins bins of the phase, each cycle's bin moving by sag_learn of
+  // the deviation (clipped to the trigger's level, so a missed push moves
+  // them little; not while a catch, sagittal or lateral, runs). A
+  // deviation past sag_tilt + sag_spread x the bin's spread either way is
+  // a push from the front (pitched back of the course) or from behind (the
+  // push, on the trunk above the COM, turns it first); armed once the
+  // course has been learned over kCourseWarm steps of this walk, and not
+  // while the lateral catch takes a push (its step and the one out after
+  // it). sag_learn 0 is the absolute trigger of before (the course and the
+  // spread stay 0: the pitch ahead itself past sag_tilt; it was
+  // sag_tilt=0.33 with sag_lead=0.15, off by default: the 0.45 m/s walk's
+  // own pitching reached it). Caught, for this step and sag_steps - 1
+  // more, the swing foot lands at the capture point (the landing -A minus
+  // sag_gain x (theta_s' - 2A/T) / omega_0, at most sag_max either way) in
+  // the world's frame (sag_pitch of the trunk's pitch taken off), the
+  // stance leg follows the measured stance angle by sag_hold (0 = the
   // pattern's -A..A; 1 = the pattern's progress stopped, the trunk held
   // upright over the stance leg), the swing foot's lift kept by
-  // sag_clearance, and the step ends at the swing foot's strike at any
-  // phase once it has been off the ground. sag_tilt 0 = off (0.33 walks:
-  // docs/walking.md); the rest are a small grid's on the push matrix.
-  Real sag_tilt = Real(0);
-  Real sag_lead = Real(0.15);      // s
+  // sag_clearance, the swing hurried by sag_hurry (0: tried, not kept),
+  // and the step ends at the swing foot's strike at any phase once it has
+  // been off the ground. sag_tilt 0 = off. The trigger's four values are
+  // those that take no catch in the walks of docs/walking.md's table nor in
+  // the attacker's ten matches but at a fall, and catch a 2 N s push from
+  // the front or behind within 0.01-0.1 s (a replay of logged walks, then
+  // the push matrix); the response's are the small grid's of before.
+  Real sag_tilt = Real(0.12);      // rad past sag_spread x the bin's spread
+  Real sag_spread = Real(4);       // the bin's mean absolute deviations on top of sag_tilt
+  Real sag_learn = Real(0.2);      // the bin's share of its deviation a cycle (0 = the absolute trigger)
+  Real sag_lead = Real(0.1);       // s
   Real sag_gain = Real(0.5);       // 1 = the capture point, (v / omega_0)
   Real sag_max = Real(0.35);       // rad
   Real sag_hold = Real(0.25);
   Real sag_clearance = Real(0);    // pushed from the front only, the step the push came in
   Real sag_steps = Real(2);
   Real sag_pitch = Real(0.5);      // the share of the trunk's pitch taken off the landing (1 = the pelvis's)
+  Real sag_hurry = Real(0);        // the swing this much faster while caught (1 = twice: a rapid capture step)
   // ... and sideways: past a dead band of the roll rate (the sway's own
   // rocking), the swing foot lands out to the side the body rolls to, far
   // out (capture_roll_max) when that is away from the stance foot, little
@@ -191,12 +211,18 @@ struct WalkState {
   Real theta_s, theta_ref, beta;  // measured (predicted) and reference stance angles
   Real ankle_offset, stance_change, swing_landing, clearance;
   Real vx, vy, vyaw, gate;
+  Real sag_deviation, sag_level;  // the sagittal catch's trigger: the pitch ahead less the course, its level
   uint32_t steps;
+  uint16_t sag_catches, side_catches;  // the catches taken (the sagittal and the lateral), wrapping
 };
 
 template <typename Real>
 class WalkEngine {
  public:
+  // The sagittal catch's learned course of the pitch over a step: bins of
+  // the phase, and the steps of a walk it is learned over before it arms.
+  static constexpr uint8_t kCourseBins = 8;
+  static constexpr uint8_t kCourseWarm = 6;
   explicit WalkEngine(const WalkParameters<Real>& p = WalkParameters<Real>());
 
   // Clamped to the parameters' max_v* as it is set.
@@ -235,14 +261,20 @@ class WalkEngine {
   Real gate_;          // stepping amplitude 0..1
   Real crouched_;      // 0 standing straight .. 1 at the crouch
   Real waited_;        // s at phase 1 waiting for the strike
+  Real swing_phase_;   // the swing's own phase: the step's, but hurried by the sagittal catch (sag_hurry)
   uint8_t last_corners_;  // swing sole corners down in the last reading
   uint8_t pushed_;        // steps left of the push reflex (push_tilt), in last_corners_'s padding
   uint8_t caught_;        // the lateral catch's flags (kCatch*), in the same padding
   uint8_t sag_;           // the sagittal catch: steps left (low bits), kSagLifted
+  uint8_t course_steps_;  // the steps of this walk the course has been learned over (to 255)
   Real leg_length_;    // m, hip to ankle at the crouch
   Real inverse_length_;  // 1 / m
   Real inverse_omega_;   // s, 1 / omega_0 = sqrt(l / g): the capture point's time constant
   Real tilt_[2];       // the last trunk pitch and roll from the IMU (rad)
+  // The walk's own pitch ahead (pitch - lean + sag_lead x rate) at each
+  // phase bin: its mean and its mean absolute deviation (the sagittal
+  // catch's trigger; 64 bytes in Fix16).
+  Real course_[kCourseBins], spread_[kCourseBins];
   Real rate_[2];       // and its rates (rad/s)
   Real theta_rate_;    // rad/s, the stance angle's (the predictor's slope)
   Real ref_rate_;      // rad/s, the reference's: 2 A / T

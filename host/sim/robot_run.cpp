@@ -55,11 +55,14 @@ const char* const kWalkColumns[] = {"walk_phase", "walk_stance_left", "walk_thet
                                     "left_foot_x_m", "left_foot_y_m", "right_foot_x_m", "right_foot_y_m",
                                     "com_along_m", "left_foot_along_m", "right_foot_along_m",
                                     "walk_energy_error", "walk_step_length_m", "walk_step_foot_height_m",
-                                    "imu_pitch_rate_dps", "imu_roll_rate_dps"};
+                                    "imu_pitch_rate_dps", "imu_roll_rate_dps", "walk_sag_deviation_deg",
+                                    "walk_sag_level_deg", "walk_sag_catches", "walk_side_catches"};
 
 const char* const kPlayColumns[] = {"ekf_x_m",  "ekf_y_m",       "ekf_theta_deg", "ball_x_m",     "ball_y_m",
                                     "ball_known", "model_ball_x_m", "model_ball_y_m", "role",        "behaviour",
-                                    "motion",     "walk_vx_mps",    "walk_vyaw_rps"};
+                                    "motion",     "walk_vx_mps",    "walk_vyaw_rps", "walk_phase", "walk_stance_left",
+                                    "imu_pitch_rate_dps", "imu_roll_rate_dps", "walk_sag_deviation_deg",
+                                    "walk_sag_level_deg", "walk_sag_catches", "walk_side_catches"};
 
 std::vector<std::string> log_columns(const world::Robot& robot) {
   std::vector<std::string> c = {"time_s",          "trunk_x_m",       "trunk_y_m",         "trunk_z_m",
@@ -193,6 +196,7 @@ int run_robot(const Options& options, RobotRunResult* result) {
   for (int i = 0; i < 3; ++i) r.start[i] = o.start[i];
   for (int i = 0; i < 2; ++i) r.ball_start[i] = o.ball[i];
   uint32_t steps_seen = 0;
+  uint16_t sag_seen = 0, side_seen = 0;  // the engine's catch counters last period
   double step_length = 0, step_foot_height = 0;  // the last step's, and its new stance foot's height then
   double foot_rest_z[2] = {0, 0};                // each foot body's height standing at the start
   for (int foot = 0; foot < 2; ++foot)
@@ -246,6 +250,17 @@ int run_robot(const Options& options, RobotRunResult* result) {
     for (RobotRunResult::PushResult& p : r.pushes)
       if (t >= p.time_s && t <= p.time_s + 2.0) p.max_tilt_deg = std::max(p.max_tilt_deg, tilt);
     uint8_t contacts = robot.foot_contact_bits();
+    if (walker || player) {
+      // The catches taken this period (a counter below the last: the engine
+      // started afresh; the counters wrap at 2^16).
+      const walk::WalkState<double>& w = walker ? walker->state() : player->walk_state();
+      if (player || !r.fell) {  // the walk's until its fall, the attacker's through its falls
+        r.sag_catches += static_cast<uint16_t>(w.sag_catches - (w.sag_catches >= sag_seen ? sag_seen : 0));
+        r.side_catches += static_cast<uint16_t>(w.side_catches - (w.side_catches >= side_seen ? side_seen : 0));
+      }
+      sag_seen = w.sag_catches;
+      side_seen = w.side_catches;
+    }
     if (walker && walker->state().steps != steps_seen) {
       // An exchange of the legs this period: the step just made (fig. 7.13).
       const walk::WalkState<double>& w = walker->state();
@@ -310,6 +325,10 @@ int run_robot(const Options& options, RobotRunResult* result) {
         row.push_back(step_foot_height);
         row.push_back(reading.imu_pitch_rate_dps);
         row.push_back(reading.imu_roll_rate_dps);
+        row.push_back(w.sag_deviation * kDeg);
+        row.push_back(w.sag_level * kDeg);
+        row.push_back(w.sag_catches);
+        row.push_back(w.side_catches);
       }
       if (player) {
         const ::world::WorldModel& w = player->world_model();
@@ -321,6 +340,11 @@ int run_robot(const Options& options, RobotRunResult* result) {
                          double(csbp::behaviour_status(player->planner().behaviour).scenario),
                          double(csbp::motion_status(player->planner().motion).scenario),
                          player->walk_state().vx, player->walk_state().vyaw})
+          row.push_back(v);
+        const walk::WalkState<double>& ws = player->walk_state();
+        for (double v : {ws.phase, ws.stance == walk::Side::kLeft ? 1.0 : 0.0, reading.imu_pitch_rate_dps,
+                         reading.imu_roll_rate_dps, ws.sag_deviation * kDeg, ws.sag_level * kDeg, double(ws.sag_catches),
+                         double(ws.side_catches)})
           row.push_back(v);
       }
       log.row(row);
@@ -458,6 +482,8 @@ int run_robot(const Options& options, RobotRunResult* result) {
     s.number("mean_lateral_speed_mps", r.mean_lateral_speed_mps);
     s.number("mean_yaw_rate_rps", r.mean_yaw_rate_rps);
     s.number("walk_steps", r.steps);
+    s.number("walk_sag_catches", r.sag_catches);
+    s.number("walk_side_catches", r.side_catches);
     if (walker) {
       // Fig. 7.13: the steps' mean length, their asymmetry (the mean change
       // from one step to the next), the steps under half the mean (not a

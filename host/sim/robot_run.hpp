@@ -30,6 +30,9 @@ struct RobotRunResult {
   };
   std::vector<PushResult> pushes;
   uint32_t steps = 0;            // the walking engine's steps
+  // The catches the engine took over the run (the sagittal and the lateral
+  // catch; the attacker's engine starts afresh after each stand-up: summed).
+  uint32_t sag_catches = 0, side_catches = 0;
   // --controller walk: each step's length from kMeasureFromS to the fall, m
   // along the trunk's heading from the old stance foot to the new one (the
   // swing foot that just came down) at the exchange of the legs; and the

@@ -39,6 +39,8 @@ const NamedParameter kNamed[] = {
     {"capture_pitch", &walk::WalkParameters<double>::capture_pitch},
     {"capture_max", &walk::WalkParameters<double>::capture_max},
     {"sag_tilt", &walk::WalkParameters<double>::sag_tilt},
+    {"sag_spread", &walk::WalkParameters<double>::sag_spread},
+    {"sag_learn", &walk::WalkParameters<double>::sag_learn},
     {"sag_lead", &walk::WalkParameters<double>::sag_lead},
     {"sag_gain", &walk::WalkParameters<double>::sag_gain},
     {"sag_max", &walk::WalkParameters<double>::sag_max},
@@ -46,6 +48,7 @@ const NamedParameter kNamed[] = {
     {"sag_clearance", &walk::WalkParameters<double>::sag_clearance},
     {"sag_steps", &walk::WalkParameters<double>::sag_steps},
     {"sag_pitch", &walk::WalkParameters<double>::sag_pitch},
+    {"sag_hurry", &walk::WalkParameters<double>::sag_hurry},
     {"capture_roll", &walk::WalkParameters<double>::capture_roll},
     {"capture_roll_band", &walk::WalkParameters<double>::capture_roll_band},
     {"capture_roll_max", &walk::WalkParameters<double>::capture_roll_max},
@@ -186,8 +189,10 @@ bool walk_parameters(const std::string& off, const std::string& set, walk::WalkP
     return false;
   }
   if (!(p.sag_tilt >= 0) || !(p.sag_lead >= 0) || !(p.sag_max >= 0) || !(p.sag_hold >= 0 && p.sag_hold <= 1) ||
-      !(p.sag_clearance >= 0 && p.sag_clearance <= 1) || !(p.sag_steps >= 1 && p.sag_steps <= 3)) {
-    error = "--walk-set: sag_tilt, sag_lead and sag_max not negative, sag_hold and sag_clearance 0 to 1, sag_steps 1 to 3";
+      !(p.sag_clearance >= 0 && p.sag_clearance <= 1) || !(p.sag_steps >= 1 && p.sag_steps <= 3) ||
+      !(p.sag_spread >= 0) || !(p.sag_learn >= 0 && p.sag_learn <= 1) || !(p.sag_hurry >= 0 && p.sag_hurry <= 3)) {
+    error = "--walk-set: sag_tilt, sag_spread, sag_lead and sag_max not negative, sag_learn, sag_hold and sag_clearance "
+            "0 to 1, sag_hurry 0 to 3, sag_steps 1 to 3";
     return false;
   }
   return true;

@@ -150,7 +150,8 @@ TEST(WalkRobot, TheUprightLandingCatchesASidePushFromTheRight) {
 // (width 0.15 rad, fig. 8.1's opening angle) and the lateral catch. 2 N s
 // to the robot's left in a left stance (towards the stance foot: the
 // narrow walk's hardest side) and to its right, at 0.3 m/s; without them
-// (width=0,catch_tilt=0, the defaults before) the robot falls under both.
+// and the sagittal catch (width=0,catch_tilt=0,sag_tilt=0, the defaults
+// before them) the robot falls under both.
 host::RobotRunResult pushed_sideways(const std::string& walk_set, double time_s, double impulse_ns) {
   host::Options o = walk(0.3, 0, 0, 7.5);
   o.walk_set = walk_set;
@@ -164,7 +165,7 @@ host::RobotRunResult pushed_sideways(const std::string& walk_set, double time_s,
 TEST(WalkRobot, TheDefaultsSurviveSidePushesTheNarrowWalkWithoutTheCatchDoesNot) {
   for (double impulse : {2.0, -2.0}) {
     const double t = impulse > 0 ? 5.05 : 5.15;  // both in the left stance from 5.0 s
-    host::RobotRunResult narrow = pushed_sideways("width=0,catch_tilt=0", t, impulse);
+    host::RobotRunResult narrow = pushed_sideways("width=0,catch_tilt=0,sag_tilt=0", t, impulse);
     EXPECT_TRUE(narrow.fell) << impulse << " N s: the narrow walk without the catch falls";
     EXPECT_GE(narrow.fell_at_s, t);
     host::RobotRunResult r = pushed_sideways("", t, impulse);
@@ -174,16 +175,17 @@ TEST(WalkRobot, TheDefaultsSurviveSidePushesTheNarrowWalkWithoutTheCatchDoesNot)
   }
 }
 
-// The sagittal catch (--walk-set sag_tilt=0.33,... off by default:
+// The sagittal catch with the absolute trigger it had before (--walk-set
+// sag_learn=0,sag_tilt=0.33,sag_lead=0.15: the pitch ahead itself past 0.33 rad;
 // docs/walking.md): 2 N s from the front (along the robot's -x) at 0.3
 // m/s, a spike in a left stance at 5.1 s and at 5.0 s at the step's
-// start; the defaults fall under both (from the front they never stood).
-// And a hand's push, the same 2 N s over 0.1 s (--push 5.1:-2,0,0:robot:0.1).
+// start; without the catch the robot falls under both (from the front it
+// never stood).
 TEST(WalkRobot, TheSagittalCatchSurvivesAPushFromTheFrontTheDefaultsDoNot) {
   // On the narrow walk without the lateral catch (the defaults before it,
   // which fall under both; the feet apart survive the one at 5.1 s).
-  const char* kNarrow = "width=0,catch_tilt=0";
-  const char* kSag = "width=0,catch_tilt=0,sag_tilt=0.33,sag_clearance=0,sag_gain=0.5,sag_hold=0.25,sag_pitch=0.5";
+  const char* kNarrow = "width=0,catch_tilt=0,sag_tilt=0";
+  const char* kSag = "width=0,catch_tilt=0,sag_learn=0,sag_tilt=0.33,sag_lead=0.15,sag_clearance=0,sag_gain=0.5,sag_hold=0.25,sag_pitch=0.5";
   for (double t : {5.0, 5.1}) {
     for (const char* walk_set : {kNarrow, kSag}) {
       host::Options o = walk(0.3, 0, 0, 7.5);
@@ -203,6 +205,43 @@ TEST(WalkRobot, TheSagittalCatchSurvivesAPushFromTheFrontTheDefaultsDoNot) {
         EXPECT_TRUE(r.pushes[0].survived) << "at " << t << " s: fell at " << r.fell_at_s << " s";
         EXPECT_GT(r.pushes[0].max_tilt_deg, 5.0);  // it was a push
       }
+    }
+  }
+}
+
+// The sagittal catch on by default, its trigger the pitch's deviation from
+// the walk's own course at that phase of the step (learned over the last
+// steps): at 0.45 m/s, where the walk's own pitching reached the absolute
+// trigger's level (sag_learn=0,sag_tilt=0.33,sag_lead=0.15 fell on seed 3), it takes no
+// catch in 20 s, nor does the lateral one; and 2 N s from the front at
+// 5.0 s, at 0.3 m/s in a left stance at phase 0.44, which the defaults
+// before it fell under (sag_tilt=0), is caught and survived.
+TEST(WalkRobot, TheSagittalCatchIsOnByDefaultTakesNoStepOfTheFastWalkAndAPushFromTheFront) {
+  host::RobotRunResult fast;
+  ASSERT_EQ(host::run_robot(walk(0.45, 0, 0, 20.0), &fast), 0);
+  EXPECT_FALSE(fast.fell) << "at " << fast.fell_at_s << " s";
+  EXPECT_GT(fast.mean_speed_mps, 0.35);
+  EXPECT_EQ(fast.sag_catches, 0u) << "no catch of the walk's own pitching";
+  EXPECT_EQ(fast.side_catches, 0u);
+  for (const char* walk_set : {"sag_tilt=0", ""}) {
+    host::Options o = walk(0.3, 0, 0, 7.5);
+    o.walk_set = walk_set;
+    host::PushSpec push;
+    push.time_s = 5.0;
+    push.impulse[0] = -2.0;
+    push.robot_frame = true;
+    o.pushes.push_back(push);
+    host::RobotRunResult r;
+    ASSERT_EQ(host::run_robot(o, &r), 0);
+    ASSERT_EQ(r.pushes.size(), 1u);
+    if (*walk_set) {
+      EXPECT_TRUE(r.fell) << "without the catch the push fells it";
+      EXPECT_GE(r.fell_at_s, 5.0);
+      EXPECT_EQ(r.sag_catches, 0u);
+    } else {
+      EXPECT_TRUE(r.pushes[0].survived) << "fell at " << r.fell_at_s << " s";
+      EXPECT_GE(r.sag_catches, 1u) << "the catch took it";
+      EXPECT_GT(r.pushes[0].max_tilt_deg, 5.0);  // it was a push
     }
   }
 }

@@ -334,7 +334,7 @@ TEST(WalkEngine, TheSagittalCatchLandsTheSwingFootBehindAndEndsTheStepAtTheStrik
   EXPECT_GT(off.knee_after, p.crouch + 0.1) << "off: the swing leg still lifted";
   EXPECT_GT(off.phase_ended, p.sync.min_phase - 0.04) << "off: no early end";
   const SagCaught on = pitch_in_a_left_stance(0.25, -0.2);
-  // Pitched back 0.2 rad (0.2 + 0.15 x 0.6 ahead): sag_pitch 0.5 of the
+  // Pitched back 0.2 rad (0.2 + 0.1 x 0.6 ahead, the course 0): sag_pitch 0.5 of the
   // 0.2 rad of pitch taken off and the capture point's offset behind (no
   // stance angle rate here against the pattern's 2A/T 0.86 rad/s: sag_gain
   // 0.5 x 0.86 rad/s / omega_0 0.15 s, 0.066 rad).
@@ -343,13 +343,89 @@ TEST(WalkEngine, TheSagittalCatchLandsTheSwingFootBehindAndEndsTheStepAtTheStrik
   EXPECT_NEAR(on.knee_after, p.crouch, 0.02) << "the swing foot down to the crouch, no clearance";
   ASSERT_GE(on.phase_ended, 0.0);
   EXPECT_LT(on.phase_ended, 0.48) << "the strike ended the step before sync_min_phase";
-  // Short of sag_tilt (0.1 + 0.15 x 0.3 ahead) it is no push.
+  // Short of sag_tilt (0.1 + 0.1 x 0.3 ahead) it is no push.
   EXPECT_GT(pitch_in_a_left_stance(0.25, -0.1).phase_ended, p.sync.min_phase - 0.04);
   // Pitched forward (a push from behind): the landing 0.2 rad further
   // ahead (half the pitch's difference), the swing foot's lift kept.
   const SagCaught ahead = pitch_in_a_left_stance(0.25, 0.2);
   EXPECT_NEAR(on.landing - ahead.landing, 0.2, 0.01);
   EXPECT_GT(ahead.knee_after, p.crouch + 0.1);
+}
+
+// The sagittal catch's trigger is the pitch's deviation from the walk's
+// own course at that phase of the step, learned online (sag_learn): a walk
+// whose trunk pitches 0.1 rad forward and back once a step (2.3 rad/s at
+// most; ahead by the absolute trigger's 0.15 s of it, 0.36 rad at its
+// extremes: past that trigger's 0.33, which takes a catch in most steps of
+// it) takes no catch in 20 s; a push on top of it (0.15 rad and 1.5 rad/s
+// back at phase 0.3 of a left stance) is caught within two cycles, from
+// the front.
+struct CourseRun {
+  uint16_t catches_before;  // over the 20 s walk, before the push
+  uint16_t catches_after;   // in the 0.1 s from the push on
+  int cycles_to_catch;      // from the push (-1: none)
+  double landing_change;    // the swing landing 0.05 s after the push, less the one before it (rad, + = back)
+};
+CourseRun walk_with_a_pitching_trunk(const walk::WalkParameters<double>& p) {
+  walk::WalkEngine<double> engine(p);
+  engine.set_command({0.3, 0, 0});
+  walk::WalkInput<double> in;
+  in.imu_valid = true;
+  walk::WalkOutput<double> o{};
+  const double two_pi = 2 * 3.14159265358979323846, period = p.step_period;
+  CourseRun r{0, 0, -1, 0};
+  int since = -1;
+  double before = 0;
+  for (int k = 0; k < 2600; ++k) {
+    const walk::WalkState<double>& st = engine.state();
+    // The walk's own pitch, a function of the phase (the engine's clock).
+    const double phase = st.phase;
+    in.trunk_pitch = 0.1 * std::sin(two_pi * phase);
+    in.pitch_rate = 0.1 * two_pi / period * std::cos(two_pi * phase);
+    if (since < 0 && k > 2000 && st.stance == Side::kLeft && phase > 0.3 && phase < 0.34) {
+      since = 0;
+      r.catches_before = st.sag_catches;
+      before = st.swing_landing;
+    }
+    if (since >= 0 && since < 10) {  // the push: back 0.15 rad and 1.5 rad/s on top, for 0.1 s
+      in.trunk_pitch -= 0.15;
+      in.pitch_rate -= 1.5;
+    }
+    engine.step(in, o);
+    if (since >= 0) {
+      if (r.cycles_to_catch < 0 && engine.state().sag_catches != r.catches_before) r.cycles_to_catch = since + 1;
+      if (since == 4) r.landing_change = engine.state().swing_landing - before;
+      if (since == 9) {
+        r.catches_after = static_cast<uint16_t>(engine.state().sag_catches - r.catches_before);
+        break;
+      }
+      ++since;
+    }
+  }
+  return r;
+}
+
+TEST(WalkEngine, TheSagittalCatchTriggersOnThePitchOffTheWalksOwnCourse) {
+  walk::WalkParameters<double> p = open_loop();  // steps of exactly step_period: the phase is the clock
+  const CourseRun learned = walk_with_a_pitching_trunk(p);
+  EXPECT_EQ(learned.catches_before, 0u) << "the walk's own pitching is no push";
+  EXPECT_EQ(learned.catches_after, 1u);
+  EXPECT_GE(learned.cycles_to_catch, 1);
+  EXPECT_LE(learned.cycles_to_catch, 2) << "caught within two cycles of the push";
+  // From the front: the landing behind the one before by the capture
+  // point's offset and half the pitch (sag_pitch 0.5) at least.
+  EXPECT_GT(learned.landing_change, 0.05);
+
+  walk::WalkParameters<double> absolute = p;  // the trigger before: the pitch 0.15 s ahead itself past 0.33
+  absolute.sag_learn = 0;
+  absolute.sag_tilt = 0.33;
+  absolute.sag_lead = 0.15;
+  EXPECT_GT(walk_with_a_pitching_trunk(absolute).catches_before, 20u) << "the absolute trigger takes the walk's own pitch";
+
+  walk::WalkParameters<double> off = p;
+  off.sag_tilt = 0;
+  const CourseRun none = walk_with_a_pitching_trunk(off);
+  EXPECT_EQ(none.catches_before + none.catches_after, 0u) << "sag_tilt 0: off";
 }
 
 // The width (on by default) comes and goes through the steps: none while
