@@ -15,23 +15,28 @@ SIM_QUIET := grep -av '^Loaded\|^skipping'
 # analysis instead (host/analysis, tools/walking_models.cpp,
 # docs/walking_models.md): its PNG, CSV and JSON in build/sim/.
 MODEL_SCENARIOS := frontal walker ode_walker models
-# make sim SCENARIO=walk|walk_open|walk_push: the walking engine on the robot
-# (docs/walking.md), its summary, log and plots (walk_com_feet.png,
-# walk_stance_angle.png, walk_leg_length.png, walk_energy.png,
-# walk_steps.png) in build/sim/<scenario>/:
-#   walk       --vx 0.45 for 20 s, every controller on (fig. 7.9)
-#   walk_open  the same with the step timing open loop (fig. 7.8)
-#   walk_push  --vx 0.3 and a 2 N s burst from behind at 5 s (fig. 7.12)
+# make sim SCENARIO=walk|walk_open|...: the walking engine on the robot
+# (docs/walking.md, "Figures"), its summary, log and plots (walk_com_feet.png,
+# walk_com_lag.png, walk_stance_angle.png, walk_leg_length.png,
+# walk_energy.png, walk_steps.png) in build/sim/<scenario>/:
+#   walk       --vx 0.45 for 20 s, the default walk (figs. 7.9, 7.10, 7.14)
+#   walk_open  the same for 25 s with the step timing open loop (fig. 7.8:
+#              it falls over backwards at 19.9 s)
+#   walk_push  --vx 0.3 and a 2 N s burst from behind at 5 s, eq. 7.29 alone
+#              answering it: the catches off (sag_tilt=0,catch_tilt=0; fig.
+#              7.12)
 #   walk_energy  the same with the energy-feedback step length control
-#              (--walk-set step_control=energy, fig. 7.11; walk_energy.png)
-#   walk_const_step  eq. 7.29 in full with a constant step time (no contact
-#              sync): fig. 7.13's deficiencies (walk_steps.png, the summary's
-#              steps_unlanded and step_length_change_mean_m)
+#              (step_control=energy, fig. 7.11; walk_energy.png)
+#   walk_const_step  --vx 0.3 for 10 s, eq. 7.29 in full with a constant
+#              step time (no contact sync) on the narrow walk
+#              (width=0,catch_tilt=0): fig. 7.13's deficiencies (walk_steps.png,
+#              the summary's steps_unlanded and step_length_change_mean_m)
+#   walk_step_sync  the same with the contact sync: fig. 7.13's remedy
 #   walk_push_matrix  tools/walk_push_matrix.sh: 2 and 4 N s from four sides
 #              at five phases, survived/total per impulse (WALK_SET=... adds
 #              --walk-set, e.g. upright=0.5,push_tilt=0.14; PUSH_FRAME=robot
 #              pushes along the robot's heading, not the field's axes)
-WALK_SCENARIOS := walk walk_open walk_push walk_energy walk_const_step
+WALK_SCENARIOS := walk walk_open walk_push walk_energy walk_const_step walk_step_sync
 # make sim SCENARIO=penalty|play_seeds: the attacker (docs/playing.md)
 #   penalty     the ball on the penalty mark (1.8 m before the yellow goal,
 #               KidSize 2009), the robot 0.6 m behind it facing the goal; the
@@ -57,10 +62,11 @@ keeper.args = --match keeper --seed $(SEED) --duration 120
 SEED ?= 1
 play.args := --controller attacker --seed $(SEED) --duration 120
 walk.args := --vx 0.45 --duration 20
-walk_open.args := --vx 0.45 --duration 20 --walk-off sync
-walk_push.args := --vx 0.3 --duration 10 --push 5:2,0,0
-walk_energy.args := --vx 0.3 --duration 10 --push 5:2,0,0 --walk-set step_control=energy
-walk_const_step.args := --vx 0.3 --duration 10 --walk-off sync --walk-set step_gain=1
+walk_open.args := --vx 0.45 --duration 25 --walk-off sync
+walk_push.args := --vx 0.3 --duration 10 --push 5:2,0,0 --walk-set sag_tilt=0,catch_tilt=0
+walk_energy.args := --vx 0.3 --duration 10 --push 5:2,0,0 --walk-set step_control=energy,sag_tilt=0,catch_tilt=0
+walk_const_step.args := --vx 0.3 --duration 10 --walk-off sync --walk-set step_gain=1,width=0,catch_tilt=0
+walk_step_sync.args := --vx 0.3 --duration 10 --walk-set step_gain=1,width=0,catch_tilt=0
 ifeq ($(SCENARIO),walk_push_matrix)
 sim: deps
 	@$(MAKE) --no-print-directory -j$(JOBS) $(BUILD)/host/robot_sim

@@ -136,12 +136,23 @@ bool plot_csv(const std::string& csv, const std::string& dir, const std::vector<
   const std::string data = gnuplot_quoted(csv);
   for (const Plot& p : plots) {
     if (p.series.empty()) continue;  // "plot" with nothing is an error
-    std::fprintf(f, "set output %s\nset title %s\nset ylabel %s\nplot ",
+    std::fprintf(f, "set output %s\nset title %s\nset ylabel %s\n",
                  gnuplot_quoted(dir + "/" + p.name + ".png").c_str(), gnuplot_quoted(p.title).c_str(),
                  gnuplot_quoted(p.ylabel).c_str());
-    for (std::size_t i = 0; i < p.series.size(); ++i)
-      std::fprintf(f, "%s%s using 1:%d with lines title %s", i ? ", " : "", data.c_str(), p.series[i].first,
-                   gnuplot_quoted(p.series[i].second).c_str());
+    if (p.to_s > p.from_s)
+      std::fprintf(f, "set xrange [%g:%g]\n", p.from_s, p.to_s);
+    else
+      std::fprintf(f, "set xrange [*:*]\n");
+    std::fprintf(f, "plot ");
+    for (std::size_t i = 0; i < p.series.size(); ++i) {
+      const Plot::Series& s = p.series[i];
+      if (s.scale == 1)
+        std::fprintf(f, "%s%s using 1:%d with lines title %s", i ? ", " : "", data.c_str(), s.column,
+                     gnuplot_quoted(s.legend).c_str());
+      else
+        std::fprintf(f, "%s%s using 1:($%d*%g) with lines title %s", i ? ", " : "", data.c_str(), s.column, s.scale,
+                     gnuplot_quoted(s.legend).c_str());
+    }
     std::fprintf(f, "\n");
   }
   std::fclose(f);

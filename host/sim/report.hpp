@@ -40,10 +40,16 @@ class CsvLog {
 // One PNG per plot: columns (1-based, against column 1) of `csv` into
 // `dir`/`name`.png through gnuplot. False with `error` when gnuplot fails.
 struct Plot {
+  struct Series {
+    int column;
+    std::string legend;
+    double scale = 1;  // the column's values times this
+  };
   std::string name;
   std::string title;
   std::string ylabel;
-  std::vector<std::pair<int, std::string>> series;  // column, legend
+  std::vector<Series> series;
+  double from_s = 0, to_s = 0;  // the time axis's range; both 0: the whole run
 };
 // A gnuplot single-quoted string: a quote inside is doubled.
 std::string gnuplot_quoted(const std::string& text);

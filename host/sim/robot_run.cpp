@@ -56,7 +56,8 @@ const char* const kWalkColumns[] = {"walk_phase", "walk_stance_left", "walk_thet
                                     "com_along_m", "left_foot_along_m", "right_foot_along_m",
                                     "walk_energy_error", "walk_step_length_m", "walk_step_foot_height_m",
                                     "imu_pitch_rate_dps", "imu_roll_rate_dps", "walk_sag_deviation_deg",
-                                    "walk_sag_level_deg", "walk_sag_catches", "walk_side_catches"};
+                                    "walk_sag_level_deg", "walk_sag_catches", "walk_side_catches",
+                                    "feet_mean_along_m", "com_ahead_of_feet_mm"};
 
 const char* const kPlayColumns[] = {"ekf_x_m",  "ekf_y_m",       "ekf_theta_deg", "ball_x_m",     "ball_y_m",
                                     "ball_known", "model_ball_x_m", "model_ball_y_m", "role",        "behaviour",
@@ -187,6 +188,13 @@ int run_robot(const Options& options, RobotRunResult* result) {
     r.pushes.push_back(pr);
   }
   HeadingOdometry odometry;
+  // Each push's 2 s before and after (fig. 7.12's speed and heading).
+  std::vector<HeadingOdometry> before_push(r.pushes.size()), after_push(r.pushes.size());
+  // The walk's figures' sums (RobotRunResult's com_ahead_*, ankle_*, ...).
+  struct {
+    uint64_t samples = 0, ankle_positive = 0;
+    double com_ahead = 0, ankle = 0, com_z_low = 1e9, com_z_high = -1e9;
+  } figure;
   Motion* motion = player ? static_cast<Motion*>(player.get()) : walker.get();
   RobotScript script = motion ? RobotScript(scheduler, master, model, *motion) : RobotScript(scheduler, master, model, sequence);
   std::vector<PathPoint> path;
@@ -245,8 +253,14 @@ int run_robot(const Options& options, RobotRunResult* result) {
     if (!r.fell && (tilt > 45.0 || trunk.position[2] < 0.5 * standing_height)) {
       r.fell = true;
       r.fell_at_s = t;
+      r.fell_pitch_deg = pitch * kDeg;
     }
     if (t >= kMeasureFromS && !r.fell) odometry.add(trunk, RobotScript::kPeriodS);
+    for (std::size_t i = 0; i < r.pushes.size() && !r.fell; ++i) {
+      const double at = r.pushes[i].time_s;
+      if (t >= at - 2.0 && t <= at) before_push[i].add(trunk, RobotScript::kPeriodS);
+      if (t >= at && t <= at + 2.0) after_push[i].add(trunk, RobotScript::kPeriodS);
+    }
     for (RobotRunResult::PushResult& p : r.pushes)
       if (t >= p.time_s && t <= p.time_s + 2.0) p.max_tilt_deg = std::max(p.max_tilt_deg, tilt);
     uint8_t contacts = robot.foot_contact_bits();
@@ -279,7 +293,38 @@ int run_robot(const Options& options, RobotRunResult* result) {
       step_length = along[landed] - along[1 - landed];
       if (t >= kMeasureFromS && !r.fell && w.gate >= 1) {
         r.step_lengths.push_back(step_length);
+        r.step_times.push_back(t);
         if (((contacts >> (4 * landed)) & 0x0F) == 0) ++r.steps_unlanded;
+      }
+    }
+    // Along the start's heading (fig. 7.8a): the COM, the feet's mean; and
+    // the COM ahead of the feet's mean along the trunk's heading now (the
+    // walk turns: 80 deg in 20 s at 0.45 m/s), mm.
+    double com_along = 0, feet_along = 0, ahead_mm = 0;
+    if (walker) {
+      auto ahead = [&](const double* p) {
+        return (p[0] - start_pose.position[0]) * start_pose.rotation[0] + (p[1] - start_pose.position[1]) * start_pose.rotation[3];
+      };
+      com_along = ahead(com);
+      double feet[2] = {0, 0};
+      for (int foot = 0; foot < 2; ++foot) {
+        const world::Pose f = robot.body_pose(static_cast<std::size_t>(model.feet[foot].body));
+        feet_along += 0.5 * ahead(f.position);
+        feet[0] += 0.5 * f.position[0], feet[1] += 0.5 * f.position[1];
+      }
+      const double hx = trunk.rotation[0], hy = trunk.rotation[3], hn = std::hypot(hx, hy);
+      if (hn > 0) ahead_mm = ((com[0] - feet[0]) * hx + (com[1] - feet[1]) * hy) / hn * 1000.0;
+      const walk::WalkState<double>& w = walker->state();
+      if (t >= kMeasureFromS && !r.fell && w.gate >= 1) {
+        if (figure.samples == 0 || ahead_mm < r.com_ahead_least_mm) r.com_ahead_least_mm = ahead_mm;
+        if (figure.samples == 0 || w.stance_change * 1000.0 < r.stance_change_min_mm) r.stance_change_min_mm = w.stance_change * 1000.0;
+        if (figure.samples == 0 || w.stance_change * 1000.0 > r.stance_change_max_mm) r.stance_change_max_mm = w.stance_change * 1000.0;
+        figure.com_z_low = std::min(figure.com_z_low, com[2]);
+        figure.com_z_high = std::max(figure.com_z_high, com[2]);
+        figure.com_ahead += ahead_mm;
+        figure.ankle -= w.ankle_offset * kDeg;
+        figure.ankle_positive += w.ankle_offset < 0;
+        ++figure.samples;
       }
     }
     if (reading.imu_answered && t >= 0.5 && !r.fell) {
@@ -309,15 +354,13 @@ int run_robot(const Options& options, RobotRunResult* result) {
                          w.clearance * kDeg, w.vx})
           row.push_back(v);
         double along[3];  // along the start's heading (fig. 7.8a): the COM, the left and the right foot
-        auto ahead = [&](const double* p) {
-          return (p[0] - start_pose.position[0]) * start_pose.rotation[0] + (p[1] - start_pose.position[1]) * start_pose.rotation[3];
-        };
-        along[0] = ahead(com);
+        along[0] = com_along;
         for (int foot = 0; foot < 2; ++foot) {
           world::Pose f = robot.body_pose(static_cast<std::size_t>(model.feet[foot].body));
           row.push_back(f.position[0]);
           row.push_back(f.position[1]);
-          along[1 + foot] = ahead(f.position);
+          along[1 + foot] = (f.position[0] - start_pose.position[0]) * start_pose.rotation[0] +
+                            (f.position[1] - start_pose.position[1]) * start_pose.rotation[3];
         }
         for (double a : along) row.push_back(a);
         row.push_back(walker->energy_error());
@@ -329,6 +372,8 @@ int run_robot(const Options& options, RobotRunResult* result) {
         row.push_back(w.sag_level * kDeg);
         row.push_back(w.sag_catches);
         row.push_back(w.side_catches);
+        row.push_back(feet_along);
+        row.push_back(ahead_mm);
       }
       if (player) {
         const ::world::WorldModel& w = player->world_model();
@@ -365,7 +410,28 @@ int run_robot(const Options& options, RobotRunResult* result) {
     r.mean_lateral_speed_mps = odometry.lateral / odometry.time;
     r.mean_yaw_rate_rps = odometry.turned / odometry.time;
   }
-  for (RobotRunResult::PushResult& p : r.pushes) p.survived = !r.fell;
+  for (std::size_t i = 0; i < r.pushes.size(); ++i) {
+    RobotRunResult::PushResult& p = r.pushes[i];
+    p.survived = !r.fell;
+    if (before_push[i].time > 0) p.speed_before_mps = before_push[i].forward / before_push[i].time;
+    if (after_push[i].time > 0) p.speed_after_mps = after_push[i].forward / after_push[i].time;
+    p.turn_after_deg = after_push[i].turned * kDeg;
+    double before = 0, after = 0;
+    int n_before = 0, n_after = 0;
+    for (std::size_t k = 0; k < r.step_times.size(); ++k) {
+      const double at = r.step_times[k];
+      if (at >= p.time_s - 2.0 && at < p.time_s) before += r.step_lengths[k], ++n_before;
+      if (at >= p.time_s && at <= p.time_s + 2.0) after += r.step_lengths[k], ++n_after;
+    }
+    if (n_before) p.step_before_m = before / n_before;
+    if (n_after) p.step_after_m = after / n_after;
+  }
+  if (figure.samples) {
+    r.com_ahead_mean_mm = figure.com_ahead / figure.samples;
+    r.ankle_torque_mean_deg = figure.ankle / figure.samples;
+    r.ankle_torque_positive_share = static_cast<double>(figure.ankle_positive) / figure.samples;
+    r.com_height_range_mm = (figure.com_z_high - figure.com_z_low) * 1000.0;
+  }
   if (walker) r.steps = walker->state().steps;
   if (player) {
     r.steps = player->walk_state().steps;
@@ -442,9 +508,14 @@ int run_robot(const Options& options, RobotRunResult* result) {
       // The walk's figures (docs/walking.md): thesis figs. 7.8-7.10, 7.14.
       const int w = static_cast<int>(15 + robot.joints());  // the first walk column
       plots.push_back({"walk_com_feet", "COM and feet along the walk (fig. 7.8a)", "m",
-                       {{w + 14, "COM"}, {w + 15, "left foot"}, {w + 16, "right foot"}}});
+                       {{w + 14, "COM"}, {w + 15, "left foot"}, {w + 16, "right foot"}, {w + 26, "feet's mean"}}});
+      // Fig. 7.8a's lag at a scale that shows it: the COM less the feet's
+      // mean along the trunk's heading, and the trunk's pitch (+ forward):
+      // open loop it falls back.
+      plots.push_back({"walk_com_lag", "COM ahead of the feet's mean (fig. 7.8a/7.9a) and trunk pitch", "mm, deg",
+                       {{w + 27, "COM - feet's mean (mm)"}, {5, "trunk pitch (deg)"}}});
       plots.push_back({"walk_stance_angle", "stance angle, reference and ankle offset (eq. 7.28, fig. 7.10)", "deg",
-                       {{w + 2, "theta_s"}, {w + 3, "theta_ref"}, {w + 5, "ankle offset"}, {w + 7, "swing landing"}}});
+                       {{w + 2, "theta_s"}, {w + 3, "theta_ref"}, {w + 5, "ankle offset (-tau_s)"}, {w + 7, "swing landing"}}});
       plots.push_back({"walk_leg_length", "stance leg length change (eq. 7.31, fig. 7.14a) and clearance", "mm, deg",
                        {{w + 6, "stance change (mm)"}, {w + 8, "clearance (deg)"}, {w + 4, "beta (deg)"}}});
       // Fig. 7.11's energy error and the landing it sets; fig. 7.13's steps.
@@ -452,6 +523,19 @@ int run_robot(const Options& options, RobotRunResult* result) {
                        {{w + 17, "energy error"}}});
       plots.push_back({"walk_steps", "each step at the exchange (fig. 7.13): its length, the new stance foot's height", "m",
                        {{w + 18, "step length"}, {w + 19, "landing foot above its rest"}}});
+      // Figs. 7.10 and 7.14a over a few steps: around the first push, up to
+      // the fall, or 10-12 s.
+      double from = 10, to = 12;
+      if (!r.pushes.empty()) from = r.pushes[0].time_s - 1, to = r.pushes[0].time_s + 2;
+      else if (r.fell) from = std::max(0.0, r.fell_at_s - 3), to = r.fell_at_s;
+      Plot ankle{"walk_ankle", "stance angle, reference and eq. 7.28's tau_s = k_p (theta_ref - theta_s) over a few steps (fig. 7.10)", "deg",
+                 {{w + 2, "theta_s"}, {w + 3, "theta_ref"}, {w + 5, "tau_s (-offset)", -1}}};
+      Plot length{"walk_stance_length", "stance leg length change over a few steps (eq. 7.31, fig. 7.14a)", "mm, deg",
+                  {{w + 6, "stance change (mm)"}, {w + 2, "theta_s (deg)"}, {w + 1, "left stance (x5)", 5}}};
+      ankle.from_s = length.from_s = from;
+      ankle.to_s = length.to_s = to;
+      plots.push_back(ankle);
+      plots.push_back(length);
     }
     if (!plot_csv(csv, o.plot_dir, plots, error))
       std::fprintf(stderr, "robot_sim: --plot: %s\n", error.c_str());
@@ -501,6 +585,15 @@ int run_robot(const Options& options, RobotRunResult* result) {
       s.number("step_length_change_mean_m", r.step_lengths.size() > 1 ? change / (r.step_lengths.size() - 1) : 0.0);
       s.number("steps_short", shortened);
       s.number("steps_unlanded", r.steps_unlanded);
+      // The figures' (docs/walking.md): figs. 7.8-7.10, 7.14.
+      s.number("fell_pitch_deg", r.fell_pitch_deg);
+      s.number("com_ahead_of_feet_mean_mm", r.com_ahead_mean_mm);
+      s.number("com_ahead_of_feet_least_mm", r.com_ahead_least_mm);
+      s.number("ankle_torque_mean_deg", r.ankle_torque_mean_deg);
+      s.number("ankle_torque_positive_share", r.ankle_torque_positive_share);
+      s.number("stance_change_min_mm", r.stance_change_min_mm);
+      s.number("stance_change_max_mm", r.stance_change_max_mm);
+      s.number("com_height_range_mm", r.com_height_range_mm);
     }
     if (player) {
       s.boolean("scored", r.scored);
@@ -535,6 +628,13 @@ int run_robot(const Options& options, RobotRunResult* result) {
       s.number(key + "duration_s", p.duration_s);
       s.boolean(key + "survived", p.survived);
       s.number(key + "max_tilt_deg", p.max_tilt_deg);
+      if (walker) {  // fig. 7.12
+        s.number(key + "speed_before_mps", p.speed_before_mps);
+        s.number(key + "speed_after_mps", p.speed_after_mps);
+        s.number(key + "turn_after_deg", p.turn_after_deg);
+        s.number(key + "step_before_m", p.step_before_m);
+        s.number(key + "step_after_m", p.step_after_m);
+      }
       survived += p.survived;
     }
     s.number("pushes", static_cast<double>(r.pushes.size()));

@@ -27,6 +27,11 @@ struct RobotRunResult {
     double time_s = 0, impulse_ns = 0, duration_s = 0;
     bool survived = false;       // still up at the end of the run
     double max_tilt_deg = 0;     // in the 2 s after it
+    // --controller walk (fig. 7.12): the forward speed (m/s, along the
+    // heading) and the steps' mean length (m) in the 2 s before it and the
+    // 2 s after (to a fall), and the heading's change over those 2 s (deg).
+    double speed_before_mps = 0, speed_after_mps = 0, turn_after_deg = 0;
+    double step_before_m = 0, step_after_m = 0;
   };
   std::vector<PushResult> pushes;
   uint32_t steps = 0;            // the walking engine's steps
@@ -39,7 +44,20 @@ struct RobotRunResult {
   // exchanges at which that foot was not on the ground (ODE's contacts):
   // fig. 7.13's two deficiencies (docs/walking.md).
   std::vector<double> step_lengths;
+  std::vector<double> step_times;  // s, each of step_lengths'
   uint32_t steps_unlanded = 0;
+  // --controller walk, from kMeasureFromS to the fall (docs/walking.md's
+  // figures): the trunk's pitch at the fall (deg, + forward: fig. 7.8's
+  // fall backwards is -); the COM ahead of the feet's mean (fig. 7.8a's
+  // reference) along the trunk's heading, mm, its mean and its least (the
+  // most behind); eq. 7.28's torque, k_p (theta_ref - theta_s) (fig. 7.10;
+  // the engine's ankle offset is its negative), its mean (deg of offset)
+  // and the share of periods it is positive; eq. 7.31's stance leg change (fig.
+  // 7.14a), its largest either way (mm), and the COM's height range (mm).
+  double fell_pitch_deg = 0;
+  double com_ahead_mean_mm = 0, com_ahead_least_mm = 0;
+  double ankle_torque_mean_deg = 0, ankle_torque_positive_share = 0;
+  double stance_change_min_mm = 0, stance_change_max_mm = 0, com_height_range_mm = 0;
   // --controller attacker (docs/playing.md).
   bool scored = false;           // the ball wholly in the yellow goal (goal_detector.hpp)
   bool own_goal = false;         // ... or in the blue one
