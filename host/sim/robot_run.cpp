@@ -300,7 +300,7 @@ int run_robot(const Options& options, RobotRunResult* result) {
     // Along the start's heading (fig. 7.8a): the COM, the feet's mean; and
     // the COM ahead of the feet's mean along the trunk's heading now (the
     // walk turns: 80 deg in 20 s at 0.45 m/s), mm.
-    double com_along = 0, feet_along = 0, ahead_mm = 0;
+    double com_along = 0, foot_along[2] = {0, 0}, feet_along = 0, ahead_mm = 0;
     if (walker) {
       auto ahead = [&](const double* p) {
         return (p[0] - start_pose.position[0]) * start_pose.rotation[0] + (p[1] - start_pose.position[1]) * start_pose.rotation[3];
@@ -309,7 +309,8 @@ int run_robot(const Options& options, RobotRunResult* result) {
       double feet[2] = {0, 0};
       for (int foot = 0; foot < 2; ++foot) {
         const world::Pose f = robot.body_pose(static_cast<std::size_t>(model.feet[foot].body));
-        feet_along += 0.5 * ahead(f.position);
+        foot_along[foot] = ahead(f.position);
+        feet_along += 0.5 * foot_along[foot];
         feet[0] += 0.5 * f.position[0], feet[1] += 0.5 * f.position[1];
       }
       const double hx = trunk.rotation[0], hy = trunk.rotation[3], hn = std::hypot(hx, hy);
@@ -359,8 +360,7 @@ int run_robot(const Options& options, RobotRunResult* result) {
           world::Pose f = robot.body_pose(static_cast<std::size_t>(model.feet[foot].body));
           row.push_back(f.position[0]);
           row.push_back(f.position[1]);
-          along[1 + foot] = (f.position[0] - start_pose.position[0]) * start_pose.rotation[0] +
-                            (f.position[1] - start_pose.position[1]) * start_pose.rotation[3];
+          along[1 + foot] = foot_along[foot];
         }
         for (double a : along) row.push_back(a);
         row.push_back(walker->energy_error());

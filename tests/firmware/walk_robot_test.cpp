@@ -49,12 +49,98 @@ TEST(WalkRobot, WalksForwardAtTheCommandedPaceWithoutFalling) {
   EXPECT_EQ(r.failed_transactions, 0u);  // every READ of a present position answered
 }
 
+// Figs. 7.8 and 7.9 (thesis 7.5.1) on the default walk, at 0.45 m/s on seed
+// 2: with the step timing open loop (--walk-off sync) the legs exchange on
+// the clock, more and more often before the swing foot is down (the step
+// not finished: 35 of 59 exchanges), the COM falls behind the feet and the
+// robot goes over backwards (at 18.7 s; seed 1 at 19.9 s backwards, seed
+// 3 at 12.6 s forwards); synchronised by the swing foot's strike every
+// exchange is at a strike, the COM stays within 2 cm of the feet's mean
+// and it walks on (docs/walking.md, "Figures"). The synchronised walk is
+// also figs. 7.10's and 7.14's (below).
+const host::RobotRunResult& synchronised_fast_walk() {
+  static host::RobotRunResult r;
+  static bool run = false;
+  if (!run) {
+    host::Options o = walk(0.45, 0, 0, 20.0);
+    o.seed = 2;
+    EXPECT_EQ(host::run_robot(o, &r), 0);
+    run = true;
+  }
+  return r;
+}
+
+TEST(WalkRobot, OpenLoopItLosesTheSynchronisationAndFallsBackwardsSynchronisedItWalksOn) {
+  host::Options open = walk(0.45, 0, 0, 20.0);
+  open.seed = 2;
+  open.walk_off = "sync";
+  host::RobotRunResult a;
+  ASSERT_EQ(host::run_robot(open, &a), 0);
+  EXPECT_TRUE(a.fell);
+  EXPECT_LT(a.fell_pitch_deg, -30.0) << "over backwards (fig. 7.8a)";
+  ASSERT_GT(a.step_lengths.size(), 30u);
+  EXPECT_GT(a.steps_unlanded * 3, a.step_lengths.size()) << a.steps_unlanded << " exchanges before the strike";
+  const host::RobotRunResult& b = synchronised_fast_walk();
+  EXPECT_FALSE(b.fell) << "at " << b.fell_at_s << " s";
+  ASSERT_GT(b.step_lengths.size(), 40u);
+  EXPECT_EQ(b.steps_unlanded, 0u);
+  EXPECT_GT(b.com_ahead_least_mm, -30.0) << "the COM kept on the feet (fig. 7.9a)";
+}
+
+// Fig. 7.10 (eq. 7.28): on the synchronised walk the ankle's torque
+// k_p (theta_ref - theta_s) is positive most of the time (95 %, 3.9 deg of
+// offset on average): the stance angle lags the reference and the torque
+// pushes the body on, making up the heel strike's loss.
+TEST(WalkRobot, TheAnkleTorqueIsPositiveMostOfTheTime) {
+  const host::RobotRunResult& r = synchronised_fast_walk();
+  EXPECT_GT(r.ankle_torque_positive_share, 0.8);
+  EXPECT_GT(r.ankle_torque_mean_deg, 2.0);
+}
+
+// Fig. 7.14a (eq. 7.31): the stance leg's length changes in the stance's
+// first half, shortened while the lagging body is still behind the
+// vertical (to -3.7 mm on seed 2), hardly lengthened (1.3 mm); with the
+// control off it does not change at all.
+TEST(WalkRobot, TheStanceLegIsShortenedInTheFirstHalfOfTheStance) {
+  const host::RobotRunResult& r = synchronised_fast_walk();
+  EXPECT_LT(r.stance_change_min_mm, -2.0);
+  EXPECT_LT(r.stance_change_max_mm, -0.5 * r.stance_change_min_mm);
+  host::Options o = walk(0.3, 0, 0, 4.0);
+  o.walk_off = "stance";
+  host::RobotRunResult off;
+  ASSERT_EQ(host::run_robot(o, &off), 0);
+  EXPECT_EQ(off.stance_change_min_mm, 0.0);
+  EXPECT_EQ(off.stance_change_max_mm, 0.0);
+}
+
+// Fig. 7.12: a burst force, 2 N s along the field's +x at 5 s (from behind
+// and the left of the robot walking at 0.3 m/s towards 45 deg), answered by
+// eq. 7.29's step length control alone (the catches off, as the walk_push
+// scenario): it stays up, but walks on slower and in another direction
+// (measured 0.301 -> 0.258 m/s over the 2 s before and after, 16 deg
+// turned in the 2 s after).
+TEST(WalkRobot, UnderABurstForceTheStepLengthControlKeepsItUpChangingSpeedAndDirection) {
+  host::Options o = walk(0.3, 0, 0, 7.5);
+  o.walk_set = "sag_tilt=0,catch_tilt=0";
+  o.pushes.push_back({5.0, {2.0, 0.0, 0.0}});
+  host::RobotRunResult r;
+  ASSERT_EQ(host::run_robot(o, &r), 0);
+  ASSERT_EQ(r.pushes.size(), 1u);
+  const host::RobotRunResult::PushResult& p = r.pushes[0];
+  EXPECT_TRUE(p.survived) << "fell at " << r.fell_at_s << " s";
+  EXPECT_EQ(r.sag_catches + r.side_catches, 0u);
+  EXPECT_GT(p.speed_before_mps, 0.25);
+  EXPECT_TRUE(std::fabs(p.speed_after_mps - p.speed_before_mps) > 0.02 || std::fabs(p.turn_after_deg) > 5.0)
+      << p.speed_before_mps << " -> " << p.speed_after_mps << " m/s, " << p.turn_after_deg << " deg";
+}
+
 TEST(WalkRobot, WalksWithTheEnergyFeedbackStepLengthControl) {
   // Thesis 7.5.3's first variant (fig. 7.11) instead of eq. 7.29: 10 s at
   // 0.3 m/s, no fall, even steps (measured 0.323 m/s, steps 0.103 m, 6 mm
   // from one to the next), and the energy error really moves the landing.
-  // On the narrow walk without the lateral catch, where it was measured
-  // (with the feet apart the steps are 15.1 mm from one to the next).
+  // On the narrow walk without the lateral catch, where it was measured:
+  // with the feet apart the steps are 15.1 mm from one to the next (eq.
+  // 7.29's there 4.6 mm), so the even steps hold on the narrow walk only.
   host::Options o = walk(0.3, 0, 0, 10.0);
   o.walk_set = "step_control=energy,width=0,catch_tilt=0";
   host::RobotRunResult r;
@@ -78,8 +164,9 @@ TEST(WalkRobot, WithAConstantStepTimeTheLegsExchangeBeforeTheSwingFootIsDown) {
   // reproduced: docs/walking.md's walk_const_step.)
   host::Options open = walk(0.3, 0, 0, 10.0), synced = open;
   open.walk_off = "sync";
-  // The lateral catch off: a caught step ends at its strike, a sync of its
-  // own (with it and the width 1 of the open walk's exchanges unlanded).
+  // On the narrow walk (width=0,catch_tilt=0, the walk_const_step
+  // scenario): with the feet apart the swing foot is down before phase 1
+  // and 1 of the open walk's 28 exchanges is unlanded.
   open.walk_set = synced.walk_set = "step_gain=1,width=0,catch_tilt=0";
   host::RobotRunResult a, b;
   ASSERT_EQ(host::run_robot(open, &a), 0);

@@ -65,4 +65,28 @@ TEST(Report, PlotsWithQuotesInTitlesAndDirectoryAreDrawn) {
   EXPECT_FALSE(exists(dir + "/empty.png"));
 }
 
+TEST(Report, APlotsTimeRangeAndASeriesScaleReachGnuplot) {
+  // The walk's few-steps figures (walk_ankle: a range of the run, the
+  // ankle offset's negative as eq. 7.28's torque).
+  std::string dir = ::testing::TempDir() + "report_range";
+  std::string csv = dir + "/log.csv";
+  std::string error;
+  ASSERT_TRUE(host::make_directories(dir, error)) << error;
+  host::CsvLog log;
+  ASSERT_TRUE(log.open(csv, {"time_s", "x"}, error)) << error;
+  for (int i = 0; i < 10; ++i) log.row({i * 0.1, i * 1.0});
+  log.close();
+  host::Plot few{"few", "a few", "deg", {{2, "x"}, {2, "-x", -1}}};
+  few.from_s = 0.2;
+  few.to_s = 0.5;
+  host::Plot all{"all", "all", "deg", {{2, "x"}}};
+  ASSERT_TRUE(host::plot_csv(csv, dir, {few, all}, error)) << error;
+  EXPECT_TRUE(exists(dir + "/few.png"));
+  std::ifstream in(dir + "/plots.gp");
+  std::string script((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(script.find("set xrange [0.2:0.5]"), std::string::npos) << script;
+  EXPECT_NE(script.find("using 1:($2*-1)"), std::string::npos) << script;
+  EXPECT_NE(script.find("set xrange [*:*]"), std::string::npos) << "the next plot the whole run again";
+}
+
 }  // namespace
