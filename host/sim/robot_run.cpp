@@ -206,6 +206,7 @@ int run_robot(const Options& options, RobotRunResult* result) {
   uint32_t steps_seen = 0;
   uint16_t sag_seen = 0, side_seen = 0;  // the engine's catch counters last period
   double step_length = 0, step_foot_height = 0;  // the last step's, and its new stance foot's height then
+  double lag_deg = 0, lag_sum = 0;               // theta_s - theta_ref last period; its sum at the exchanges
   double foot_rest_z[2] = {0, 0};                // each foot body's height standing at the start
   for (int foot = 0; foot < 2; ++foot)
     foot_rest_z[foot] = robot.body_pose(static_cast<std::size_t>(model.feet[foot].body)).position[2];
@@ -295,8 +296,11 @@ int run_robot(const Options& options, RobotRunResult* result) {
         r.step_lengths.push_back(step_length);
         r.step_times.push_back(t);
         if (((contacts >> (4 * landed)) & 0x0F) == 0) ++r.steps_unlanded;
+        if (r.step_times.size() == 1 || lag_deg < r.exchange_lag_least_deg) r.exchange_lag_least_deg = lag_deg;
+        lag_sum += lag_deg;
       }
     }
+    if (walker) lag_deg = (walker->state().theta_s - walker->state().theta_ref) * kDeg;
     // Along the start's heading (fig. 7.8a): the COM, the feet's mean; and
     // the COM ahead of the feet's mean along the trunk's heading now (the
     // walk turns: 80 deg in 20 s at 0.45 m/s), mm.
@@ -426,6 +430,7 @@ int run_robot(const Options& options, RobotRunResult* result) {
     if (n_before) p.step_before_m = before / n_before;
     if (n_after) p.step_after_m = after / n_after;
   }
+  if (!r.step_times.empty()) r.exchange_lag_mean_deg = lag_sum / r.step_times.size();
   if (figure.samples) {
     r.com_ahead_mean_mm = figure.com_ahead / figure.samples;
     r.ankle_torque_mean_deg = figure.ankle / figure.samples;
@@ -587,6 +592,8 @@ int run_robot(const Options& options, RobotRunResult* result) {
       s.number("steps_unlanded", r.steps_unlanded);
       // The figures' (docs/walking.md): figs. 7.8-7.10, 7.14.
       s.number("fell_pitch_deg", r.fell_pitch_deg);
+      s.number("exchange_lag_mean_deg", r.exchange_lag_mean_deg);
+      s.number("exchange_lag_least_deg", r.exchange_lag_least_deg);
       s.number("com_ahead_of_feet_mean_mm", r.com_ahead_mean_mm);
       s.number("com_ahead_of_feet_least_mm", r.com_ahead_least_mm);
       s.number("ankle_torque_mean_deg", r.ankle_torque_mean_deg);

@@ -55,6 +55,10 @@ struct RobotRunResult {
   // and the share of periods it is positive; eq. 7.31's stance leg change (fig.
   // 7.14a), its largest either way (mm), and the COM's height range (mm).
   double fell_pitch_deg = 0;
+  // The phase error at each exchange of the legs (fig. 7.8's lost
+  // synchronisation): theta_s - theta_ref just before it, deg (- the body
+  // behind the pattern), its mean and its least.
+  double exchange_lag_mean_deg = 0, exchange_lag_least_deg = 0;
   double com_ahead_mean_mm = 0, com_ahead_least_mm = 0;
   double ankle_torque_mean_deg = 0, ankle_torque_positive_share = 0;
   double stance_change_min_mm = 0, stance_change_max_mm = 0, com_height_range_mm = 0;

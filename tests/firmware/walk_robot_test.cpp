@@ -52,11 +52,13 @@ TEST(WalkRobot, WalksForwardAtTheCommandedPaceWithoutFalling) {
 // Figs. 7.8 and 7.9 (thesis 7.5.1) on the default walk, at 0.45 m/s on seed
 // 2: with the step timing open loop (--walk-off sync) the legs exchange on
 // the clock, more and more often before the swing foot is down (the step
-// not finished: 35 of 59 exchanges), the COM falls behind the feet and the
-// robot goes over backwards (at 18.7 s; seed 1 at 19.9 s backwards, seed
-// 3 at 12.6 s forwards); synchronised by the swing foot's strike every
-// exchange is at a strike, the COM stays within 2 cm of the feet's mean
-// and it walks on (docs/walking.md, "Figures"). The synchronised walk is
+// not finished: 35 of 59 exchanges), the stance angle at the exchange
+// falls further and further behind the reference's (to 30 deg), the COM
+// falls behind the feet and the robot goes over backwards (at 18.7 s; seed
+// 1 at 19.9 s backwards, seed 3 at 12.6 s forwards); synchronised by the
+// swing foot's strike every exchange is at a strike, within 6 deg of the
+// reference, the COM within 2 cm of the feet's mean, and it walks on
+// (docs/walking.md, "Figures"). The synchronised walk is
 // also figs. 7.10's and 7.14's (below).
 const host::RobotRunResult& synchronised_fast_walk() {
   static host::RobotRunResult r;
@@ -80,10 +82,12 @@ TEST(WalkRobot, OpenLoopItLosesTheSynchronisationAndFallsBackwardsSynchronisedIt
   EXPECT_LT(a.fell_pitch_deg, -30.0) << "over backwards (fig. 7.8a)";
   ASSERT_GT(a.step_lengths.size(), 30u);
   EXPECT_GT(a.steps_unlanded * 3, a.step_lengths.size()) << a.steps_unlanded << " exchanges before the strike";
+  EXPECT_LT(a.exchange_lag_least_deg, -15.0) << "the body left behind the pattern";
   const host::RobotRunResult& b = synchronised_fast_walk();
   EXPECT_FALSE(b.fell) << "at " << b.fell_at_s << " s";
   ASSERT_GT(b.step_lengths.size(), 40u);
   EXPECT_EQ(b.steps_unlanded, 0u);
+  EXPECT_GT(b.exchange_lag_least_deg, -8.0);
   EXPECT_GT(b.com_ahead_least_mm, -30.0) << "the COM kept on the feet (fig. 7.9a)";
 }
 

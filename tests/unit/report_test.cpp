@@ -49,15 +49,23 @@ TEST(Report, CsvLogHasTheHeaderAndOneLinePerRow) {
   EXPECT_FALSE(error.empty());
 }
 
-TEST(Report, PlotsWithQuotesInTitlesAndDirectoryAreDrawn) {
-  std::string dir = ::testing::TempDir() + "report's plots";
+// `dir`/log.csv (the directory made): ten rows of time_s and x; "" when
+// that fails.
+std::string ten_rows(const std::string& dir) {
   std::string csv = dir + "/log.csv";
   std::string error;
-  ASSERT_TRUE(host::make_directories(dir, error)) << error;
   host::CsvLog log;
-  ASSERT_TRUE(log.open(csv, {"time_s", "x"}, error)) << error;
+  if (!host::make_directories(dir, error) || !log.open(csv, {"time_s", "x"}, error)) return "";
   for (int i = 0; i < 10; ++i) log.row({i * 0.1, i * 1.0});
   log.close();
+  return csv;
+}
+
+TEST(Report, PlotsWithQuotesInTitlesAndDirectoryAreDrawn) {
+  std::string dir = ::testing::TempDir() + "report's plots";
+  std::string csv = ten_rows(dir);
+  std::string error;
+  ASSERT_FALSE(csv.empty());
   std::vector<host::Plot> plots = {{"trunk", "io_fw's estimate", "deg", {{2, "x's value"}}},
                                    {"empty", "no series", "-", {}}};
   ASSERT_TRUE(host::plot_csv(csv, dir, plots, error)) << error;
@@ -69,13 +77,9 @@ TEST(Report, APlotsTimeRangeAndASeriesScaleReachGnuplot) {
   // The walk's few-steps figures (walk_ankle: a range of the run, the
   // ankle offset's negative as eq. 7.28's torque).
   std::string dir = ::testing::TempDir() + "report_range";
-  std::string csv = dir + "/log.csv";
+  std::string csv = ten_rows(dir);
   std::string error;
-  ASSERT_TRUE(host::make_directories(dir, error)) << error;
-  host::CsvLog log;
-  ASSERT_TRUE(log.open(csv, {"time_s", "x"}, error)) << error;
-  for (int i = 0; i < 10; ++i) log.row({i * 0.1, i * 1.0});
-  log.close();
+  ASSERT_FALSE(csv.empty());
   host::Plot few{"few", "a few", "deg", {{2, "x"}, {2, "-x", -1}}};
   few.from_s = 0.2;
   few.to_s = 0.5;
