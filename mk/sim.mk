@@ -17,8 +17,9 @@ SIM_QUIET := grep -av '^Loaded\|^skipping'
 MODEL_SCENARIOS := frontal walker ode_walker models
 # make sim SCENARIO=walk|walk_open|...: the walking engine on the robot
 # (docs/walking.md, "Figures"), its summary, log and plots (walk_com_feet.png,
-# walk_com_lag.png, walk_stance_angle.png, walk_leg_length.png,
-# walk_energy.png, walk_steps.png) in build/sim/<scenario>/:
+# walk_com_lag.png, walk_stance_angle.png, walk_ankle.png,
+# walk_leg_length.png, walk_stance_length.png, walk_energy.png,
+# walk_steps.png) in build/sim/<scenario>/:
 #   walk       --vx 0.45 for 20 s, the default walk (figs. 7.9, 7.10, 7.14)
 #   walk_open  the same for 25 s with the step timing open loop (fig. 7.8:
 #              it falls over backwards at 19.9 s)
