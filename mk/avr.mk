@@ -6,8 +6,10 @@ AVR_SIZE := avr-size
 AVR_CXXFLAGS := -std=gnu++14 -Os -flto -fno-exceptions -fno-rtti -fno-threadsafe-statics \
   -ffunction-sections -fdata-sections -Wall -Wextra -Werror -DF_CPU=16000000UL -I.
 # -flto: the receive entry point inlines into the UART interrupt (turnaround)
-# and the image shrinks by an eighth.
-AVR_LDFLAGS := -Os -flto -Wl,--gc-sections
+# and the image shrinks by an eighth. LTO generates the code at the link, so
+# the link needs -ffunction-sections too, or --gc-sections finds one .text
+# and keeps what nothing calls (vision_fw: 34 B).
+AVR_LDFLAGS := -Os -flto -ffunction-sections -fdata-sections -Wl,--gc-sections
 AVR_DIR := $(BUILD)/avr
 
 MCU_AVR_SRC := $(wildcard mcu/avr/*.cpp) $(wildcard mcu/dxl/*.cpp)
@@ -69,8 +71,9 @@ $(eval $(call atmega8_image,io_fw,$(IO_SRC),-Iio_fw -Iio_fw/boards/gpio))
 # the block (overlapping sections).
 VISION_FLASH_BLOCK := -DMCU_FLASH_BLOCK_START=0x1700 -DMCU_FLASH_BLOCK_SIZE=0x800
 VISION_FLASH_LAYOUT := -Wl,--section-start=.flash_block=0x1700 -Wl,--section-start=.boot=0x1f00
-# The vision module takes short packets in: a 4-byte receive ring (RAM).
-$(eval $(call atmega8_image,vision_fw,$(VISION_SRC),-Ivision_fw -Ivision_fw/boards/camera -DMCU_RX_RING_SIZE=4 -DMCU_TICK_HZ=250 -DMCU_UART_ARMED=0 -DMCU_UART_SKIP=1 $(VISION_FLASH_BLOCK)))
+# The vision module takes short packets in: an 8-byte receive ring (RAM; its
+# parser runs a little behind back-to-back bytes, docs/vision_fw.md).
+$(eval $(call atmega8_image,vision_fw,$(VISION_SRC),-Ivision_fw -Ivision_fw/boards/camera -DMCU_RX_RING_SIZE=8 -DMCU_TICK_HZ=250 -DMCU_UART_ARMED=0 -DMCU_UART_SKIP=1 $(VISION_FLASH_BLOCK)))
 vision_fw.asm := mcu/avr/boot_spm.S
 vision_fw.ldflags := $(VISION_FLASH_LAYOUT)
 # The vision module's boot section holds the SPM routine; BLB1 mode 2 (lock

@@ -304,9 +304,11 @@ bool vision_markdown(std::string& out, std::string& error) {
       "What the registers do and when the module answers: docs/vision_fw.md.\n\n"
       "A write is checked whole before any byte is stored: a read-only or reserved address, a value "
       "outside min..max, a write past the end of the table or of more than 5 bytes is a range error and "
-      "changes nothing. A READ asks for at most 32 bytes (the window). The EEPROM area is not saved yet "
-      "(no flash for the EEPROM store): the factory defaults at every reset, and on RESET. There is no "
-      "lock and no REG_WRITE/ACTION (instruction error).\n\n",
+      "changes nothing. A READ asks for at most 32 bytes (the window). The EEPROM area (the common part "
+      "and the algorithm's settings) is kept across resets, saved between frames a byte at a time "
+      "(`dxl::EepromImage`); an image that fails its check or a register's range boots with the "
+      "factory defaults, and RESET stores them. There is no lock and no REG_WRITE/ACTION (instruction "
+      "error).\n\n",
       vision::kRows, vision::kRowCount, vision_meanings(), vision_fw::ControlTable::kSize,
       vision_fw::ControlTable::kEepromSize, out, error);
 }

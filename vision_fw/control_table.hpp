@@ -53,7 +53,7 @@ constexpr uint8_t kGrowing = 0xFF;
 struct ControlTable {
   static constexpr uint8_t kSize = reg::results + kWindowSize;
   static constexpr uint8_t kStorageSize = reg::results;  // the window is served by read_into
-  static constexpr uint8_t kEepromSize = 17;
+  static constexpr uint8_t kEepromSize = 20;  // the common part and the algorithm's settings (17-19)
   static constexpr uint8_t kRegisteredAddress = dxl::kNoRegister;  // no REG_WRITE/ACTION
   static constexpr uint8_t kLockAddress = dxl::kNoRegister;        // no lock
   static constexpr uint8_t kLockedFirst = 0;

@@ -29,7 +29,8 @@ constexpr uint8_t kLutPageSize = mcu::self_program::kPageSize;
 constexpr uint8_t kLutPages = kFlashLutSize / kLutPageSize;
 constexpr uint8_t kLutDataBytes = 4;  // a data WRITE: lut_offset, then 4 bytes
 // The checksum of the last upload that checked out, low byte first, at the
-// end of the EEPROM (the table's EEPROM area is not stored yet).
+// end of the EEPROM (the table's EEPROM area is at its start, 0-20:
+// dxl::EepromImage).
 constexpr uint16_t kLutChecksumEeprom = 510;
 
 // The upload's memory (part of vision_fw::State; zeroed at reset).

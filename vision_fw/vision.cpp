@@ -1,5 +1,7 @@
 #include "vision.hpp"
 
+#include <stddef.h>
+
 #include "boards/camera/board.hpp"
 #include "camera.hpp"
 #include "camera_config.hpp"
@@ -25,13 +27,18 @@ __attribute__((always_inline)) inline void check_bus_after_line(uint8_t y) {
   else if (mcu::uart::take_overrun()) bus.resync();
 }
 
-// Byte `at` (0..8) of region `index` in the window: object, pixels (low
-// byte first), centroid x, y, x_min, x_max, y_min, y_max; 0 past the last
-// region. Byte by byte, with no copy on the stack: it runs in the receive
-// interrupt on top of a line's growing (RAM).
-uint8_t region_byte(const RegionState& s, uint8_t index, uint8_t at) {
-  if (index >= s.result_count || index >= kMaxResults) return 0;
-  const RegionResult& r = s.results[index];
+// The window's bytes are memory's: the regions' records are the results
+// themselves (RegionResult's fields in the window's order: 9 bytes on the
+// AVR), a grid row its 32 cells. Byte by byte, with no copy on the stack:
+// it runs in the receive interrupt on top of a line's growing (RAM).
+static_assert(kGridColumns == kWindowSize, "a grid row fills the window");
+constexpr bool kRecordsAreResults = sizeof(RegionResult) == kRegionRecordBytes;
+static_assert(!kRecordsAreResults || offsetof(RegionResult, pixels) == 1, "the record's bytes in the window's order");
+
+// Byte `at` (0..8) of region record `r`: object, pixels (low byte first),
+// centroid x, y, x_min, x_max, y_min, y_max (the host's RegionResult is
+// padded).
+uint8_t record_byte(const RegionResult& r, uint8_t at) {
   switch (at) {
     case 0: return r.object;
     case 1: return static_cast<uint8_t>(r.pixels);
@@ -49,31 +56,42 @@ uint8_t region_byte(const RegionState& s, uint8_t index, uint8_t at) {
 
 // In the receive interrupt, as the slave answers a READ. The window shows
 // the last frame's results until the next frame starts (through the
-// vertical blanking); frame_counter says which frame they are. The grid's:
-// row result_index when it is one of the rows result_count - 12 ..
+// vertical blanking); frame_counter says which frame they are: the
+// records from result_index on, zeros past the last. The grid's: row
+// result_index when it is one of the rows result_count - 12 ..
 // result_count - 1 the last grid frame made (12: rows 0-11, 24: rows
-// 12-23; 255 while a frame grows: none), else zeros.
+// 12-23; 255 while a frame grows: none), else zeros. Byte o of the
+// memory shown is in the window when o < end.
 void ControlTable::read_into(const uint8_t* regs, uint8_t address, uint8_t count, uint8_t* out) {
   uint8_t i = 0;
   for (; i < count && address < reg::results; ++i, ++address) out[i] = regs[address];
   uint8_t index = regs[reg::result_index];
-  uint8_t at = static_cast<uint8_t>(address - reg::results);
+  // At most 23 x 9 + 31 + 32 (result_index's range, the window's): no wrap.
+  uint8_t o = static_cast<uint8_t>(address - reg::results);
   const State& s = state();
+  const uint8_t* base;
+  uint8_t end;
   if (s.running == kGrid) {
     uint8_t row = static_cast<uint8_t>(index - (regs[reg::result_count] - kGridHalfRows));
-    if (i < count && row < kGridHalfRows)  // i == count: a READ below the window
-      for (const uint8_t* cell = &s.work.grid.grid.cells[row][at]; i < count; ++i) out[i] = *cell++;
-    for (; i < count; ++i) out[i] = 0;
-    return;
-  }
-  for (; at >= kRegionRecordBytes; at = static_cast<uint8_t>(at - kRegionRecordBytes)) ++index;
-  for (; i < count; ++i) {
-    out[i] = region_byte(s.work.regions.regions, index, at);
-    if (++at == kRegionRecordBytes) {
-      at = 0;
-      ++index;
+    end = 0;
+    base = &s.work.grid.grid.cells[0][0];
+    if (row < kGridHalfRows) {
+      end = kWindowSize;
+      base += static_cast<uint16_t>(row) * kWindowSize;
+    }
+  } else {
+    const RegionState& r = s.work.regions.regions;
+    base = reinterpret_cast<const uint8_t*>(r.results);
+    uint8_t n = r.result_count < kMaxResults ? r.result_count : kMaxResults;
+    end = static_cast<uint8_t>(n * kRegionRecordBytes);
+    o = static_cast<uint8_t>(o + index * kRegionRecordBytes);
+    if (!kRecordsAreResults) {
+      for (; i < count; ++i, ++o)
+        out[i] = o < end ? record_byte(r.results[o / kRegionRecordBytes], o % kRegionRecordBytes) : 0;
+      return;
     }
   }
+  for (; i < count; ++i, ++o) out[i] = o < end ? base[o] : 0;
 }
 
 // Every rule is a register's range (algorithm's too: region growing is
@@ -92,6 +110,9 @@ uint8_t ControlTable::check_write(const uint8_t*, uint8_t address, const uint8_t
 void App::init() {
   Slave& bus = slave();
   bus.init();
+  // The settings saved (dxl::EepromImage), or the factory defaults when
+  // the image fails its check or a byte its range.
+  if (!dxl::EepromImage<ControlTable>::load(bus.registers())) bus.factory_defaults();
   lut_init(bus.registers());
   camera_init(bus.registers());  // the start-up table over TWI, interrupts still off
   mcu::clock::init();  // the parser's inter-byte timeout
@@ -111,7 +132,11 @@ void App::init() {
 void App::poll() {
   State& s = state();
   Slave& bus = slave();
-  bus.service();  // a new baud rate, once the answer that set it is out
+  // A new baud rate, once the answer that set it is out; the EEPROM area
+  // saved a byte at a time (not while a LUT page loads: an EEPROM write
+  // would empty the SPM page buffer).
+  if (bus.service() & dxl::kEepromChanged) s.eeprom.save();
+  if (bus.byte(reg::lut_status) != kLutLoading) s.eeprom.poll(bus.registers());
   lut_service(s.lut, bus.registers());
   camera_service(bus.registers());  // between frames: in the vertical blanking
   if (bus.byte(reg::lut_status) != kLutValid) return;
@@ -141,5 +166,6 @@ void App::poll() {
 }
 
 void App::on_uart_receive(uint8_t byte) { slave().receive(byte, mcu::clock::ticks()); }
+bool App::on_uart_idle() { return slave().hunt(); }
 
 }  // namespace vision_fw

@@ -8,6 +8,7 @@
 #include "control_table.hpp"
 #include "frames.hpp"
 #include "lut_upload.hpp"
+#include "mcu/dxl/eeprom_image.hpp"
 #include "mcu/dxl/slave.hpp"
 
 namespace vision_fw {
@@ -22,6 +23,7 @@ namespace vision_fw {
 struct State {
   FrameWork work;
   LutUpload lut;
+  dxl::EepromImage<ControlTable> eeprom;  // the EEPROM area, saved between frames
   uint8_t running;     // the algorithm of the frame in `work`
   bool grid_bottom;    // the grid's next frame grids rows 12-23
 };
@@ -31,6 +33,7 @@ struct App {
   static void init();
   static void poll();
   static void on_uart_receive(uint8_t byte);
+  static bool on_uart_idle();  // the AVR's receive path, nothing queued (mcu/avr/firmware_port.hpp)
 };
 
 }  // namespace vision_fw

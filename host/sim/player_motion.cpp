@@ -1,5 +1,7 @@
 #include "player_motion.hpp"
 
+#include <algorithm>
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -52,6 +54,7 @@ double odometry_forward(double vx) {
 constexpr uint32_t kVisionTimeoutUs = 1500;
 constexpr uint8_t kVisionStartRetries = 120;
 constexpr std::size_t kRendersKept = 4;  // a frame's render is at most three back (simavr's frames of 300 ms)
+constexpr double kVisionPollMs = 10.0;   // read_bus: once a control period (robot_script.cpp)
 
 // The master's timeout and retries for a scope.
 class MasterTries {
@@ -245,8 +248,9 @@ void PlayerMotion::render(uint32_t now_ms) {
 }
 
 // At the start: the module answers at once (return delay 0, as the
-// servos): its factory 500 us would cost each of its transactions that,
-// and its EEPROM area is not stored, so the master sets it at every start.
+// servos): its factory 500 us would cost each of its transactions that.
+// Its EEPROM area keeps the setting across resets, but a new (or reset)
+// module has the factory value, so the master sets it at every start.
 void PlayerMotion::start(Master& master) {
   if (!show_) return;
   MasterTries tries(master, kVisionTimeoutUs, kVisionStartRetries);
@@ -274,7 +278,7 @@ void PlayerMotion::read_bus(Master& master) {
   const bool growing = head[1] == vision_fw::kGrowing;
   if (counter_known_ && head[0] == counter_) {  // no new frame: one under way, or none yet
     if (!growing) last_idle_ms_ = now_ms_, growing_seen_ = false;
-    else growing_seen_ = true;
+    else if (!growing_seen_) growing_seen_ = true, first_growing_ms_ = now_ms_;
     return;
   }
   if (growing) {  // it ended, and the next one began: its list is gone
@@ -297,13 +301,20 @@ void PlayerMotion::read_bus(Master& master) {
   }
   regions_ = got.regions;
   regions_ready_ = true;
-  // The render the frame showed: the one before the middle of its reading,
-  // from the last poll that found no frame under way to now, if a poll
-  // found it growing (simavr's camera, whose frame of lines read may span
-  // two of the camera's: docs/vision_fw.md); else (the host build, whose
-  // frames take no time) a frame's time before now: the last render.
+  // The render the frame showed: the one latched at its start (the
+  // camera's VSYNC), between the last poll that found no frame under way
+  // and the first that found it growing (simavr's camera, whose frames are
+  // whole under the robot's traffic since the module's receive interrupt
+  // follows others' headers: docs/vision_fw.md; when a frame's lines
+  // spanned two of the camera's, the middle of its reading was taken); else
+  // (the host build, whose frames take no time) a frame's time before now:
+  // the last render.
+  // The blanking's polls are answered (the module waits for VSYNC with
+  // interrupts on), so the latch came within a poll of the last idle one;
+  // a line read may hide the first polls of the frame.
+  const double latch_by = std::min(double(first_growing_ms_), double(last_idle_ms_) + kVisionPollMs);
   frame_started_before_ms_ =
-      growing_seen_ ? (double(last_idle_ms_) + double(now_ms_)) / 2 : double(now_ms_) - vision_frame_s_ * 1000.0;
+      growing_seen_ ? (double(last_idle_ms_) + latch_by) / 2 : double(now_ms_) - vision_frame_s_ * 1000.0;
   growing_seen_ = false;
   last_idle_ms_ = now_ms_;
 }

@@ -143,6 +143,7 @@ class PlayerMotion : public Motion {
   bool regions_ready_ = false;   // read this period, seen at the next
   uint32_t last_idle_ms_ = 0;    // the last poll that found no frame under way
   bool growing_seen_ = false;    // a poll found the next frame under way
+  uint32_t first_growing_ms_ = 0;  // the first poll that found it so
   double frame_started_before_ms_ = 0;  // the frame read showed the last render before
   uint32_t now_ms_ = 0;          // this period's
   std::vector<vision_fw::RegionResult> regions_;

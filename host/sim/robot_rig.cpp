@@ -156,8 +156,9 @@ void RobotRig::add_devices(const Options& o, std::size_t k) {
 }
 
 // Robot k's vision module (thesis 10: a slave on the servo bus) and its
-// camera. The module keeps its factory settings (its EEPROM area is not
-// read: docs/vision_fw.md), so the master sets what it needs at start-up.
+// camera. Each run starts with an erased EEPROM, so the module has its
+// factory settings (docs/vision_fw.md) and the master sets what it needs
+// at start-up.
 void RobotRig::add_vision(const Options& o, std::size_t k, std::size_t index) {
   Member& member = *members_[k];
   const std::string name = (k > 0 ? "r" + std::to_string(k + 1) + "." : std::string()) + "vision";

@@ -43,6 +43,8 @@
 #define MCU_DELAY_IRQ_ON() (TIMSK |= (1 << OCIE2))
 #define MCU_DELAY_IRQ_OFF() (TIMSK &= static_cast<uint8_t>(~(1 << OCIE2)))
 #define MCU_DELAY_VECTOR TIMER2_COMP_vect
+#define MCU_DELAY_TCCR TCCR2  // MCU_DELAY_STOP's, MCU_DELAY_IRQ_OFF's: for assembly
+#define MCU_DELAY_OCIE OCIE2
 #define MCU_PWM_DDR DDRB
 #define MCU_PWM_PORT PORTB
 #define MCU_PWM_A_BIT 1
@@ -78,6 +80,8 @@
 #define MCU_DELAY_CLEAR_FLAG() (TIFR = (1 << OCF0))
 #define MCU_DELAY_IRQ_ON() (TIMSK |= (1 << OCIE0))
 #define MCU_DELAY_IRQ_OFF() (TIMSK &= static_cast<uint8_t>(~(1 << OCIE0)))
+#define MCU_DELAY_TCCR TCCR0
+#define MCU_DELAY_OCIE OCIE0
 #define MCU_DELAY_VECTOR TIMER0_COMP_vect
 #define MCU_PWM_DDR DDRB
 #define MCU_PWM_PORT PORTB

@@ -63,7 +63,10 @@ ISR(MCU_TICK_VECTOR) {
   uint8_t skip = mcu_rx_skip_ticks;
   if (skip != 0) {
     skip = static_cast<uint8_t>(skip - 1);
-    if (skip == 0) mcu_rx_skip = 0;
+    if (skip == 0) {
+      mcu_rx_skip = 0;
+      if (mcu_rx_hunt == 5) mcu_rx_hunt = 0;  // skip_blocks()'s next ID: the parser's (its timeout)
+    }
     mcu_rx_skip_ticks = skip;
   }
 #endif

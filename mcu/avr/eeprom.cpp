@@ -5,7 +5,6 @@ namespace mcu {
 namespace eeprom {
 
 uint16_t size() { return E2END + 1; }
-uint8_t read(uint16_t address) { return eeprom_read_byte(reinterpret_cast<const uint8_t*>(address)); }
 bool busy() { return !eeprom_is_ready(); }
 // avr-libc waits only for a previous write, which busy() has ruled out.
 void write(uint16_t address, uint8_t value) { eeprom_write_byte(reinterpret_cast<uint8_t*>(address), value); }

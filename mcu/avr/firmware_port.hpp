@@ -20,7 +20,10 @@
 //    (uart::skip: those bytes stay in the top half, the ones queued
 //    already it drops) sets cut_burst until its last byte, so with a
 //    tick pending (always, on the vision module, which takes none) the
-//    bottom half leaves at once instead of waiting for them.
+//    bottom half leaves at once instead of waiting for them. With the
+//    parser between packets (MCU_UART_SKIP: App::on_uart_idle) it leaves
+//    at once too, and the top half finds the next header itself
+//    (uart::hunt): another device's packet never enters the bottom half.
 #pragma once
 #include <avr/interrupt.h>
 #include <stdint.h>
@@ -45,7 +48,8 @@
 extern "C" {
 // The ring the receive interrupt fills (mcu/avr/uart.cpp): 320 us of bytes
 // at 1 Mbps. An image whose packets are short and that has no RAM to spare
-// sets a smaller power of two with -DMCU_RX_RING_SIZE (the vision module: 4).
+// sets a smaller power of two with -DMCU_RX_RING_SIZE (the vision module: 8,
+// as its parser runs a little behind back-to-back bytes: docs/vision_fw.md).
 #ifndef MCU_RX_RING_SIZE
 #define MCU_RX_RING_SIZE 32
 #endif
@@ -70,8 +74,20 @@ extern volatile uint8_t mcu_rx_cut_burst;
 // skip lapses (the tick interrupt counts them down, mcu/avr/clock.cpp).
 extern volatile uint8_t mcu_rx_skip;
 extern volatile uint8_t mcu_rx_skip_ticks;
+// The top half's state of the headers it follows (uart::hunt, skip_blocks).
+extern volatile uint8_t mcu_rx_hunt;
 #endif
 }
+
+// An image with MCU_UART_SKIP: when the bottom half finds the ring empty,
+// App::on_uart_idle() (interrupts off) may hand the headers to the top half
+// (uart::hunt: the parser between packets) and returns true, and the
+// bottom half leaves at once; else it waits for the next byte as before.
+#if MCU_UART_SKIP
+#define MCU_RX_IDLE(App) App::on_uart_idle()
+#else
+#define MCU_RX_IDLE(App) false
+#endif
 
 // With interrupts on, waits about 22 us (40 turns of 9 cycles) for the next
 // byte of a burst: at 1 Mbps it comes within 10 us, and leaving the bottom
@@ -93,7 +109,8 @@ inline bool mcu_rx_wait(uint8_t tail) {
     mcu_rx_bottom_running = 1;                                                        \
     for (;;) {                                                                        \
       uint8_t tail = mcu_rx_tail;                                                     \
-      if (tail == mcu_rx_head && ((mcu_tick_pending && mcu_rx_cut_burst) || !mcu_rx_wait(tail))) \
+      if (tail == mcu_rx_head &&                                                      \
+          (MCU_RX_IDLE(App) || (mcu_tick_pending && mcu_rx_cut_burst) || !mcu_rx_wait(tail))) \
         break;                                                                        \
       uint8_t byte = mcu_rx_ring[tail];                                               \
       mcu_rx_tail = static_cast<uint8_t>((tail + 1) & (kMcuRxRingSize - 1));          \

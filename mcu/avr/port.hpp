@@ -37,6 +37,17 @@ class CriticalSection {
   uint8_t sreg_;
 };
 
+// mcu::eeprom::read (mcu/hal/eeprom.hpp): avr-libc's eeprom_read_byte's
+// steps (eerd_byte.S: wait for a write, address, read strobe), inline, so
+// that a caller's loop keeps its variables in the call-clobbered registers.
+__attribute__((always_inline)) inline uint8_t eeprom_read(uint16_t address) {
+  while (EECR & (1 << EEWE)) {
+  }
+  EEAR = address;
+  EECR |= (1 << EERE);
+  return EEDR;
+}
+
 template <class T>
 inline T flash_read(const T* object) {
   T copy;

@@ -4,8 +4,16 @@
 namespace dxl {
 
 template <uint8_t Capacity, class Skip>
-typename BasicParser<Capacity, Skip>::Result BasicParser<Capacity, Skip>::feed(uint8_t byte, uint16_t now, uint8_t own_id) {
-  if (state_ != kWaitHeader1 && static_cast<uint16_t>(now - last_byte_at_) > kInterByteTimeoutTicks) {
+typename BasicParser<Capacity, Skip>::Result BasicParser<Capacity, Skip>::step(uint8_t byte, uint16_t now, uint8_t own_id) {
+  if (Skip::kSkips && sync_ours_ == kSkippedBlock) {  // a SYNC_WRITE's blocks skipped (store)
+    sum_ = checksum_add(sum_, Skip::skipped_sum());
+    remaining_ = Skip::skipped_left();  // this byte among them: an ID, or (0) the checksum
+    state_ = remaining_ != 0 ? kParams : kWaitChecksum;
+    sync_ours_ = false;
+  }
+  if (Skip::kSkips && state_ == kHuntedId) {
+    state_ = kWaitId;  // FF FF came just before this byte (the UART's hunt): no timeout
+  } else if (state_ != kWaitHeader1 && static_cast<uint16_t>(now - last_byte_at_) > kInterByteTimeoutTicks) {
     state_ = kWaitHeader1;  // the rest of that packet never came
   }
   last_byte_at_ = now;
@@ -75,7 +83,17 @@ void BasicParser<Capacity, Skip>::store(uint8_t byte, uint8_t own_id) {
   uint8_t block_data = packet_.params[1];
   if (sync_block_ == 0) {  // an ID starts the next block
     sync_ours_ = byte == own_id && !packet_.sync_includes_us;
-    if (sync_ours_) packet_.sync_includes_us = true;
+    if (sync_ours_) {
+      packet_.sync_includes_us = true;
+    } else if (Skip::kSkips && block_data != 0 && block_data < remaining_) {
+      // Another's block, inside the packet (remaining_ counts this ID):
+      // its data and the blocks for others after it skipped; the next byte
+      // sets remaining_ (feed), which kParams' decrement keeps off 0 here.
+      Skip::skip_blocks(block_data, static_cast<uint8_t>(remaining_ - 1 - block_data), own_id);
+      sync_ours_ = kSkippedBlock;
+      remaining_ = 2;
+      return;
+    }
     sync_block_ = block_data;
     return;
   }

@@ -186,6 +186,9 @@ void defaults_from_image(uint8_t*, long) {}  // not called
 struct UartSkip {
   static constexpr bool kSkips = true;
   static void skip(uint8_t count) { mcu::uart::skip(count); }
+  static void skip_blocks(uint8_t count, uint8_t left, uint8_t own_id) { mcu::uart::skip_blocks(count, left, own_id); }
+  static uint8_t skipped_sum() { return mcu::uart::skipped_sum(); }
+  static uint8_t skipped_left() { return mcu::uart::skipped_left(); }
 };
 
 template <bool On>
@@ -252,7 +255,13 @@ class Slave {
     if (!kArmedAnswers) {  // answered once the packet is in (transmit(), from its checksum's interrupt)
       typename Parser::Result got = parser_.feed(byte, now, regs_[kIdAddress]);
       if (got == Parser::kNothing) return false;
-      execute(parser_.packet(), got == Parser::kBadChecksum, false);
+      // A function of its own, its fields off a pointer (ldd, std: flash);
+      // the packet's cycles are not counted here (no armed answer).
+      Slave* self = this;
+#if defined(__AVR__)
+      asm("" : "+r"(self));
+#endif
+      self->execute_apart(got == Parser::kBadChecksum);
       return events_ != 0;
     }
     bool armed = answer_armed_;
@@ -278,6 +287,19 @@ class Slave {
     // since it was armed (idle then): busy() means the answer is on its way.
     execute(parser_.packet(), result == Parser::kBadChecksum, armed && mcu::uart::busy());
     return events_ != 0;
+  }
+
+  // The receive path's bottom half found nothing queued (interrupts off;
+  // a table with kSkipForeign, MCU_FIRMWARE's App::on_uart_idle): with the
+  // parser between packets the UART's receive interrupt finds the next
+  // header itself (mcu::uart::hunt) and hands on the ID of a packet for
+  // this device (or broadcast), the parser waiting for it (hunted); true
+  // is returned.
+  bool hunt() {
+    if (!kSkipForeign || !parser_.between_packets()) return false;
+    parser_.hunted();  // the UART hands on a packet from its ID
+    mcu::uart::hunt(regs_[kIdAddress]);
+    return true;
   }
 
   // Bytes were lost on the way in (the receiver was not served in time):
@@ -438,24 +460,31 @@ class Slave {
     mcu::uart::transmit_ready(4, static_cast<uint8_t>(length + 6));
   }
 
+  __attribute__((noinline)) void execute_apart(bool bad_checksum) { execute(parser_.packet(), bad_checksum, false); }
+
   // The answer starts as soon as its length is known: header, ID and LEN
   // leave while the instruction executes; the error byte, data and checksum
   // follow once they are built (mcu::uart::transmit_ready). `started`: the
   // armed answer (arm_answer) is already going out.
+  // Without armed answers the answer is built first and sent whole (the
+  // UART then needs no transmit_ready: the vision module's image), with
+  // the ID and return delay the instruction found, as here.
   void execute(const Packet& p, bool bad_checksum, bool started) {
     bool answer = started || (answered(p) && !mcu::uart::busy());  // still sending: tx_ is in use
     uint8_t errors = bad_checksum ? kChecksumError : 0;
     uint8_t length = bad_checksum ? 0 : answer_length(p, errors);  // data bytes in the answer
+    uint8_t delay = kArmedAnswers ? 0 : regs_[kReturnDelayAddress];  // the one before the instruction
     if (answer && !started) {
       set_answer_header(length);
-      mcu::uart::transmit(tx_, static_cast<uint8_t>(length + 6), regs_[kReturnDelayAddress], 4);
+      if (kArmedAnswers) mcu::uart::transmit(tx_, static_cast<uint8_t>(length + 6), regs_[kReturnDelayAddress], 4);
     }
     if (!bad_checksum) errors |= run(p);
     if (answer) {
       const uint8_t* data = nullptr;
       if (length != 0) data = read_into_of<Table>(regs_, p.params[0], length, &tx_[5], 0) ? &tx_[5] : &regs_[p.params[0]];
       build_status(errors, data, length);
-      mcu::uart::transmit_ready(static_cast<uint8_t>(length + 6));
+      if (kArmedAnswers) mcu::uart::transmit_ready(static_cast<uint8_t>(length + 6));
+      else mcu::uart::transmit(tx_, static_cast<uint8_t>(length + 6), delay);
     }
   }
 

@@ -26,6 +26,9 @@ void set_baud(uint8_t baud_register);
 // final yet: the rest go out as transmit_ready() announces them, so an
 // answer can start before it is built (the line idles if it catches up).
 // Sent bytes must stay unchanged until busy() is false. Ignored while busy().
+// An AVR image built without armed answers (MCU_UART_ARMED 0) sends every
+// transmission whole: `ready` must be `length`, and transmit_ready() is not
+// there.
 void transmit(const uint8_t* data, uint8_t length, uint8_t delay_2us, uint8_t ready);
 inline void transmit(const uint8_t* data, uint8_t length, uint8_t delay_2us) {
   transmit(data, length, delay_2us, length);
@@ -83,6 +86,32 @@ void keep_burst(bool on);
 // never hides what follows for long. A call replaces the last one.
 void skip(uint8_t count);
 constexpr uint8_t kSkipLifetimeTicks = static_cast<uint8_t>(clock::ticks_of_ms(4) + 1);
+// A SYNC_WRITE's blocks for other devices: as skip(count) (a block's
+// `count` data bytes, after its ID), then, while `left` bytes of the
+// packet's parameters remain after them, each next block's ID decides:
+// another device's block is dropped whole (its ID and `count` data bytes),
+// an ID equal to `own_id` (this device's block), a block longer than what
+// is left, and the checksum (nothing left) are handed on. It lapses as
+// skip() does. A backend may drop the first block only (the host's).
+void skip_blocks(uint8_t count, uint8_t left, uint8_t own_id);
+// Once a skip is over (the next byte handed on): the sum (mod 256) of the
+// bytes it dropped, so that a parser that skipped part of a packet it keeps
+// still checks its checksum; and of skip_blocks(), the parameters left, the
+// byte handed on among them (0: it is the checksum).
+uint8_t skipped_sum();
+uint8_t skipped_left();
+
+// The receive path is between packets (nothing queued, the parser waiting
+// for a header): until a packet for `own_id` or broadcast begins, the
+// receive interrupt finds the headers itself (FF FF ID, FF FF FF as the
+// parser takes it) and skips others' packets whole (their LEN, as skip()
+// would: it lapses as skip() does), handing on_uart_receive nothing of
+// them; a packet of this device's or broadcast reaches on_uart_receive
+// from its ID on (the caller's parser waits for an ID: FF FF has come),
+// and so does every byte until the next hunt(). A backend whose bytes
+// cost no time ignores it (the host's: its parser sees every header).
+// take_overrun() ends it (the parser starts anew on the next byte).
+void hunt(uint8_t own_id);
 
 // True when the receiver lost bytes since the last call: it held two, a
 // third came and none was read in time (the USART's data overrun), because

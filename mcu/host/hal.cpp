@@ -40,6 +40,13 @@ void keep_burst(bool) {}  // the host's bytes cost no time
 void skip(uint8_t count) {
   Mcu::current().uart_skip(count, static_cast<mcu::host::Time>(kSkipLifetimeTicks - 1) * Mcu::kTickPeriod);
 }
+void skip_blocks(uint8_t count, uint8_t left, uint8_t) {
+  skip(count);  // the first block only
+  Mcu::current().uart_set_skipped_left(left);
+}
+uint8_t skipped_sum() { return Mcu::current().uart_skipped_sum(); }
+uint8_t skipped_left() { return Mcu::current().uart_skipped_left(); }
+void hunt(uint8_t) {}  // the host's bytes cost no time: the parser finds every header
 bool take_overrun() { return false; }  // its receive interrupt is never held off
 }  // namespace uart
 
@@ -96,9 +103,12 @@ uint16_t block_checksum() {
 }
 }  // namespace self_program
 
+namespace port {
+uint8_t eeprom_read(uint16_t address) { return Mcu::current().eeprom(address); }
+}  // namespace port
+
 namespace eeprom {
 uint16_t size() { return Mcu::current().eeprom_size(); }
-uint8_t read(uint16_t address) { return Mcu::current().eeprom(address); }
 bool busy() { return Mcu::current().eeprom_busy(); }
 void write(uint16_t address, uint8_t value) { Mcu::current().eeprom_write(address, value); }
 }  // namespace eeprom

@@ -217,7 +217,7 @@ bool Mcu::load_eeprom(const std::vector<uint8_t>& image) {
 
 void Mcu::frame_received(uint8_t byte, bool ok) {
   if (!ok) {
-    if (rx_skip_ != 0) skip_frame();  // counted as a byte of the skipped packet, as on the AVR
+    if (rx_skip_ != 0) skip_frame(byte);  // counted as a byte of the skipped packet, as on the AVR
     ++frames_dropped_;  // the backend drops frames with a framing error
     return;
   }

@@ -54,7 +54,7 @@ class Mcu final : public Chip, public SerialEndpoint {
   void frame_done(uint32_t epoch) override;
   // frame_received(byte, true), inline for the bus's loop over its receivers.
   void receive_frame(uint8_t byte) {
-    if (rx_skip_ != 0 && skip_frame()) return;
+    if (rx_skip_ != 0 && skip_frame(byte)) return;
     start_armed(byte);
     if (!powered_) return;
     Entered entered(this);
@@ -124,8 +124,14 @@ class Mcu final : public Chip, public SerialEndpoint {
   // lapses (kSkipLifetimeTicks - 1 tick periods, the AVR's shortest).
   void uart_skip(uint8_t count, Time lifetime) {
     rx_skip_ = count;
+    rx_skip_sum_ = 0;
     rx_skip_until_ = scheduler_.now() + lifetime;
   }
+  // mcu::uart::skipped_sum: the sum of the frames the last skip dropped;
+  // skipped_left: skip_blocks()'s parameters left (the host skips one block).
+  uint8_t uart_skipped_sum() const { return rx_skip_sum_; }
+  void uart_set_skipped_left(uint8_t left) { rx_skip_left_ = left; }
+  uint8_t uart_skipped_left() const { return rx_skip_left_; }
   void uart_set_baud(uint8_t baud_register) { bit_time_ = bit_time_of_register(baud_register); }
   void uart_transmit(const uint8_t* data, uint8_t length, uint8_t delay_2us, uint8_t ready);
   bool uart_transmit_on_byte(const uint8_t* data, uint8_t length, uint8_t ready, uint8_t trigger);
@@ -234,14 +240,17 @@ class Mcu final : public Chip, public SerialEndpoint {
   uint32_t epoch_ = 0;  // bumped at each reset: stale events see a new epoch and do nothing
   bool rx_enabled_ = false;
   uint8_t rx_skip_ = 0;  // uart_skip(): frames still to drop
+  uint8_t rx_skip_sum_ = 0;  // their bytes' sum (mcu::uart::skipped_sum)
+  uint8_t rx_skip_left_ = 0;  // mcu::uart::skipped_left
   Time rx_skip_until_ = 0;
   // A frame while a skip runs: true when it was dropped (else the skip lapsed).
-  bool skip_frame() {
+  bool skip_frame(uint8_t byte) {
     if (scheduler_.now() > rx_skip_until_) {
       rx_skip_ = 0;
       return false;
     }
     --rx_skip_;
+    rx_skip_sum_ = static_cast<uint8_t>(rx_skip_sum_ + byte);
     return true;
   }
   Time bit_time_ = bit_time_of_register(1);

@@ -38,6 +38,9 @@ struct CriticalSection {
 template <class T>
 inline T flash_read(const T* object) { return *object; }
 
+// mcu::eeprom::read (mcu/hal/eeprom.hpp): this MCU's EEPROM (mcu/host/hal.cpp).
+uint8_t eeprom_read(uint16_t address);
+
 // The index of state type T in every MCU's table of state objects.
 template <class T>
 inline int state_slot() {

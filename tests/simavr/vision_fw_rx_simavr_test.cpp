@@ -1,9 +1,10 @@
 // The real vision_fw image (build/avr/vision_fw.elf) in simavr under other
 // devices' traffic (docs/vision_fw.md, "On the robot's bus"): the receive
 // interrupt's cycles a byte, for packets to other IDs and to the module;
-// every camera line of a frame read while a robot's control period floods
-// the bus; a foreign packet whose length byte is corrupt costs the module's
-// next packet no more than the stated bound.
+// the headers and a SYNC_WRITE's blocks the top half follows, as the parser
+// would; every camera line of every frame read while a robot's control
+// period floods the bus; a foreign packet whose length byte is corrupt
+// costs the module's next packet no more than the stated bound.
 #include <gtest/gtest.h>
 #include <simavr/sim_avr.h>
 
@@ -31,8 +32,19 @@ using mcu::host::kMs;
 using mcu::host::kUs;
 namespace reg = vision_fw::reg;
 // The busy view's frames under the control period's traffic, in camera
-// lines, measured: UnderARobotsControlPeriodsTraffic... (docs/vision_fw.md).
-constexpr double kFrameLinesBound = 300.0;  // 280 (worst 285); before the skip: 1 frame a second
+// lines, measured: UnderARobotsControlPeriodsTraffic... (docs/vision_fw.md):
+// 140.0, the camera's frame (every frame, every line), since the top half
+// follows the headers and a SYNC_WRITE's blocks; 280 (2 frames a second)
+// with the skip alone, 1 frame a second before it.
+constexpr double kFrameLinesBound = 145.0;
+// Receive-interrupt cycles a byte (ReceiveInterruptCycles...), measured
+// 45.6, 38.0, 71.8, 50.9 and 170.3 (before the top half's headers: 117.9,
+// 38.1, 167.4, 111.1, 171.2).
+constexpr double kForeignShortBound = 55.0;
+constexpr double kForeignLongBound = 45.0;
+constexpr double kSyncWriteBound = 85.0;
+constexpr double kPeriodBound = 60.0;
+constexpr double kOwnWriteBound = 190.0;
 
 // Cycles the AVR spends in the USART receive interrupt: from the cycle its
 // vector (ATmega8: word 11) is taken to the reti that brings the stack
@@ -200,11 +212,80 @@ TEST_F(SimavrVisionRx, ReceiveInterruptCyclesAForeignAndAnOwnByte) {
   uint8_t min_pixels = 0;
   ASSERT_EQ(master.read(kId, reg::min_pixels, 1, &min_pixels), dxl::Result::kOk);
   EXPECT_EQ(min_pixels, 11);
+  EXPECT_LT(foreign_short, kForeignShortBound) << "others' READs and answers: their headers in the top half";
+  EXPECT_LT(foreign_spaced, kForeignShortBound) << "the same 100 us apart";
+  EXPECT_LT(foreign_long, kForeignLongBound);
+  EXPECT_LT(sync, kSyncWriteBound) << "the SYNC_WRITE's blocks for others in the top half";
+  EXPECT_LT(whole, kPeriodBound);
+  EXPECT_LT(own_write, kOwnWriteBound);
   std::printf("receive interrupt, cycles a byte (bytes 160 cycles apart at 1 Mbps): foreign reads+answers %.1f, "
               "foreign 67-byte WRITE %.1f, SYNC_WRITE of 22 goals %.1f, a control period (%zu bytes) %.1f; own WRITEs %.1f; "
               "100 us apart: own %.1f, foreign reads+answers %.1f; %llu bytes overrun\n",
               foreign_short, foreign_long, sync, period.size(), whole, own_write, own_spaced, foreign_spaced,
               static_cast<unsigned long long>(chip->overruns()));
+}
+
+// The top half follows the headers (mcu::uart::hunt) as the parser would:
+// a spare FF, noise, others' packets of LEN 0 and 1, a PING inside another
+// device's WRITE (skipped whole), this device's packets whose data hold FF
+// FF; and a SYNC_WRITE's blocks for others skipped in the top half
+// (mcu::uart::skip_blocks) with the module's block taken wherever it lies,
+// its data bytes equal to the module's ID taken as data, and a hit in a
+// skipped block caught by the checksum.
+TEST_F(SimavrVisionRx, TheTopHalfFollowsHeadersAndSyncWriteBlocksAsTheParserDoes) {
+  master.retries = 0;
+  auto answer = [&](const test::Bytes& before, const test::Bytes& packet) {
+    test::Bytes bytes = before;
+    bytes.insert(bytes.end(), packet.begin(), packet.end());
+    master_port.discard_input();
+    send_all(master_port, bytes);
+    run_for(2 * kMs);
+    test::Bytes got;
+    uint8_t b;
+    while (master_port.receive(b, 0)) got.push_back(b);
+    return got;
+  };
+  const test::Bytes ping = test::instruction(kId, dxl::kPing);
+  const test::Bytes pong = test::status(kId, 0);
+  EXPECT_EQ(answer({0xFF}, ping), pong) << "FF FF FF: a spare FF";
+  EXPECT_EQ(answer({0x00, 0x12, 0xFF, 0x34}, ping), pong) << "noise";
+  EXPECT_EQ(answer({0xFF, 0xFF, 0x05, 0x00}, ping), pong) << "another's LEN 0";
+  EXPECT_EQ(answer({0xFF, 0xFF, 0x05, 0x01}, ping), pong) << "another's LEN 1";
+  test::Bytes inner = {reg::min_pixels};
+  inner.insert(inner.end(), ping.begin(), ping.end());
+  EXPECT_TRUE(answer(test::instruction(5, dxl::kWrite, inner), {}).empty()) << "a PING inside another's packet";
+  EXPECT_EQ(answer(test::status(7, 0, {0xFF, 0xFF, kId}), ping), pong) << "FF FF and our ID in another's data";
+  // This device's packets whose data hold FF FF: parsed whole.
+  EXPECT_EQ(answer({}, test::instruction(kId, dxl::kWrite, {reg::min_pixels, 0xFF})), pong);
+  EXPECT_EQ(answer({}, test::instruction(kId, dxl::kWrite, {reg::lut_data, 0xFF, 0xFF})), pong);
+  EXPECT_EQ(answer({}, test::instruction(kId, dxl::kRead, {reg::min_pixels, 1})), test::status(kId, 0, {0xFF}));
+  // SYNC_WRITEs of min_pixels and grid_threshold to 21 devices.
+  auto sync = [&](int at, uint8_t value) {
+    std::vector<test::Bytes> blocks;
+    for (uint8_t id = 1; id <= 20; ++id) blocks.push_back({id, kId, kId});  // data equal to our ID
+    blocks.insert(blocks.begin() + at, test::Bytes{kId, value, 3});
+    return test::sync_write(reg::min_pixels, 2, blocks);
+  };
+  auto min_pixels = [&]() {
+    uint8_t v = 0xEE;
+    EXPECT_EQ(master.read(kId, reg::min_pixels, 1, &v), dxl::Result::kOk);
+    return v;
+  };
+  for (int at : {0, 1, 10, 19, 20}) {
+    const uint8_t value = static_cast<uint8_t>(10 + at);
+    EXPECT_TRUE(answer(sync(at, value), {}).empty());
+    EXPECT_EQ(min_pixels(), value) << "our block at " << at;
+  }
+  test::Bytes hit = sync(10, 77);
+  hit[7 + 3 * 15 + 1] ^= 0x01;  // block 15's first data byte: skipped, in the checksum
+  EXPECT_TRUE(answer(hit, {}).empty());
+  EXPECT_EQ(min_pixels(), 30) << "a SYNC_WRITE with a bad checksum changes nothing";
+  std::vector<test::Bytes> others;
+  for (uint8_t id = 1; id <= 20; ++id) others.push_back({id, 40, 3});
+  EXPECT_TRUE(answer(test::sync_write(reg::min_pixels, 2, others), {}).empty());
+  EXPECT_EQ(min_pixels(), 30) << "without our block";
+  EXPECT_EQ(answer(sync(10, 41), ping), pong) << "and the next packet's header after it";
+  EXPECT_EQ(min_pixels(), 41);
 }
 
 TEST_F(SimavrVisionRx, ACorruptForeignLengthHidesTheNextOwnPacketAtMostTheSkipsLifetime) {
@@ -262,15 +343,22 @@ TEST_F(SimavrVisionOnBus, UnderARobotsControlPeriodsTrafficTheFramesLinesAreCoun
   double sum = 0, worst = 0;
   for (double l : lines) sum += l, worst = std::max(worst, l);
   const double mean = sum / static_cast<double>(lines.size());
-  // A whole frame: from VSYNC's end (line 3) to the last active line's end
-  // (line 130), 127 lines; more are lines the traffic cost.
+  // Frames back to back, every line read: from one frame's end (line 130 of
+  // the camera's 140) to the next one's, 140 lines; a line lost makes the
+  // frame end in the camera's next frame (280).
+  master.retries = 80;
+  uint8_t late = 0xEE;
+  EXPECT_EQ(master.read(kId, reg::late_lines, 1, &late), dxl::Result::kOk);
   std::printf("under the control period's traffic (%zu bytes each 10 ms), the busy view: %zu frames in 1 s, "
-              "%.1f camera lines each (worst %.1f; 127 when every line is read); %d of %d polls answered; "
-              "%llu bytes lost to line reads; stack margin %d B\n",
-              period.size(), lines.size(), mean, worst, answered, polls,
+              "%.1f camera lines each (worst %.1f; 140, the camera's frame, when every line is read), "
+              "late_lines %d; %d of %d polls answered; %llu bytes lost to line reads; stack margin %d B\n",
+              period.size(), lines.size(), mean, worst, late, answered, polls,
               static_cast<unsigned long long>(chip->overruns()), chip->stack_margin());
-  EXPECT_GT(answered, 0) << "its own packets between the others' answered";
+  EXPECT_GT(answered, 50) << "its own packets between the others' answered";
   EXPECT_LT(mean, kFrameLinesBound) << "the traffic's interrupts cost more lines than measured";
+  EXPECT_LT(worst, kFrameLinesBound);
+  EXPECT_GE(lines.size(), 4u) << "every camera frame a frame";
+  EXPECT_EQ(late, 0);
   EXPECT_GE(chip->stack_margin(), 8);
 }
 

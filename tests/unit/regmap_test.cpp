@@ -82,7 +82,7 @@ TEST(Regmap, VisionFwListsItsRegistersAndTheWindow) {
   regmap::vision_markdown(out, error);
   EXPECT_NE(out.find("| 0-1 | `model_number` | 2 | R | EEPROM | 0x5102 |"), std::string::npos);
   EXPECT_NE(out.find("| 3 | `id` | 1 | RW | EEPROM | 200 | 0 | 253 |"), std::string::npos);
-  EXPECT_NE(out.find("| 17 | `algorithm` | 1 | RW | RAM | 0 | 0 | 1 |"), std::string::npos);
+  EXPECT_NE(out.find("| 17 | `algorithm` | 1 | RW | EEPROM | 0 | 0 | 1 |"), std::string::npos);
   EXPECT_NE(out.find("| 36-67 | `results` | 32 | R | RAM |"), std::string::npos);
   EXPECT_NE(out.find("Reserved (read as 0, writes are range errors): 6-15."), std::string::npos);
   EXPECT_EQ(regmap::vision::kRowCount, vision_fw::ControlTable::kRegisterCount);

@@ -701,6 +701,35 @@ TEST_F(SkippingSlaveOnBus, ACorruptForeignLengthHidesOurPacketsOnlyUntilTheSkipL
   EXPECT_EQ(exchange(instruction(1, dxl::kPing)), status(1, 0)) << "once the skipped bytes passed";
 }
 
+TEST_F(SkippingSlaveOnBus, ASyncWritesBlocksForOthersAreSkippedAndItsChecksumStillChecked) {
+  // The blocks for other IDs handed to the UART (mcu::uart::skip_blocks:
+  // the host drops one block a call), their bytes' sum taken back: ours
+  // applied wherever it lies, data equal to our ID taken as data, a byte
+  // of a skipped block hit caught by the checksum.
+  auto sync = [](int at, uint8_t value) {
+    std::vector<Bytes> blocks;
+    for (uint8_t id = 2; id <= 9; ++id) blocks.push_back({id, 1, 0x00});
+    blocks.insert(blocks.begin() + at, Bytes{1, value, 0x00});
+    return sync_write(addr::value, 2, blocks);
+  };
+  auto value = [&]() {
+    Bytes got = exchange(instruction(1, dxl::kRead, {addr::value, 1}));
+    return got.size() == 7 ? got[5] : -1;
+  };
+  for (int at : {0, 1, 4, 7, 8}) {
+    const uint8_t v = static_cast<uint8_t>(0x20 + at);
+    EXPECT_TRUE(exchange(sync(at, v)).empty());
+    EXPECT_EQ(value(), v) << "our block at " << at;
+  }
+  Bytes hit = sync(4, 0x30);
+  hit[7 + 3 * 6 + 1] ^= 0x01;  // block 6's data: skipped
+  EXPECT_TRUE(exchange(hit).empty());
+  EXPECT_EQ(value(), 0x28) << "a bad checksum changes nothing";
+  EXPECT_TRUE(exchange(sync_write(addr::value, 2, {{2, 0x31, 0}, {3, 0x32, 0}})).empty());
+  EXPECT_EQ(value(), 0x28) << "without our block";
+  EXPECT_EQ(exchange(instruction(1, dxl::kPing)), status(1, 0));
+}
+
 TEST_F(SkippingSlaveOnBus, ACorruptPacketForUsNeverChangesARegister) {
   // A WRITE for id 2 hit in its ID byte (now ours, 1): parsed, its checksum
   // wrong: answered with the checksum bit, nothing written.
