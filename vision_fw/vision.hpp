@@ -9,6 +9,7 @@
 #include "control_table.hpp"
 #include "frames.hpp"
 #include "lut_upload.hpp"
+#include "mcu/dxl/eeprom_image.hpp"
 #include "mcu/dxl/slave.hpp"
 
 namespace vision_fw {
@@ -23,6 +24,7 @@ namespace vision_fw {
 struct State {
   FrameWork work;
   LutUpload lut;
+  dxl::EepromImage<ControlTable> eeprom;  // the EEPROM area, saved between frames
   uint8_t running;     // the algorithm of the frame in `work`
 #if VISION_FW_EDGES
   EdgeBand band;       // where the frame of segments is (frames.hpp)
@@ -36,6 +38,7 @@ struct App {
   static void init();
   static void poll();
   static void on_uart_receive(uint8_t byte);
+  static bool on_uart_idle();  // the AVR's receive path, nothing queued (mcu/avr/firmware_port.hpp)
 };
 
 }  // namespace vision_fw

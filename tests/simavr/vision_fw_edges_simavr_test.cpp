@@ -4,8 +4,10 @@
 // 42,000-cycle lines): its frames of segments read over the bus through the
 // window equal the host build's edge clustering of the same stream, over
 // one camera frame or many (a band of lines a camera frame), never more
-// than 16; what it refuses; the stack under the bus's interrupts
-// (docs/vision_fw.md "The edges on the bus").
+// than 16; what it refuses; the stack under the bus's interrupts; its
+// EEPROM area (edge_threshold in it) kept across resets; its frames under
+// a robot's control period's traffic, the headers followed in the top
+// half (docs/vision_fw.md "The edges on the bus").
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -23,7 +25,10 @@
 #include "host/vision/bus_edges.hpp"
 #include "host/vision/frame_regions.hpp"
 #include "host/vision/simavr_frames.hpp"
+#include "host/simavr/pin_meter.hpp"
 #include "host/world/camera.hpp"
+#include "mcu/dxl/eeprom_image.hpp"
+#include "support/control_period.hpp"
 #include "support/packets.hpp"
 #include "vision_fw/control_table.hpp"
 #include "vision_fw/edges.hpp"
@@ -306,6 +311,197 @@ TEST_F(SimavrVisionEdgesBus, PacketsCutByLineReadsAreDroppedNeverExecuted) {
   std::printf("vision_fw_edges flood: %llu bytes lost to line reads; stack high-water %u B, margin %d B\n",
               static_cast<unsigned long long>(chip->overruns()), chip->stack_high_water(), chip->stack_margin());
   EXPECT_GE(chip->stack_margin(), 16);
+}
+
+// The edges image's EEPROM area (dxl::EepromImage, as vision_fw's: 0-19,
+// edge_threshold at 19, and a check byte). Each camera frame's main loop
+// saves what the EEPROM is ready for (on the chip a byte, 8.5 ms; simavr's
+// EEPROM takes no time); the chip starts from its factory defaults' image
+// (as a first save leaves it), so a save rewrites the bytes changed and
+// the check byte alone.
+class SimavrVisionEdgesEeprom : public SimavrVisionEdgesBus {
+ protected:
+  using Image = dxl::EepromImage<vision_fw::ControlTable>;
+  SimavrVisionEdgesEeprom() {
+    uint8_t defaults[Image::kSize] = {};
+    EXPECT_EQ(master.read(kId, 0, Image::kSize, defaults), dxl::Result::kOk);
+    factory.assign(512, 0xFF);
+    for (uint8_t a = 0; a < Image::kSize; ++a) factory[a] = defaults[a];
+    factory[Image::kSize] = check_of(factory);
+    chip->power_off();
+    EXPECT_TRUE(chip->load_eeprom(factory));
+    chip->power_on();
+    run_for(5 * kMs);
+  }
+  static uint8_t check_of(const std::vector<uint8_t>& image) {
+    uint8_t check = Image::kSeed;
+    for (uint8_t a = 0; a < Image::kSize; ++a) check = Image::fold(check, image[a]);
+    return check;
+  }
+  std::vector<uint8_t> area() const {
+    std::vector<uint8_t> out;
+    for (uint8_t a = 0; a <= Image::kSize; ++a) out.push_back(chip->eeprom(a));
+    return out;
+  }
+  // Until the stored image holds `value` at `address` and its check (at
+  // the next camera frame's main loop, 370 ms).
+  bool saved(uint8_t address, uint8_t value) {
+    for (int i = 0; i < 100; ++i) {
+      std::vector<uint8_t> image = area();
+      if (image[address] == value && image[Image::kSize] == check_of(image)) return true;
+      run_for(50 * kMs);
+    }
+    return false;
+  }
+  void power_cycle_with(const std::vector<uint8_t>& eeprom) {
+    chip->power_off();
+    ASSERT_TRUE(chip->load_eeprom(eeprom));
+    chip->power_on();
+    run_for(5 * kMs);
+  }
+  std::vector<uint8_t> factory;
+};
+
+TEST_F(SimavrVisionEdgesEeprom, TheEdgeThresholdAndTheSettingsSurviveAResetAndTheSegmentsFollowThem) {
+  EXPECT_EQ(factory[reg::algorithm], vision_fw::kEdges);
+  EXPECT_EQ(factory[reg::edge_threshold], vision_fw::EdgesImage::kThreshold);
+  const uint8_t settings[] = {0, 12};  // min_pixels, edge_threshold
+  ASSERT_EQ(master.write(kId, reg::min_pixels, settings, 2), dxl::Result::kOk);
+  ASSERT_EQ(master.write_byte(kId, reg::id, 201), dxl::Result::kOk);
+  ASSERT_TRUE(saved(reg::id, 201));
+  std::vector<uint8_t> eeprom(512);
+  for (uint16_t a = 0; a < 512; ++a) eeprom[a] = chip->eeprom(a);
+  EXPECT_EQ(eeprom[reg::edge_threshold], 12);
+  EXPECT_EQ(eeprom[reg::min_pixels], 0);
+  power_cycle_with(eeprom);
+  master.retries = 2;
+  EXPECT_NE(master.ping(kId), dxl::Result::kOk) << "the factory id";
+  master.retries = 100;
+  ASSERT_EQ(master.ping(201), dxl::Result::kOk);
+  uint8_t got[3] = {};
+  ASSERT_EQ(master.read(201, reg::algorithm, 3, got), dxl::Result::kOk);
+  EXPECT_EQ(got[0], vision_fw::kEdges);
+  EXPECT_EQ(got[1], 0);
+  EXPECT_EQ(got[2], 12);
+  // The first frame of segments after the reset is the host build's with
+  // the stored settings.
+  host::vision::BusSegments seg;
+  for (int attempts = 0; attempts < 4; ++attempts) {
+    uint8_t start = 0, now = 0;
+    ASSERT_EQ(master.read(201, reg::frame_counter, 1, &start), dxl::Result::kOk);
+    do {
+      run_for(2 * kMs);
+      ASSERT_EQ(master.read(201, reg::frame_counter, 1, &now), dxl::Result::kOk);
+    } while (now == start);
+    seg = host::vision::read_bus_segments(master, 201);
+    if (seg.result == dxl::Result::kOk && !seg.torn) break;
+  }
+  ASSERT_EQ(seg.result, dxl::Result::kOk);
+  ASSERT_FALSE(seg.torn);
+  const auto expected =
+      host::vision::stream_edges(host::vision::busy_field_frame(1).stream, vision_fw::EdgeSettings{12, 0});
+  EXPECT_EQ(keys(seg.segments), keys(expected));
+  std::printf("vision_fw_edges: the EEPROM area (%u B and its check) back after a reset, edge_threshold 12; "
+              "stack margin %d B\n",
+              unsigned(Image::kSize), chip->stack_margin());
+}
+
+TEST_F(SimavrVisionEdgesEeprom, ACorruptImageOrTheOtherImagesBootsWithTheFactoryDefaults) {
+  std::vector<std::vector<uint8_t>> corrupt(4, factory);
+  corrupt[0][reg::edge_threshold] = 12;  // a byte changed: the check fails
+  corrupt[1][Image::kSize] ^= 0x80;      // the check byte
+  corrupt[2][reg::edge_threshold] = 91;  // the check holds, the range does not
+  corrupt[2][Image::kSize] = check_of(corrupt[2]);
+  corrupt[3][reg::algorithm] = vision_fw::kRegions;  // vision_fw's image: algorithm 0, threshold 3
+  corrupt[3][reg::edge_threshold] = vision_fw::GridImage::kThreshold;
+  corrupt[3][Image::kSize] = check_of(corrupt[3]);
+  for (size_t i = 0; i < corrupt.size(); ++i) {
+    power_cycle_with(corrupt[i]);
+    EXPECT_EQ(master.ping(kId), dxl::Result::kOk) << "case " << i;
+    EXPECT_EQ(read_byte(reg::algorithm), vision_fw::kEdges) << "case " << i;
+    EXPECT_EQ(read_byte(reg::edge_threshold), vision_fw::EdgesImage::kThreshold) << "case " << i;
+    const uint8_t start = read_byte(reg::frame_counter);
+    uint8_t now = start;
+    for (int t = 0; t < 200 && now == start; ++t) {
+      run_for(5 * kMs);
+      now = read_byte(reg::frame_counter);
+    }
+    EXPECT_NE(now, start) << "case " << i << ": frames of segments run";
+  }
+}
+
+TEST_F(SimavrVisionEdgesEeprom, AWriteTheRangeCheckRefusesStoresNothing) {
+  const std::vector<uint8_t> before = area();
+  for (const test::Bytes& w : {test::Bytes{reg::algorithm, vision_fw::kGrid}, test::Bytes{reg::edge_threshold, 91},
+                               test::Bytes{reg::edge_threshold, 0}, test::Bytes{reg::id, 254},
+                               test::Bytes{reg::min_pixels, 9, 0}}) {
+    ASSERT_EQ(master.write(kId, w[0], &w[1], static_cast<uint8_t>(w.size() - 1)), dxl::Result::kOk);
+    EXPECT_EQ(master.last_error(), dxl::kRangeError) << "address " << int(w[0]);
+  }
+  run_for(800 * kMs);  // two camera frames' main loops
+  EXPECT_EQ(area(), before) << "nothing stored";
+  EXPECT_EQ(read_byte(reg::edge_threshold), vision_fw::EdgesImage::kThreshold);
+}
+
+// Under the control period's traffic, 4 ms of every 10 (the attacker's
+// bus), for 4 s: the top half follows the others' headers and the
+// SYNC_WRITE's blocks (some 50 cycles a byte), but the busy view's
+// heaviest lines (37,861 cycles of the 42,000-cycle line with the bus
+// idle) cannot give the traffic's 10 % of the CPU, and the bytes that
+// come during a line's READ Line (7,680 cycles, interrupts off) are lost:
+// bands end early and a frame of segments spans some camera frames
+// (measured, docs/vision_fw.md "The edges on the bus"). Asserted: frames of
+// segments still end (a frame of segments in the 4 s), the module answers between the others' packets, the
+// stack keeps its margin, and once the traffic stops the frame of segments
+// is the host build's.
+TEST_F(SimavrVisionEdgesBus, UnderARobotsControlPeriodsTrafficFramesOfSegmentsGoOnAndStayTheHostBuilds) {
+  host::simavr::PinMeter frame_done(*chip, 'B', 1);
+  const test::Bytes period = test::control_period_traffic();
+  const uint8_t late_before = read_byte(reg::late_lines);
+  const uint64_t lost_before = chip->overruns();
+  master.retries = 0;
+  int polls = 0, answered = 0;
+  for (int p = 0; p < 400; ++p) {  // four seconds: some 11 camera frames
+    test::send_all(master_port, period);
+    ++polls;
+    uint8_t counter = 0;
+    answered += master.read(kId, reg::frame_counter, 1, &counter) == dxl::Result::kOk;
+    run_for(4 * kMs);
+  }
+  master_port.discard_input();
+  const double frame_lines = 140.0;
+  const double line = static_cast<double>(host::vision::edges_camera_timing().line_cycles);
+  std::vector<double> apart;  // camera frames between frames of segments' ends
+  uint64_t last = 0;
+  int ends = 0;
+  for (const host::simavr::PinEdge& e : frame_done.edges()) {
+    if (!e.level) continue;
+    ++ends;
+    if (last != 0) apart.push_back(static_cast<double>(e.cycle - last) / line / frame_lines);
+    last = e.cycle;
+  }
+  master.retries = 100;
+  const uint8_t late = read_byte(reg::late_lines);
+  double worst = 0, sum = 0;
+  for (double a : apart) worst = std::max(worst, a), sum += a;
+  std::printf("vision_fw_edges under the control period's traffic (%zu bytes each 10 ms) for 4 s, the busy view: %d "
+              "frames of segments ended, %.1f camera frames apart (the worst %.1f; 1 with the bus idle); band ends "
+              "+%d; %d of %d polls answered; %llu bytes lost to line reads; stack margin %d B\n",
+              period.size(), ends, apart.empty() ? 0.0 : sum / static_cast<double>(apart.size()), worst,
+              late - late_before, answered, polls, static_cast<unsigned long long>(chip->overruns() - lost_before),
+              chip->stack_margin());
+  // Measured: 2 ends, 5.0 camera frames apart, 9 band ends; the edges
+  // image before the top half's headers (the headers parsed, a SYNC_WRITE
+  // at 167 cycles a byte) ended none in the 4 s.
+  EXPECT_GE(ends, 1) << "frames of segments go on under the traffic";
+  EXPECT_GT(answered, 40) << "its own packets between the others' answered";
+  EXPECT_GE(chip->stack_margin(), 8);
+  host::vision::BusSegments got = next_segments();
+  ASSERT_EQ(got.result, dxl::Result::kOk);
+  ASSERT_FALSE(got.torn);
+  const auto expected = host::vision::stream_edges(host::vision::busy_field_frame(1).stream,
+                                                   vision_fw::EdgeSettings{vision_fw::EdgesImage::kThreshold, 4});
+  EXPECT_EQ(keys(got.segments), keys(expected));
 }
 
 }  // namespace
