@@ -30,6 +30,13 @@ class EepromImage {
   static_assert(kSize <= Table::kByteRangesSize, "every byte of the area has its range");
   static constexpr uint8_t kSeed = static_cast<uint8_t>(0xA5 ^ kSize);
   static uint8_t fold(uint8_t check, uint8_t byte) { return static_cast<uint8_t>((check << 1 | check >> 7) + byte); }
+  // The check byte of the area's kSize bytes, as a save writes it after
+  // them (the tests' images; the firmware folds byte by byte).
+  static uint8_t check_of(const uint8_t* area) {
+    uint8_t check = kSeed;
+    for (uint8_t a = 0; a < kSize; ++a) check = fold(check, area[a]);
+    return check;
+  }
 
   // At reset, after the factory defaults: the stored settings into `regs`
   // (every byte a write may set; the read-only ones stay the firmware's).

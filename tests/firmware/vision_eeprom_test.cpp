@@ -36,9 +36,7 @@ class VisionEeprom : public VisionModuleOnBus {
   // The image of the area as a save leaves it: regs' bytes, then the check.
   static std::vector<uint8_t> image_of(const std::vector<uint8_t>& area) {
     std::vector<uint8_t> out = area;
-    uint8_t check = Image::kSeed;
-    for (uint8_t v : area) check = Image::fold(check, v);
-    out.push_back(check);
+    out.push_back(Image::check_of(area.data()));
     return out;
   }
   void write_ok(uint8_t id, uint8_t address, const Bytes& data) {

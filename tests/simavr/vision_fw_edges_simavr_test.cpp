@@ -175,21 +175,32 @@ class SimavrVisionEdgesBus : public ::testing::Test {
     run_for(5 * kMs);
   }
   void run_for(mcu::host::Time t) { scheduler.run_until(scheduler.now() + t); }
-  uint8_t read_byte(uint8_t address) {
+  uint8_t read_byte(uint8_t address) { return read_byte(kId, address); }
+  uint8_t read_byte(uint8_t id, uint8_t address) {
     uint8_t v = 0xEE;
-    EXPECT_EQ(master.read(kId, address, 1, &v), dxl::Result::kOk) << "address " << int(address);
+    EXPECT_EQ(master.read(id, address, 1, &v), dxl::Result::kOk) << "address " << int(address);
     return v;
   }
   // Waits for frame_counter to move, then reads the segments (in the blanking).
-  host::vision::BusSegments next_segments() {
+  host::vision::BusSegments next_segments(uint8_t id = kId) {
     host::vision::BusSegments got;
     for (int attempts = 0; attempts < 4; ++attempts) {
-      uint8_t start = read_byte(reg::frame_counter);
-      while (read_byte(reg::frame_counter) == start) run_for(2 * kMs);
-      got = host::vision::read_bus_segments(master, kId);
+      uint8_t start = read_byte(id, reg::frame_counter);
+      while (read_byte(id, reg::frame_counter) == start) run_for(2 * kMs);
+      got = host::vision::read_bus_segments(master, id);
       if (got.result == dxl::Result::kOk && !got.torn) break;
     }
     return got;
+  }
+  // The next frame of segments read over the bus is the host build's of
+  // the busy view with `settings`.
+  void expect_next_segments_are_the_host_builds(
+      vision_fw::EdgeSettings settings = vision_fw::EdgeSettings{vision_fw::EdgesImage::kThreshold, 4}, uint8_t id = kId) {
+    host::vision::BusSegments got = next_segments(id);
+    ASSERT_EQ(got.result, dxl::Result::kOk);
+    ASSERT_FALSE(got.torn);
+    EXPECT_LE(got.count, vision_fw::kMaxEdgeResults);
+    EXPECT_EQ(keys(got.segments), keys(host::vision::stream_edges(host::vision::busy_field_frame(1).stream, settings)));
   }
 
   mcu::host::Scheduler scheduler;
@@ -226,13 +237,7 @@ TEST_F(SimavrVisionEdgesBus, RefusesWhatItCannotRunAndGoesOn) {
   EXPECT_EQ(read_byte(reg::edge_threshold), vision_fw::EdgesImage::kThreshold);
   EXPECT_EQ(read_byte(reg::result_index), 0);
   // Frames of segments go on, the list the host build's.
-  host::vision::BusSegments got = next_segments();
-  ASSERT_EQ(got.result, dxl::Result::kOk);
-  ASSERT_FALSE(got.torn);
-  const auto expected = host::vision::stream_edges(host::vision::busy_field_frame(1).stream,
-                                                   vision_fw::EdgeSettings{vision_fw::EdgesImage::kThreshold, 4});
-  EXPECT_EQ(keys(got.segments), keys(expected));
-  EXPECT_LE(got.count, vision_fw::kMaxEdgeResults);
+  expect_next_segments_are_the_host_builds();
 }
 
 TEST_F(SimavrVisionEdgesBus, TheWindowIsSevenByteRecordsAndZerosPastTheLast) {
@@ -279,12 +284,7 @@ TEST_F(SimavrVisionEdgesBus, AnsweredWritesAndWindowReadsThroughFramesOfSegments
               answered, read_byte(reg::late_lines), chip->static_ram(), chip->stack_high_water(), chip->stack_margin());
   EXPECT_GE(chip->stack_margin(), 8);
   const mcu::host::Time quiet = scheduler.now();
-  host::vision::BusSegments got = next_segments();
-  ASSERT_EQ(got.result, dxl::Result::kOk);
-  ASSERT_FALSE(got.torn);
-  const auto expected = host::vision::stream_edges(host::vision::busy_field_frame(1).stream,
-                                                   vision_fw::EdgeSettings{vision_fw::EdgesImage::kThreshold, 4});
-  EXPECT_EQ(keys(got.segments), keys(expected));
+  expect_next_segments_are_the_host_builds();
   std::printf("  the frame of segments ended %.0f ms after the traffic\n", static_cast<double>(scheduler.now() - quiet) / kMs);
 }
 
@@ -333,11 +333,7 @@ class SimavrVisionEdgesEeprom : public SimavrVisionEdgesBus {
     chip->power_on();
     run_for(5 * kMs);
   }
-  static uint8_t check_of(const std::vector<uint8_t>& image) {
-    uint8_t check = Image::kSeed;
-    for (uint8_t a = 0; a < Image::kSize; ++a) check = Image::fold(check, image[a]);
-    return check;
-  }
+  static uint8_t check_of(const std::vector<uint8_t>& image) { return Image::check_of(image.data()); }
   std::vector<uint8_t> area() const {
     std::vector<uint8_t> out;
     for (uint8_t a = 0; a <= Image::kSize; ++a) out.push_back(chip->eeprom(a));
@@ -385,22 +381,7 @@ TEST_F(SimavrVisionEdgesEeprom, TheEdgeThresholdAndTheSettingsSurviveAResetAndTh
   EXPECT_EQ(got[2], 12);
   // The first frame of segments after the reset is the host build's with
   // the stored settings.
-  host::vision::BusSegments seg;
-  for (int attempts = 0; attempts < 4; ++attempts) {
-    uint8_t start = 0, now = 0;
-    ASSERT_EQ(master.read(201, reg::frame_counter, 1, &start), dxl::Result::kOk);
-    do {
-      run_for(2 * kMs);
-      ASSERT_EQ(master.read(201, reg::frame_counter, 1, &now), dxl::Result::kOk);
-    } while (now == start);
-    seg = host::vision::read_bus_segments(master, 201);
-    if (seg.result == dxl::Result::kOk && !seg.torn) break;
-  }
-  ASSERT_EQ(seg.result, dxl::Result::kOk);
-  ASSERT_FALSE(seg.torn);
-  const auto expected =
-      host::vision::stream_edges(host::vision::busy_field_frame(1).stream, vision_fw::EdgeSettings{12, 0});
-  EXPECT_EQ(keys(seg.segments), keys(expected));
+  expect_next_segments_are_the_host_builds(vision_fw::EdgeSettings{12, 0}, 201);
   std::printf("vision_fw_edges: the EEPROM area (%u B and its check) back after a reset, edge_threshold 12; "
               "stack margin %d B\n",
               unsigned(Image::kSize), chip->stack_margin());
@@ -496,12 +477,7 @@ TEST_F(SimavrVisionEdgesBus, UnderARobotsControlPeriodsTrafficFramesOfSegmentsGo
   EXPECT_GE(ends, 1) << "frames of segments go on under the traffic";
   EXPECT_GT(answered, 40) << "its own packets between the others' answered";
   EXPECT_GE(chip->stack_margin(), 8);
-  host::vision::BusSegments got = next_segments();
-  ASSERT_EQ(got.result, dxl::Result::kOk);
-  ASSERT_FALSE(got.torn);
-  const auto expected = host::vision::stream_edges(host::vision::busy_field_frame(1).stream,
-                                                   vision_fw::EdgeSettings{vision_fw::EdgesImage::kThreshold, 4});
-  EXPECT_EQ(keys(got.segments), keys(expected));
+  expect_next_segments_are_the_host_builds();
 }
 
 }  // namespace

@@ -35,11 +35,7 @@ class SimavrVisionEeprom : public SimavrVisionOnBus {
     for (uint8_t a = 0; a <= Image::kSize; ++a) out.push_back(chip->eeprom(a));
     return out;
   }
-  static uint8_t check_of(const std::vector<uint8_t>& image) {
-    uint8_t check = Image::kSeed;
-    for (uint8_t a = 0; a < Image::kSize; ++a) check = Image::fold(check, image[a]);
-    return check;
-  }
+  static uint8_t check_of(const std::vector<uint8_t>& image) { return Image::check_of(image.data()); }
   // Until the stored image holds `value` at `address` and its check: the
   // main loop saves between frames.
   bool saved(uint8_t address, uint8_t value) {
