@@ -28,27 +28,33 @@ dxl::Result read_moved(Master& master, uint8_t id, const uint8_t head[2], bool* 
   return r;
 }
 
-BusRegions read_bus_regions(Master& master, uint8_t id) {
-  BusRegions out;
-  uint8_t head[2];  // frame_counter, result_count
+dxl::Result read_records(Master& master, uint8_t id, uint8_t record_bytes, uint8_t max, uint8_t head[2], bool* torn,
+                         const std::function<void(const uint8_t*)>& take) {
   static_assert(reg::result_count == reg::frame_counter + 1, "one read");
-  if ((out.result = master.read(id, reg::frame_counter, 2, head)) != dxl::Result::kOk) return out;
-  out.frame = head[0];
-  if (head[1] == vision_fw::kGrowing) {  // a frame is under way: its regions are not all there
-    out.torn = true;
-    return out;
+  dxl::Result r = master.read(id, reg::frame_counter, 2, head);
+  if (r != dxl::Result::kOk) return r;
+  if (head[1] == vision_fw::kGrowing) {  // a frame is under way: its records are not all there
+    *torn = true;
+    return r;
   }
-  uint8_t count = head[1] < vision_fw::kMaxResults ? head[1] : vision_fw::kMaxResults;
-  constexpr uint8_t kPerWindow = vision_fw::kWindowSize / vision_fw::kRegionRecordBytes;
-  for (uint8_t first = 0; first < count; first = static_cast<uint8_t>(first + kPerWindow)) {
-    uint8_t n = static_cast<uint8_t>(count - first < kPerWindow ? count - first : kPerWindow);
+  const uint8_t count = head[1] < max ? head[1] : max;
+  const uint8_t per_window = static_cast<uint8_t>(vision_fw::kWindowSize / record_bytes);
+  for (uint8_t first = 0; first < count; first = static_cast<uint8_t>(first + per_window)) {
+    uint8_t n = static_cast<uint8_t>(count - first < per_window ? count - first : per_window);
     uint8_t bytes[vision_fw::kWindowSize];
-    uint8_t length = static_cast<uint8_t>(n * vision_fw::kRegionRecordBytes);
-    if ((out.result = read_window(master, id, first, length, bytes)) != dxl::Result::kOk) return out;
-    for (uint8_t i = 0; i < n; ++i) out.regions.push_back(region_of_window(bytes + i * vision_fw::kRegionRecordBytes));
+    if ((r = read_window(master, id, first, static_cast<uint8_t>(n * record_bytes), bytes)) != dxl::Result::kOk) return r;
+    for (uint8_t i = 0; i < n; ++i) take(bytes + i * record_bytes);
   }
   // A frame that began meanwhile zeroed result_count; one that ended moved the counter.
-  out.result = read_moved(master, id, head, &out.torn);
+  return read_moved(master, id, head, torn);
+}
+
+BusRegions read_bus_regions(Master& master, uint8_t id) {
+  BusRegions out;
+  uint8_t head[2] = {0, 0};  // frame_counter, result_count
+  out.result = read_records(master, id, vision_fw::kRegionRecordBytes, vision_fw::kMaxResults, head, &out.torn,
+                            [&out](const uint8_t* b) { out.regions.push_back(region_of_window(b)); });
+  out.frame = head[0];
   return out;
 }
 

@@ -4,6 +4,7 @@
 // frame's (result_count is kGrowing from a frame's first line to its end). For the tests, tools and the CM5's part on the PC.
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "host/bus/bus_master.hpp"
@@ -34,6 +35,15 @@ dxl::Result read_window(Master& master, uint8_t id, uint8_t index, uint8_t lengt
 // frame_counter and result_count read again after a list: `*moved` when
 // they are not `head`'s (a frame began or ended meanwhile: the list is torn).
 dxl::Result read_moved(Master& master, uint8_t id, const uint8_t head[2], bool* moved);
+
+// One frame's list of records through the window, for the regions and the
+// edges image's segments: frame_counter and result_count into `head`
+// (result_count kGrowing: `*torn`, nothing more read), then up to `max` of
+// result_count's records of `record_bytes` each, as many whole ones a READ
+// as the window holds, each handed to `take` in order, then read_moved.
+// The first read that failed, or the last one's result.
+dxl::Result read_records(Master& master, uint8_t id, uint8_t record_bytes, uint8_t max, uint8_t head[2], bool* torn,
+                         const std::function<void(const uint8_t*)>& take);
 
 }  // namespace vision
 }  // namespace host

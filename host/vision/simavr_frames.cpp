@@ -92,12 +92,55 @@ struct ModuleOnBus {
     master.retries = 80;
     run_for(5 * mcu::host::kMs);
   }
+  ~ModuleOnBus() { done.on_edge = nullptr; }
   void run_for(mcu::host::Time t) { scheduler.run_until(scheduler.now() + t); }
   uint8_t read_byte(uint8_t address) {
     uint8_t v = 0;
     if (master.read(kId, address, 1, &v) != dxl::Result::kOk) throw std::runtime_error(elf + ": no answer");
     return v;
   }
+
+  // A frame's end (PB1 rising): PB2's high cycles since the end before,
+  // its longest stretch, the camera frames between the two ends.
+  struct FrameEnd {
+    uint64_t cycles = 0, worst_line = 0, camera_frames = 0;
+  };
+  // From here on, each frame's end is counted and its figures kept.
+  void watch_frame_ends() {
+    done.on_edge = [this](const simavr::PinEdge& e) {
+      if (!e.level) return;
+      const uint64_t frame = camera.timing().frame_cycles();
+      last_end_.cycles = busy.high_cycles(frame_start_, e.cycle);
+      last_end_.worst_line = longest_high(busy.edges(), frame_start_, e.cycle);
+      last_end_.camera_frames = (e.cycle - frame_start_ + frame / 2) / frame;
+      frame_start_ = e.cycle;
+      ++ends_;
+    };
+  }
+  // Runs until the next frame's end (false at `limit`, before one) and
+  // gives its figures as they were then; no polling meanwhile (the frame's
+  // cycles are the idle bus's), so the master reads as soon as it ended.
+  bool next_frame_end(mcu::host::Time limit, FrameEnd& end) {
+    const int ended = ends_;
+    while (ends_ == ended && scheduler.now() < limit) run_for(100 * mcu::host::kUs);
+    end = last_end_;
+    return ends_ != ended;
+  }
+  void stop_watching() { done.on_edge = nullptr; }
+  // A run's closing figures: late_lines as the module reads it, the
+  // chip's static RAM and stack.
+  template <class Run>
+  void closing_figures(Run& run) {
+    run.late_lines = read_byte(vision_fw::reg::late_lines);
+    run.static_ram = chip.static_ram();
+    run.stack_high_water = chip.stack_high_water();
+    run.stack_margin = chip.stack_margin();
+  }
+
+ private:
+  FrameEnd last_end_;
+  uint64_t frame_start_ = 0;
+  int ends_ = 0;
 };
 
 }  // namespace
@@ -151,51 +194,31 @@ SimavrVisionRun run_vision_simavr(const std::string& elf, const std::vector<uint
 SimavrGridRun run_grid_simavr_bus(const std::vector<uint8_t>& stream, uint8_t threshold,
                                   const simavr::CameraTiming& timing) {
   ModuleOnBus m(vision_fw_elf(), "vision", stream, timing);
-  const std::string& elf = m.elf;
-  mcu::host::Scheduler& scheduler = m.scheduler;
-  host::Master& master = m.master;
-  simavr::AvrChip& chip = m.chip;
-  simavr::PinMeter &busy = m.busy, &done = m.done;
   constexpr uint8_t kId = ModuleOnBus::kId;
-  auto run_for = [&](mcu::host::Time t) { m.run_for(t); };
   // Return delay 0: rows 12-23 are read in the blanking after their frame.
-  if (master.write_byte(kId, vision_fw::reg::return_delay_time, 0) != dxl::Result::kOk ||
-      master.write_byte(kId, vision_fw::reg::grid_threshold, threshold) != dxl::Result::kOk || master.last_error() != 0 ||
-      master.write_byte(kId, vision_fw::reg::algorithm, vision_fw::kGrid) != dxl::Result::kOk || master.last_error() != 0)
-    throw std::runtime_error(elf + ": the module did not take grid_threshold and algorithm");
+  if (m.master.write_byte(kId, vision_fw::reg::return_delay_time, 0) != dxl::Result::kOk ||
+      m.master.write_byte(kId, vision_fw::reg::grid_threshold, threshold) != dxl::Result::kOk ||
+      m.master.last_error() != 0 ||
+      m.master.write_byte(kId, vision_fw::reg::algorithm, vision_fw::kGrid) != dxl::Result::kOk ||
+      m.master.last_error() != 0)
+    throw std::runtime_error(m.elf + ": the module did not take grid_threshold and algorithm");
   SimavrGridRun run;
   run.cells.assign(vision_fw::kGridRows * vision_fw::kGridColumns, 0);
   bool have[2] = {false, false};
-  uint64_t frame_start = 0, last_frame_cycles = 0, last_worst = 0;
-  int frames_ended = 0;
-  done.on_edge = [&](const simavr::PinEdge& e) {
-    if (!e.level) return;
-    last_frame_cycles = busy.high_cycles(frame_start, e.cycle);
-    last_worst = longest_high(busy.edges(), frame_start, e.cycle);
-    frame_start = e.cycle;
-    ++frames_ended;
-  };
-  // No polling during a frame (its cycles are the idle bus's): the master
-  // reads as soon as PB1 says a frame ended.
-  const mcu::host::Time limit = scheduler.now() + 5 * mcu::host::kS;
-  while (!(have[0] && have[1]) && scheduler.now() < limit) {
-    int ended = frames_ended;
-    while (frames_ended == ended && scheduler.now() < limit) run_for(100 * mcu::host::kUs);
-    uint64_t cycles = last_frame_cycles, worst = last_worst;
-    BusGridHalf half = read_bus_grid_half(master, kId);
+  m.watch_frame_ends();
+  const mcu::host::Time limit = m.scheduler.now() + 5 * mcu::host::kS;
+  ModuleOnBus::FrameEnd end;
+  while (!(have[0] && have[1]) && m.next_frame_end(limit, end)) {
+    BusGridHalf half = read_bus_grid_half(m.master, kId);
     if (half.result != dxl::Result::kOk || half.torn) continue;
     std::copy(half.cells.begin(), half.cells.end(), run.cells.begin() + half.first_row * vision_fw::kGridColumns);
     have[half.first_row != 0] = true;
-    (half.first_row ? run.bottom_cycles : run.top_cycles) = cycles;
-    run.worst_line_cycles = std::max(run.worst_line_cycles, worst);
+    (half.first_row ? run.bottom_cycles : run.top_cycles) = end.cycles;
+    run.worst_line_cycles = std::max(run.worst_line_cycles, end.worst_line);
   }
-  auto read_byte = [&](uint8_t address) { return m.read_byte(address); };
-  done.on_edge = nullptr;
-  if (!(have[0] && have[1])) throw std::runtime_error(elf + ": no whole grid read over the bus in 5 s");
-  run.late_lines = read_byte(vision_fw::reg::late_lines);
-  run.static_ram = chip.static_ram();
-  run.stack_high_water = chip.stack_high_water();
-  run.stack_margin = chip.stack_margin();
+  m.stop_watching();
+  if (!(have[0] && have[1])) throw std::runtime_error(m.elf + ": no whole grid read over the bus in 5 s");
+  m.closing_figures(run);
   return run;
 }
 
@@ -211,58 +234,38 @@ simavr::CameraTiming edges_camera_timing() {
 SimavrEdgesRun run_edges_simavr_bus(const std::vector<uint8_t>& stream, uint8_t threshold, uint8_t min_pixels,
                                     const simavr::CameraTiming& timing) {
   ModuleOnBus m(vision_fw_edges_elf(), "vision_edges", stream, timing);
-  const std::string& elf = m.elf;
-  mcu::host::Scheduler& scheduler = m.scheduler;
-  host::Master& master = m.master;
-  simavr::AvrChip& chip = m.chip;
-  simavr::CameraPart& camera = m.camera;
-  simavr::PinMeter &busy = m.busy, &done = m.done;
   constexpr uint8_t kId = ModuleOnBus::kId;
-  auto run_for = [&](mcu::host::Time t) { m.run_for(t); };
-  auto read_byte = [&](uint8_t address) { return m.read_byte(address); };
   // Return delay 0: the segments are read in the blanking after their frame.
-  if (master.write_byte(kId, vision_fw::reg::return_delay_time, 0) != dxl::Result::kOk ||
-      master.write_byte(kId, vision_fw::reg::edge_threshold, threshold) != dxl::Result::kOk || master.last_error() != 0 ||
-      master.write_byte(kId, vision_fw::reg::min_pixels, min_pixels) != dxl::Result::kOk || master.last_error() != 0)
-    throw std::runtime_error(elf + ": the module did not take its settings");
-  if (read_byte(vision_fw::reg::algorithm) != vision_fw::kEdges) throw std::runtime_error(elf + ": not the edges image");
+  if (m.master.write_byte(kId, vision_fw::reg::return_delay_time, 0) != dxl::Result::kOk ||
+      m.master.write_byte(kId, vision_fw::reg::edge_threshold, threshold) != dxl::Result::kOk ||
+      m.master.last_error() != 0 ||
+      m.master.write_byte(kId, vision_fw::reg::min_pixels, min_pixels) != dxl::Result::kOk ||
+      m.master.last_error() != 0)
+    throw std::runtime_error(m.elf + ": the module did not take its settings");
+  if (m.read_byte(vision_fw::reg::algorithm) != vision_fw::kEdges) throw std::runtime_error(m.elf + ": not the edges image");
   // The settings count from the next frame of segments (the one under way
   // may have begun before them), whose cycles run from that one's end.
-  const uint8_t written = read_byte(vision_fw::reg::frame_counter);
+  const uint8_t written = m.read_byte(vision_fw::reg::frame_counter);
   const uint8_t first_frame = static_cast<uint8_t>(written + 2);
-  uint64_t frame_start = 0, last_cycles = 0, last_worst = 0, last_span = 0;
-  int frames_ended = 0;
-  done.on_edge = [&](const simavr::PinEdge& e) {
-    if (!e.level) return;
-    last_cycles = busy.high_cycles(frame_start, e.cycle);
-    last_worst = longest_high(busy.edges(), frame_start, e.cycle);
-    last_span = (e.cycle - frame_start + camera.timing().frame_cycles() / 2) / camera.timing().frame_cycles();
-    frame_start = e.cycle;
-    ++frames_ended;
-  };
   SimavrEdgesRun run;
   bool have = false;
-  const mcu::host::Time limit = scheduler.now() + 120 * mcu::host::kS;
-  while (!have && scheduler.now() < limit) {
-    int ended = frames_ended;
-    while (frames_ended == ended && scheduler.now() < limit) run_for(100 * mcu::host::kUs);
-    uint64_t cycles = last_cycles, worst = last_worst, span = last_span;
-    BusSegments got = read_bus_segments(master, kId);
+  m.watch_frame_ends();
+  const mcu::host::Time limit = m.scheduler.now() + 120 * mcu::host::kS;
+  ModuleOnBus::FrameEnd end;
+  while (!have && m.next_frame_end(limit, end)) {
+    BusSegments got = read_bus_segments(m.master, kId);
     if (got.result != dxl::Result::kOk || got.torn || static_cast<uint8_t>(got.frame - first_frame) >= 0x80) continue;
     run.segments = got.segments;
     run.result_count = got.count;
     run.frame = got.frame;
-    run.busy_cycles = cycles;
-    run.worst_line_cycles = worst;
-    run.camera_frames = span;
+    run.busy_cycles = end.cycles;
+    run.worst_line_cycles = end.worst_line;
+    run.camera_frames = end.camera_frames;
     have = true;
   }
-  done.on_edge = nullptr;
-  if (!have) throw std::runtime_error(elf + ": no frame of segments read over the bus in 120 s");
-  run.late_lines = read_byte(vision_fw::reg::late_lines);
-  run.static_ram = chip.static_ram();
-  run.stack_high_water = chip.stack_high_water();
-  run.stack_margin = chip.stack_margin();
+  m.stop_watching();
+  if (!have) throw std::runtime_error(m.elf + ": no frame of segments read over the bus in 120 s");
+  m.closing_figures(run);
   return run;
 }
 
