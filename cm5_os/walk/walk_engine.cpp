@@ -440,6 +440,10 @@ void WalkEngine<Real>::control(PhaseTerms& t) {
     const Real level = p_.catch_tilt + km::fabs(b_);
     const uint8_t was = caught_;
     if (toward > level && !(caught_ & kCatchOutward)) caught_ |= kCatchStance;
+    // The delayed heel strike (8.3.1): the step's time up, the swing sole
+    // not down, the body still rolled towards the stance foot.
+    if (state_.phase >= 1 && last_corners_ == 0 && p_.catch_delay > 0 && toward > p_.catch_delay && !(caught_ & kCatchOutward))
+      caught_ |= kCatchStance;
     if (toward < -level) caught_ |= kCatchSwing;
     if ((caught_ & (kCatchStance | kCatchSwing)) != (was & (kCatchStance | kCatchSwing))) ++state_.side_catches;
     if (caught_ & kCatchStance) clearance = 0;  // the swing foot straight down
@@ -558,7 +562,12 @@ void WalkEngine<Real>::step(const WalkInput<Real>& in, WalkOutput<Real>& out) {
   const bool caught = (caught_ & (kCatchStance | kCatchSwing)) != 0 && swing_contact;
   // So does a step of the sagittal catch once its swing foot has been up.
   const bool sag_caught = (sag_ & kSagSteps) != 0 && (sag_ & kSagLifted) != 0 && swing_contact;
-  if (caught || sag_caught || step_ends(p_.contact_sync && gate_ > 0, p_.sync, state_.phase, waited_, swing_contact)) exchange_legs(in);
+  // Caught towards the stance side the step waits for the strike (up to
+  // catch_wait past its end): the swing foot comes down, the loaded stance
+  // foot is not lifted (8.3.1's delayed heel strike).
+  const bool held = (caught_ & kCatchStance) != 0 && waited_ < p_.catch_wait;
+  if (caught || sag_caught || (!held && step_ends(p_.contact_sync && gate_ > 0, p_.sync, state_.phase, waited_, swing_contact)))
+    exchange_legs(in);
   walk_part_done(WalkPart::kControllers);  // 7.5.1
   PhaseTerms terms;
   phase_terms(terms);

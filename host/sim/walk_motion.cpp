@@ -63,6 +63,8 @@ const NamedParameter kNamed[] = {
     {"catch_tilt", &walk::WalkParameters<double>::catch_tilt},
     {"catch_lead", &walk::WalkParameters<double>::catch_lead},
     {"catch_step", &walk::WalkParameters<double>::catch_step},
+    {"catch_delay", &walk::WalkParameters<double>::catch_delay},
+    {"catch_wait", &walk::WalkParameters<double>::catch_wait},
     {"step_gain", &walk::WalkParameters<double>::step_gain},
     {"step_control", nullptr},  // energy (fig. 7.11) or angle (eq. 7.29)
     {"energy_gain", &walk::WalkParameters<double>::energy_gain},
