@@ -440,10 +440,6 @@ void WalkEngine<Real>::control(PhaseTerms& t) {
     const Real level = p_.catch_tilt + km::fabs(b_);
     const uint8_t was = caught_;
     if (toward > level && !(caught_ & kCatchOutward)) caught_ |= kCatchStance;
-    // The delayed heel strike (8.3.1): the step's time up, the swing sole
-    // not down, the body still rolled towards the stance foot.
-    if (state_.phase >= 1 && last_corners_ == 0 && p_.catch_delay > 0 && toward > p_.catch_delay && !(caught_ & kCatchOutward))
-      caught_ |= kCatchStance;
     if (toward < -level) caught_ |= kCatchSwing;
     if ((caught_ & (kCatchStance | kCatchSwing)) != (was & (kCatchStance | kCatchSwing))) ++state_.side_catches;
     if (caught_ & kCatchStance) clearance = 0;  // the swing foot straight down
@@ -557,6 +553,22 @@ void WalkEngine<Real>::step(const WalkInput<Real>& in, WalkOutput<Real>& out) {
     state_.phase = 1;
     bump_.stop();
     waited_ += in.dt;
+  }
+  // The delayed heel strike (thesis 8.3.1): the sync's wait is up (the
+  // legs would be exchanged now) but the swing sole is not down and the
+  // roll ahead is still past catch_delay towards the stance foot (plus the
+  // side step's angle, as the catch's level): the COM has not swung back,
+  // a push towards the stance side. Caught as the lateral catch's stance
+  // side, the step waits for the strike (below) and the next swing leg
+  // steps out. In the walks of docs/walking.md the roll ahead is below
+  // 0.07 rad at such a wait's end; after a 2 N s push 0.17-0.21.
+  if (p_.catch_tilt > 0 && p_.catch_delay > 0 && gate_ >= 1 && state_.phase >= 1 && corners == 0 &&
+      waited_ >= p_.sync.max_wait && (caught_ & (kCatchStance | kCatchOutward)) == 0) {
+    const Real ahead = tilt_[1] + p_.catch_lead * rate_[1];
+    if ((state_.stance == Side::kLeft ? -ahead : ahead) > p_.catch_delay + km::fabs(b_)) {
+      caught_ |= kCatchStance;
+      ++state_.side_catches;
+    }
   }
   // A caught step (the lateral catch) ends at the strike whatever the phase.
   const bool caught = (caught_ & (kCatchStance | kCatchSwing)) != 0 && swing_contact;
