@@ -562,10 +562,11 @@ void WalkEngine<Real>::step(const WalkInput<Real>& in, WalkOutput<Real>& out) {
   // side, the step waits for the strike (below) and the next swing leg
   // steps out. In the walks of docs/walking.md the roll ahead is below
   // 0.07 rad at such a wait's end; after a 2 N s push 0.17-0.21.
-  if (p_.catch_tilt > 0 && p_.catch_delay > 0 && gate_ >= 1 && state_.phase >= 1 && corners == 0 &&
-      waited_ >= p_.sync.max_wait && (caught_ & (kCatchStance | kCatchOutward)) == 0) {
+  bool delayed = false;  // rolled towards the stance foot past catch_delay at the step's end
+  if (p_.catch_tilt > 0 && p_.catch_delay > 0 && gate_ >= 1 && state_.phase >= 1) {
     const Real ahead = tilt_[1] + p_.catch_lead * rate_[1];
-    if ((state_.stance == Side::kLeft ? -ahead : ahead) > p_.catch_delay + km::fabs(b_)) {
+    delayed = (state_.stance == Side::kLeft ? -ahead : ahead) > p_.catch_delay + km::fabs(b_);
+    if (delayed && corners == 0 && waited_ >= p_.sync.max_wait && (caught_ & (kCatchStance | kCatchOutward)) == 0) {
       caught_ |= kCatchStance;
       ++state_.side_catches;
     }
@@ -574,10 +575,11 @@ void WalkEngine<Real>::step(const WalkInput<Real>& in, WalkOutput<Real>& out) {
   const bool caught = (caught_ & (kCatchStance | kCatchSwing)) != 0 && swing_contact;
   // So does a step of the sagittal catch once its swing foot has been up.
   const bool sag_caught = (sag_ & kSagSteps) != 0 && (sag_ & kSagLifted) != 0 && swing_contact;
-  // Caught towards the stance side the step waits for the strike (up to
-  // catch_wait past its end): the swing foot comes down, the loaded stance
-  // foot is not lifted (8.3.1's delayed heel strike).
-  const bool held = (caught_ & kCatchStance) != 0 && waited_ < p_.catch_wait;
+  // Caught towards the stance side and still rolled that way, the step
+  // waits for the strike (up to catch_wait past its end): the swing foot
+  // comes down, the loaded stance foot is not lifted (8.3.1's delayed heel
+  // strike). Rolled back, the sync's wait as ever.
+  const bool held = delayed && (caught_ & kCatchStance) != 0 && waited_ < p_.catch_wait;
   if (caught || sag_caught || (!held && step_ends(p_.contact_sync && gate_ > 0, p_.sync, state_.phase, waited_, swing_contact)))
     exchange_legs(in);
   walk_part_done(WalkPart::kControllers);  // 7.5.1

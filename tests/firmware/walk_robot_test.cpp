@@ -175,6 +175,24 @@ TEST(WalkRobot, TheDefaultsSurviveSidePushesTheNarrowWalkWithoutTheCatchDoesNot)
   }
 }
 
+// The delayed heel strike (catch_delay, thesis 8.3.1; docs/walking.md):
+// 2 N s to the robot's left at 5.0 s, in a left stance at phase 0.44
+// (towards the stance foot). The trunk rolls 0.19 rad, under catch_tilt,
+// and the right swing sole is not down at the step's end; exchanged at the
+// sync's max_wait (catch_delay=0,catch_wait=0, the defaults before) the
+// legs lift the loaded left foot and the robot falls (6.7 s); caught, the
+// step waits for the strike and the left leg steps out after it.
+TEST(WalkRobot, TheDelayedHeelStrikeCatchesAPushTowardsTheStanceFoot) {
+  host::RobotRunResult before = pushed_sideways("catch_delay=0,catch_wait=0", 5.0, 2.0);
+  EXPECT_TRUE(before.fell) << "exchanged at max_wait it falls";
+  EXPECT_GE(before.fell_at_s, 5.0);
+  host::RobotRunResult r = pushed_sideways("", 5.0, 2.0);
+  ASSERT_EQ(r.pushes.size(), 1u);
+  EXPECT_TRUE(r.pushes[0].survived) << "fell at " << r.fell_at_s << " s";
+  EXPECT_GT(r.pushes[0].max_tilt_deg, 5.0);  // it was a push
+  EXPECT_GE(r.side_catches, 1u) << "the delayed strike caught";
+}
+
 // The sagittal catch with the absolute trigger it had before (--walk-set
 // sag_learn=0,sag_tilt=0.33,sag_lead=0.15: the pitch ahead itself past 0.33 rad;
 // docs/walking.md): 2 N s from the front (along the robot's -x) at 0.3

@@ -282,6 +282,79 @@ TEST(WalkEngine, TheLateralCatchPutsTheSwingFootDownAndStepsOut) {
   }
 }
 
+// The delayed heel strike (catch_delay, thesis 8.3.1): a left stance's
+// trunk rolled left by `roll` (below catch_tilt) from phase 0.5 and the
+// right swing sole not down at the step's end (a push towards the stance
+// foot: the COM has not swung back); it comes down `land_after` s after
+// phase 1. Caught, the step waits for that strike (not the sync's
+// max_wait: exchanging then lifts the loaded left foot) up to catch_wait,
+// and the next swing leg, the left, steps out by catch_step.
+struct Delayed {
+  double waited;     // s from phase 1 to the legs' exchange
+  double left_roll;  // the left leg's hip roll goal at the next step's end (rad)
+  int catches;       // the lateral catches counted
+};
+Delayed delayed_strike(double catch_delay, double roll, double land_after) {
+  walk::WalkParameters<double> p = open_loop();
+  p.contact_sync = true;
+  p.catch_delay = catch_delay;
+  p.width = 0;  // the step out alone
+  walk::WalkEngine<double> engine(p);
+  engine.set_command({0.2, 0, 0});
+  walk::WalkInput<double> in;
+  in.imu_valid = true;
+  walk::WalkOutput<double> o{};
+  Delayed d{-1, 0, 0};
+  bool pushed = false, exchanged = false;
+  double at_one = -1;  // the time the pushed step reached phase 1
+  for (int k = 0; k < 900; ++k) {
+    const double t = k * kDt;
+    const walk::WalkState<double>& st = engine.state();
+    if (!pushed && k > 400 && st.stance == Side::kLeft && st.phase > 0.5 && st.phase < 0.54) pushed = true;
+    const bool rolled = pushed && !exchanged;
+    if (rolled && at_one < 0 && st.phase >= 1) at_one = t;
+    in.trunk_roll = rolled ? -roll : 0.0;
+    // Unpushed, each swing sole strikes at phase 0.9; pushed, the right one
+    // land_after s after phase 1.
+    const uint8_t swing_down = st.stance == Side::kLeft ? 0xF0 : 0x0F;
+    if (rolled) in.contacts = at_one >= 0 && t - at_one >= land_after - 1e-9 ? 0xF0 : 0;
+    else in.contacts = st.phase >= 0.9 ? swing_down : 0;
+    const Side stance = st.stance;
+    engine.step(in, o);
+    if (rolled && engine.state().stance != stance) {
+      exchanged = true;
+      d.waited = t - at_one;
+    }
+    if (exchanged && engine.state().stance == Side::kRight && engine.state().phase > 0.85) {
+      d.left_roll = o.joints[0][1];
+      break;
+    }
+  }
+  d.catches = engine.state().side_catches;
+  return d;
+}
+
+TEST(WalkEngine, ADelayedHeelStrikeTowardsTheStanceSideWaitsForTheStrikeAndStepsOut) {
+  walk::WalkParameters<double> p;
+  ASSERT_GT(p.catch_delay, 0.0) << "on by default";
+  ASSERT_LT(p.catch_delay + 0.05, p.catch_tilt);
+  // Rolled 0.15 rad towards the stance foot (under catch_tilt: the catch
+  // itself takes no step), the sole down 0.15 s after phase 1.
+  const Delayed on = delayed_strike(p.catch_delay, 0.15, 0.15);
+  EXPECT_NEAR(on.waited, 0.15, 0.015) << "the step waited for the strike";
+  EXPECT_EQ(on.catches, 1);
+  EXPECT_NEAR(on.left_roll, p.catch_step, 0.03) << "the next swing leg out by catch_step";
+  // Off (catch_delay 0), or rolled less than catch_delay: the sync's
+  // max_wait ends the step without the strike, no step out.
+  for (const Delayed& d : {delayed_strike(0, 0.15, 0.15), delayed_strike(p.catch_delay, p.catch_delay - 0.03, 0.15)}) {
+    EXPECT_NEAR(d.waited, p.sync.max_wait, 0.015) << "exchanged at max_wait";
+    EXPECT_EQ(d.catches, 0);
+    EXPECT_LT(std::fabs(d.left_roll), 0.1) << "no step out";
+  }
+  // No strike at all: the wait ends at catch_wait.
+  EXPECT_NEAR(delayed_strike(p.catch_delay, 0.15, 10).waited, p.catch_wait, 0.015);
+}
+
 // The sagittal catch (sag_tilt): the trunk pitched back past sag_tilt in
 // a left stance at phase 0.3 (a push from the front): the right swing
 // foot's landing goes behind the pattern's -A by the capture point's
