@@ -347,12 +347,14 @@ TEST(WalkEngine, ADelayedHeelStrikeTowardsTheStanceSideWaitsForTheStrikeAndSteps
   // Off (catch_delay 0), or rolled less than catch_delay: the sync's
   // max_wait ends the step without the strike, no step out.
   for (const Delayed& d : {delayed_strike(0, 0.15, 0.15), delayed_strike(p.catch_delay, p.catch_delay - 0.03, 0.15)}) {
-    EXPECT_NEAR(d.waited, p.sync.max_wait, 0.015) << "exchanged at max_wait";
+    // (The wait's first cycle at phase 1 counts in waited_, one more is the
+    // exchange's: the state shows phase 1 two cycles after the engine's.)
+    EXPECT_NEAR(d.waited, p.sync.max_wait - 2 * kDt, 0.005) << "exchanged at max_wait";
     EXPECT_EQ(d.catches, 0);
     EXPECT_LT(std::fabs(d.left_roll), 0.1) << "no step out";
   }
   // No strike at all: the wait ends at catch_wait.
-  EXPECT_NEAR(delayed_strike(p.catch_delay, 0.15, 10).waited, p.catch_wait, 0.015);
+  EXPECT_NEAR(delayed_strike(p.catch_delay, 0.15, 10).waited, p.catch_wait - 2 * kDt, 0.005);
 }
 
 // The sagittal catch (sag_tilt): the trunk pitched back past sag_tilt in
