@@ -186,8 +186,9 @@ bool walk_parameters(const std::string& off, const std::string& set, walk::WalkP
     error = "--walk-set: step_period must be over 0.05 s and start_time positive";
     return false;
   }
-  if (!(p.width >= 0 && p.width <= 0.3) || !(p.width_fade >= 0) || !(p.catch_tilt >= 0) || !(p.catch_lead >= 0)) {
-    error = "--walk-set: width must be 0 to 0.3 rad, width_fade, catch_tilt and catch_lead not negative";
+  if (!(p.width >= 0 && p.width <= 0.3) || !(p.width_fade >= 0) || !(p.catch_tilt >= 0) || !(p.catch_lead >= 0) ||
+      !(p.catch_delay >= 0) || !(p.catch_wait >= 0)) {
+    error = "--walk-set: width must be 0 to 0.3 rad, width_fade, catch_tilt, catch_lead, catch_delay and catch_wait not negative";
     return false;
   }
   if (!(p.sag_tilt >= 0) || !(p.sag_lead >= 0) || !(p.sag_max >= 0) || !(p.sag_hold >= 0 && p.sag_hold <= 1) ||

@@ -316,7 +316,11 @@ TEST(WalkRobot, BadWalkOptionsAreRefusedClearly) {
   o.walk_set = "catch_tilt=-0.1";
   testing::internal::CaptureStderr();
   EXPECT_EQ(host::run_robot(o), 1);
-  EXPECT_NE(testing::internal::GetCapturedStderr().find("catch_tilt and catch_lead not negative"), std::string::npos);
+  EXPECT_NE(testing::internal::GetCapturedStderr().find("catch_lead, catch_delay and catch_wait not negative"), std::string::npos);
+  o.walk_set = "catch_wait=-0.1";
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(host::run_robot(o), 1);
+  EXPECT_NE(testing::internal::GetCapturedStderr().find("catch_delay and catch_wait not negative"), std::string::npos);
   o.walk_set.clear();
   o.robot = "bioloid2007";  // 6 servos a leg
   testing::internal::CaptureStderr();
