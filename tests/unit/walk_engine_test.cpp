@@ -215,16 +215,29 @@ struct Caught {
   double phase_ended;  // the phase the step ended at
   double left_roll;    // the left leg's hip roll goal at the next step's end (rad)
 };
+// The lateral catch's runs: synced, the step out alone (no width), at 0.2
+// m/s with the IMU's roll fed in.
+struct CatchRun {
+  walk::WalkEngine<double> engine;
+  walk::WalkInput<double> in;
+  walk::WalkOutput<double> o{};
+  explicit CatchRun(const walk::WalkParameters<double>& p) : engine(synced(p)) {
+    engine.set_command({0.2, 0, 0});
+    in.imu_valid = true;
+  }
+  static walk::WalkParameters<double> synced(walk::WalkParameters<double> p) {
+    p.contact_sync = true;
+    p.width = 0;  // the step out alone
+    return p;
+  }
+};
 Caught roll_in_a_left_stance(double catch_tilt) {
   walk::WalkParameters<double> p = open_loop();
-  p.contact_sync = true;
   p.catch_tilt = catch_tilt;
-  p.width = 0;  // the step out alone
-  walk::WalkEngine<double> engine(p);
-  engine.set_command({0.2, 0, 0});
-  walk::WalkInput<double> in;
-  in.imu_valid = true;
-  walk::WalkOutput<double> o{};
+  CatchRun run(p);
+  walk::WalkEngine<double>& engine = run.engine;
+  walk::WalkInput<double>& in = run.in;
+  walk::WalkOutput<double>& o = run.o;
   Caught c{0, -1, 0};
   int phase_of_roll = -1;  // cycles since the roll
   for (int k = 0; k < 800; ++k) {
@@ -296,41 +309,35 @@ struct Delayed {
 };
 Delayed delayed_strike(double catch_delay, double roll, double land_after) {
   walk::WalkParameters<double> p = open_loop();
-  p.contact_sync = true;
   p.catch_delay = catch_delay;
-  p.width = 0;  // the step out alone
-  walk::WalkEngine<double> engine(p);
-  engine.set_command({0.2, 0, 0});
-  walk::WalkInput<double> in;
-  in.imu_valid = true;
-  walk::WalkOutput<double> o{};
+  CatchRun run(p);
   Delayed d{-1, 0, 0};
   bool pushed = false, exchanged = false;
   double at_one = -1;  // the time the pushed step reached phase 1
   for (int k = 0; k < 900; ++k) {
     const double t = k * kDt;
-    const walk::WalkState<double>& st = engine.state();
+    const walk::WalkState<double>& st = run.engine.state();
     if (!pushed && k > 400 && st.stance == Side::kLeft && st.phase > 0.5 && st.phase < 0.54) pushed = true;
     const bool rolled = pushed && !exchanged;
     if (rolled && at_one < 0 && st.phase >= 1) at_one = t;
-    in.trunk_roll = rolled ? -roll : 0.0;
+    run.in.trunk_roll = rolled ? -roll : 0.0;
     // Unpushed, each swing sole strikes at phase 0.9; pushed, the right one
     // land_after s after phase 1.
     const uint8_t swing_down = st.stance == Side::kLeft ? 0xF0 : 0x0F;
-    if (rolled) in.contacts = at_one >= 0 && t - at_one >= land_after - 1e-9 ? 0xF0 : 0;
-    else in.contacts = st.phase >= 0.9 ? swing_down : 0;
+    if (rolled) run.in.contacts = at_one >= 0 && t - at_one >= land_after - 1e-9 ? 0xF0 : 0;
+    else run.in.contacts = st.phase >= 0.9 ? swing_down : 0;
     const Side stance = st.stance;
-    engine.step(in, o);
-    if (rolled && engine.state().stance != stance) {
+    run.engine.step(run.in, run.o);
+    if (rolled && run.engine.state().stance != stance) {
       exchanged = true;
       d.waited = t - at_one;
     }
-    if (exchanged && engine.state().stance == Side::kRight && engine.state().phase > 0.85) {
-      d.left_roll = o.joints[0][1];
+    if (exchanged && run.engine.state().stance == Side::kRight && run.engine.state().phase > 0.85) {
+      d.left_roll = run.o.joints[0][1];
       break;
     }
   }
-  d.catches = engine.state().side_catches;
+  d.catches = run.engine.state().side_catches;
   return d;
 }
 
