@@ -106,6 +106,7 @@ struct Loop {
   walk::WalkOutput<Real> out{};
   double pushed_roll = 0;  // rad on the IMU's roll (and 3 x it on its rate), both feet down
   double pushed_pitch = 0;  // the same on the pitch
+  double stance_roll = 0;   // rad on the IMU's roll towards the stance foot, the swing sole kept up
 
   void step(int k, double vx, double vy, double vyaw) {
     walk::WalkCommand<Real> c;
@@ -127,6 +128,10 @@ struct Loop {
       in.trunk_roll = in.trunk_roll + Real(pushed_roll);
       in.roll_rate = in.roll_rate + Real(3 * pushed_roll);
       in.contacts = 0xFF;
+    }
+    if (stance_roll != 0) {
+      in.trunk_roll = in.trunk_roll + Real(stance == 0 ? -stance_roll : stance_roll);
+      in.contacts = static_cast<uint8_t>(0x0F << (4 * stance));
     }
     if (pushed_pitch != 0) {
       in.trunk_pitch = in.trunk_pitch + Real(pushed_pitch);
@@ -191,6 +196,36 @@ TEST(WalkFix16, TheWideStanceAndTheLateralCatchInFix16FollowTheDoubleOnes) {
   }
   EXPECT_GE(early, 1) << "the catch took a push";
   EXPECT_GE(exact.engine.state().steps, 25u) << "it walked";
+  EXPECT_LT(worst, 2e-3) << "rad, the largest difference of any goal in any cycle";
+}
+
+TEST(WalkFix16, TheDelayedHeelStrikeInFix16FollowsTheDoubleOne) {
+  // The defaults' delayed heel strike (catch_delay, 8.3.1) on the
+  // ATmega128's type: a left stance rolled 0.15 rad towards its foot from
+  // phase 0.5 for 0.4 s with the swing sole up: the step waits past the
+  // sync's max_wait while the roll lasts, caught, in the same cycles and
+  // within 2 mrad as in double.
+  Loop<Fix16> fixed;
+  Loop<double> exact;
+  double worst = 0;
+  int pushed_from = -1, longest_wait = 0, wait = 0;
+  for (int k = 0; k < 1000; ++k) {
+    const walk::WalkState<double>& st = exact.engine.state();
+    if (pushed_from < 0 && k > 400 && st.stance == walk::Side::kLeft && st.phase > 0.5) pushed_from = k;
+    const double roll = pushed_from >= 0 && k < pushed_from + 40 ? 0.15 : 0.0;
+    fixed.stance_roll = exact.stance_roll = roll;
+    fixed.step(k, 0.3, 0, 0);
+    exact.step(k, 0.3, 0, 0);
+    wait = exact.engine.state().phase >= 1 ? wait + 1 : 0;
+    longest_wait = std::max(longest_wait, wait);
+    ASSERT_EQ(fixed.engine.state().steps, exact.engine.state().steps) << "cycle " << k;
+    for (int s = 0; s < 2; ++s)
+      for (int j = 0; j < walk::kLegServos; ++j)
+        worst = std::max(worst, std::fabs(d(fixed.out.joints[s][j]) - exact.out.joints[s][j]));
+  }
+  EXPECT_GE(exact.engine.state().side_catches, 1) << "the delayed strike caught";
+  EXPECT_EQ(fixed.engine.state().side_catches, exact.engine.state().side_catches);
+  EXPECT_GT(longest_wait * 0.01, exact.engine.parameters().sync.max_wait + 0.1) << "s at phase 1: the step waited";
   EXPECT_LT(worst, 2e-3) << "rad, the largest difference of any goal in any cycle";
 }
 
