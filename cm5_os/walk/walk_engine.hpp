@@ -175,13 +175,14 @@ struct WalkParameters {
   // phase; the next swing leg, on the side the body goes, steps out by
   // catch_step (rad of leg roll). Towards the swing side that foot lands
   // out by catch_step and its strike ends the step. catch_tilt 0 = off.
-  // The delayed heel strike (thesis 8.3.1): the step's time is up (phase
-  // 1) but the swing sole is not down and the roll ahead is past
-  // catch_delay towards the stance side: the COM has not swung back (a push
-  // towards the stance foot), and exchanging the legs now lifts the foot
-  // that carries the robot. Caught the same way (towards the stance side),
-  // and while so caught the step waits for the strike up to catch_wait (s)
-  // past its end, not the sync's max_wait. catch_delay 0 = off.
+  // The delayed heel strike (thesis 8.3.1): the sync's wait is up (phase
+  // 1, max_wait on) but the swing sole is not down and the roll ahead is
+  // past catch_delay towards the stance side: the COM has not swung back (a
+  // push towards the stance foot), and exchanging the legs now lifts the
+  // foot that carries the robot. Caught the same way (towards the stance
+  // side), and while so caught and still rolled past catch_delay the step
+  // waits for the strike, up to catch_wait (s) past its end. catch_delay 0
+  // = off (with catch_wait 0 the engine before it).
   Real catch_tilt = Real(0.22);
   Real catch_lead = Real(0.08);  // s
   Real catch_step = Real(0.3);   // rad
