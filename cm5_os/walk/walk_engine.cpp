@@ -336,7 +336,10 @@ void WalkEngine<Real>::control(PhaseTerms& t) {
     // Not while the lateral catch takes a push from the side (its step
     // and the one out after it): the trunk pitches in that catch too.
     if (gate_ >= 1 && armed && (sag_ & kSagSteps) == 0 && caught_ == 0 && (deviation > level || deviation < -level)) {
-      const uint8_t n = p_.sag_steps >= 3 ? 3 : (p_.sag_steps >= 2 ? 2 : 1);
+      // Pitched back (a push from the front) sag_steps_back steps: the COM,
+      // behind the stance foot, drifts back over two steps' landings.
+      const Real steps = deviation < 0 ? p_.sag_steps_back : p_.sag_steps;
+      const uint8_t n = steps >= 3 ? 3 : (steps >= 2 ? 2 : 1);
       sag_ = static_cast<uint8_t>((sag_ & kSagLifted) | kSagFirst | n | (deviation < 0 ? kSagBack : 0));
       ++state_.sag_catches;
     }

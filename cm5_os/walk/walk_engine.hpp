@@ -127,7 +127,8 @@ struct WalkParameters {
   Real sag_max = Real(0.35);       // rad
   Real sag_hold = Real(0.25);
   Real sag_clearance = Real(0);    // pushed from the front only, the step the push came in
-  Real sag_steps = Real(2);
+  Real sag_steps = Real(2);       // the steps caught pitched forward (a push from behind), this one included
+  Real sag_steps_back = Real(3);  // and pitched back (a push from the front): the COM drifts back over more steps
   Real sag_pitch = Real(0.5);      // the share of the trunk's pitch taken off the landing (1 = the pelvis's)
   Real sag_hurry = Real(0);        // the swing this much faster while caught (1 = twice: a rapid capture step)
   // ... and sideways: past a dead band of the roll rate (the sway's own

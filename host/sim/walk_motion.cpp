@@ -47,6 +47,7 @@ const NamedParameter kNamed[] = {
     {"sag_hold", &walk::WalkParameters<double>::sag_hold},
     {"sag_clearance", &walk::WalkParameters<double>::sag_clearance},
     {"sag_steps", &walk::WalkParameters<double>::sag_steps},
+    {"sag_steps_back", &walk::WalkParameters<double>::sag_steps_back},
     {"sag_pitch", &walk::WalkParameters<double>::sag_pitch},
     {"sag_hurry", &walk::WalkParameters<double>::sag_hurry},
     {"capture_roll", &walk::WalkParameters<double>::capture_roll},
@@ -193,9 +194,10 @@ bool walk_parameters(const std::string& off, const std::string& set, walk::WalkP
   }
   if (!(p.sag_tilt >= 0) || !(p.sag_lead >= 0) || !(p.sag_max >= 0) || !(p.sag_hold >= 0 && p.sag_hold <= 1) ||
       !(p.sag_clearance >= 0 && p.sag_clearance <= 1) || !(p.sag_steps >= 1 && p.sag_steps <= 3) ||
+      !(p.sag_steps_back >= 1 && p.sag_steps_back <= 3) ||
       !(p.sag_spread >= 0) || !(p.sag_learn >= 0 && p.sag_learn <= 1) || !(p.sag_hurry >= 0 && p.sag_hurry <= 3)) {
     error = "--walk-set: sag_tilt, sag_spread, sag_lead and sag_max not negative, sag_learn, sag_hold and sag_clearance "
-            "0 to 1, sag_hurry 0 to 3, sag_steps 1 to 3";
+            "0 to 1, sag_hurry 0 to 3, sag_steps and sag_steps_back 1 to 3";
     return false;
   }
   return true;
