@@ -355,6 +355,37 @@ TEST(WalkRobot, TheSagittalCatchIsOnByDefaultTakesNoStepOfTheFastWalkAndAPushFro
   }
 }
 
+// A push from the front held for three steps (sag_steps_back 3): 2 N s
+// along the robot's -x at 0.3 m/s, seed 2, at 5.0 s (a left stance at
+// phase 0.52) and 5.35 s (a right stance at phase 0.70): caught for two
+// steps (sag_steps_back=2, as before) the COM drifts on behind the feet
+// and the robot falls 2 s later (7.1 s); caught for three it walks on.
+TEST(WalkRobot, APushFromTheFrontCaughtForThreeStepsSurvivesTwoDoNot) {
+  for (double t : {5.0, 5.35}) {
+    for (const char* walk_set : {"sag_steps_back=2", ""}) {
+      host::Options o = walk(0.3, 0, 0, 8.0);
+      o.seed = 2;
+      o.walk_set = walk_set;
+      host::PushSpec push;
+      push.time_s = t;
+      push.impulse[0] = -2.0;
+      push.robot_frame = true;
+      o.pushes.push_back(push);
+      host::RobotRunResult r;
+      ASSERT_EQ(host::run_robot(o, &r), 0);
+      ASSERT_EQ(r.pushes.size(), 1u);
+      EXPECT_GE(r.sag_catches, 1u) << "at " << t << " s: the catch took it";
+      if (*walk_set) {
+        EXPECT_TRUE(r.fell) << "at " << t << " s: caught for two steps it falls";
+        EXPECT_GE(r.fell_at_s, t);
+      } else {
+        EXPECT_TRUE(r.pushes[0].survived) << "at " << t << " s: fell at " << r.fell_at_s << " s";
+        EXPECT_GT(r.pushes[0].max_tilt_deg, 5.0);  // it was a push
+      }
+    }
+  }
+}
+
 TEST(WalkRobot, WithoutTheGyroTermsTheSameSidePushFellsIt) {
   // The walk's push rule is what saves it: with the gyro terms off the
   // walk itself holds at 0.2 m/s, but not through the same push.
