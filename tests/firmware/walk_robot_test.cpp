@@ -26,15 +26,20 @@ host::Options walk(double vx, double vy, double vyaw, double duration) {
   return o;
 }
 
-// A push to the robot's left (+) or right (-) along its own y at time_s
-// (--push T:0,Y,0:robot).
-void push_sideways(host::Options& o, double time_s, double impulse_ns) {
+// A push in the robot's own frame at time_s (--push T:X,Y,0:robot): x
+// from behind (+) or the front (-), y to its left (+) or right (-).
+void push_robot(host::Options& o, double time_s, double x_ns, double y_ns) {
   host::PushSpec push;
   push.time_s = time_s;
-  push.impulse[1] = impulse_ns;
+  push.impulse[0] = x_ns;
+  push.impulse[1] = y_ns;
   push.robot_frame = true;
   o.pushes.push_back(push);
 }
+
+// A push to the robot's left (+) or right (-) along its own y.
+void push_sideways(host::Options& o, double time_s, double impulse_ns) { push_robot(o, time_s, 0, impulse_ns); }
+
 
 TEST(WalkRobot, WalksForwardAtTheCommandedPaceWithoutFalling) {
   host::RobotRunResult r;
@@ -299,11 +304,7 @@ TEST(WalkRobot, TheSagittalCatchSurvivesAPushFromTheFrontTheDefaultsDoNot) {
     for (const char* walk_set : {kNarrow, kSag}) {
       host::Options o = walk(0.3, 0, 0, 7.5);
       o.walk_set = walk_set;
-      host::PushSpec push;
-      push.time_s = t;
-      push.impulse[0] = -2.0;
-      push.robot_frame = true;
-      o.pushes.push_back(push);
+      push_robot(o, t, -2.0, 0);
       host::RobotRunResult r;
       ASSERT_EQ(host::run_robot(o, &r), 0);
       ASSERT_EQ(r.pushes.size(), 1u);
@@ -335,11 +336,7 @@ TEST(WalkRobot, TheSagittalCatchIsOnByDefaultTakesNoStepOfTheFastWalkAndAPushFro
   for (const char* walk_set : {"sag_tilt=0", ""}) {
     host::Options o = walk(0.3, 0, 0, 7.5);
     o.walk_set = walk_set;
-    host::PushSpec push;
-    push.time_s = 5.0;
-    push.impulse[0] = -2.0;
-    push.robot_frame = true;
-    o.pushes.push_back(push);
+    push_robot(o, 5.0, -2.0, 0);
     host::RobotRunResult r;
     ASSERT_EQ(host::run_robot(o, &r), 0);
     ASSERT_EQ(r.pushes.size(), 1u);
@@ -366,11 +363,7 @@ TEST(WalkRobot, APushFromTheFrontCaughtForThreeStepsSurvivesTwoDoNot) {
       host::Options o = walk(0.3, 0, 0, 8.0);
       o.seed = 2;
       o.walk_set = walk_set;
-      host::PushSpec push;
-      push.time_s = t;
-      push.impulse[0] = -2.0;
-      push.robot_frame = true;
-      o.pushes.push_back(push);
+      push_robot(o, t, -2.0, 0);
       host::RobotRunResult r;
       ASSERT_EQ(host::run_robot(o, &r), 0);
       ASSERT_EQ(r.pushes.size(), 1u);
