@@ -106,7 +106,7 @@ struct WalkParameters {
   // spread stay 0: the pitch ahead itself past sag_tilt; it was
   // sag_tilt=0.33 with sag_lead=0.15, off by default: the 0.45 m/s walk's
   // own pitching reached it). Caught, for this step and sag_steps - 1
-  // more, the swing foot lands at the capture point (the landing -A minus
+  // more (pitched back, a push from the front: sag_steps_back - 1), the swing foot lands at the capture point (the landing -A minus
   // sag_gain x (theta_s' - 2A/T) / omega_0, at most sag_max either way) in
   // the world's frame (sag_pitch of the trunk's pitch taken off), the
   // stance leg follows the measured stance angle by sag_hold (0 = the
@@ -127,7 +127,8 @@ struct WalkParameters {
   Real sag_max = Real(0.35);       // rad
   Real sag_hold = Real(0.25);
   Real sag_clearance = Real(0);    // pushed from the front only, the step the push came in
-  Real sag_steps = Real(2);
+  Real sag_steps = Real(2);       // the steps caught pitched forward (a push from behind), this one included
+  Real sag_steps_back = Real(3);  // and pitched back (a push from the front): the COM drifts back over more steps
   Real sag_pitch = Real(0.5);      // the share of the trunk's pitch taken off the landing (1 = the pelvis's)
   Real sag_hurry = Real(0);        // the swing this much faster while caught (1 = twice: a rapid capture step)
   // ... and sideways: past a dead band of the roll rate (the sway's own
