@@ -189,24 +189,10 @@ TEST_F(SimavrVisionBus, GridFramesUnderAnsweredTrafficKeepTheStackClear) {
 }
 
 TEST_F(SimavrVisionBus, PacketsCutByLineReadsAreDroppedNeverExecuted) {
-  // Back to back for two frames: a bad-checksum WRITE of min_pixels 99 and
-  // a good one of 7. Bytes that come while a line is read overrun the
-  // USART; the packets they cut are dropped whole, so min_pixels only ever
-  // takes 7, and the module answers afterwards. WRITEs go unanswered
-  // (status_return_level 1), so the module never talks over the flood.
-  ASSERT_EQ(master.write_byte(kId, reg::status_return_level, 1), dxl::Result::kOk);
-  test::Bytes good = test::instruction(kId, dxl::kWrite, {reg::min_pixels, 7});
-  test::Bytes bad = test::instruction(kId, dxl::kWrite, {reg::min_pixels, 99});
-  bad.back() = static_cast<uint8_t>(bad.back() ^ 0x5A);
-  test::Bytes burst;
-  for (int i = 0; i < 4; ++i) burst.insert(burst.end(), bad.begin(), bad.end());
-  burst.insert(burst.end(), good.begin(), good.end());
-  const mcu::host::Time end = scheduler.now() + 250 * kMs;
-  while (scheduler.now() < end) {
-    master_port.send(burst.data(), static_cast<uint8_t>(burst.size()));
-    run_for(burst.size() * 10 * mcu::host::kUs + 20 * mcu::host::kUs);
-    master_port.discard_input();
-  }
+  // Bad and good WRITEs of min_pixels back to back for two frames: the
+  // packets cut by line reads are dropped whole, so min_pixels only ever
+  // takes 7, and the module answers afterwards.
+  flood_with_cut_writes(250 * kMs);
   EXPECT_GT(chip->overruns(), 10u) << "the flood should have met line reads";
   run_for(5 * kMs);
   EXPECT_EQ(read_byte(reg::min_pixels), 7);

@@ -30,6 +30,7 @@
 #include "mcu/dxl/eeprom_image.hpp"
 #include "support/control_period.hpp"
 #include "support/packets.hpp"
+#include "support/simavr_vision_on_bus.hpp"
 #include "vision_fw/control_table.hpp"
 #include "vision_fw/edges.hpp"
 
@@ -160,22 +161,10 @@ TEST(SimavrVisionEdges, NeverMoreThanSixteenSegments) {
 
 // The edges image on the bus with the busy view, for the register and
 // stack tests.
-class SimavrVisionEdgesBus : public ::testing::Test {
+class SimavrVisionEdgesBus : public SimavrVisionOnBus {
  protected:
-  static constexpr uint8_t kId = 200;
-  SimavrVisionEdgesBus() : bus(scheduler), master_port(scheduler, bus), master(master_port) {
-    chip = std::make_unique<host::simavr::AvrChip>(scheduler, host::vision::vision_fw_edges_elf(), "vision_edges");
-    camera = std::make_unique<host::simavr::CameraPart>(*chip, host::vision::edges_camera_timing());
-    camera->set_frame(host::vision::busy_field_frame(1).stream);
-    chip->attach(bus);
-    chip->power_on();
-    // The module hears the bus between camera lines: retries over a frame (370 ms).
-    master.timeout_us = 5000;
-    master.retries = 100;
-    run_for(5 * kMs);
-  }
-  void run_for(mcu::host::Time t) { scheduler.run_until(scheduler.now() + t); }
-  uint8_t read_byte(uint8_t address) { return read_byte(kId, address); }
+  SimavrVisionEdgesBus() : SimavrVisionOnBus(vision_fw_edges_image()) {}
+  using SimavrVisionOnBus::read_byte;
   uint8_t read_byte(uint8_t id, uint8_t address) {
     uint8_t v = 0xEE;
     EXPECT_EQ(master.read(id, address, 1, &v), dxl::Result::kOk) << "address " << int(address);
@@ -202,13 +191,6 @@ class SimavrVisionEdgesBus : public ::testing::Test {
     EXPECT_LE(got.count, vision_fw::kMaxEdgeResults);
     EXPECT_EQ(keys(got.segments), keys(host::vision::stream_edges(host::vision::busy_field_frame(1).stream, settings)));
   }
-
-  mcu::host::Scheduler scheduler;
-  host::Bus bus;
-  host::BusMaster master_port;
-  host::Master master;
-  std::unique_ptr<host::simavr::AvrChip> chip;
-  std::unique_ptr<host::simavr::CameraPart> camera;
 };
 
 TEST_F(SimavrVisionEdgesBus, IsTheVisionModuleWithAlgorithm2FromReset) {
@@ -289,21 +271,8 @@ TEST_F(SimavrVisionEdgesBus, AnsweredWritesAndWindowReadsThroughFramesOfSegments
 }
 
 TEST_F(SimavrVisionEdgesBus, PacketsCutByLineReadsAreDroppedNeverExecuted) {
-  // As the grid image's flood: bad-checksum WRITEs of min_pixels 99 and
-  // good ones of 7, back to back; min_pixels only ever takes 7.
-  ASSERT_EQ(master.write_byte(kId, reg::status_return_level, 1), dxl::Result::kOk);
-  test::Bytes good = test::instruction(kId, dxl::kWrite, {reg::min_pixels, 7});
-  test::Bytes bad = test::instruction(kId, dxl::kWrite, {reg::min_pixels, 99});
-  bad.back() = static_cast<uint8_t>(bad.back() ^ 0x5A);
-  test::Bytes burst;
-  for (int i = 0; i < 4; ++i) burst.insert(burst.end(), bad.begin(), bad.end());
-  burst.insert(burst.end(), good.begin(), good.end());
-  const mcu::host::Time end = scheduler.now() + 400 * kMs;
-  while (scheduler.now() < end) {
-    master_port.send(burst.data(), static_cast<uint8_t>(burst.size()));
-    run_for(burst.size() * 10 * mcu::host::kUs + 20 * mcu::host::kUs);
-    master_port.discard_input();
-  }
+  // As the grid image's flood: min_pixels only ever takes 7.
+  flood_with_cut_writes(400 * kMs);
   EXPECT_GT(chip->overruns(), 10u) << "the flood should have met line reads";
   run_for(5 * kMs);
   EXPECT_EQ(read_byte(reg::min_pixels), 7);
