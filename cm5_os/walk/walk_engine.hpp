@@ -106,7 +106,8 @@ struct WalkParameters {
   // spread stay 0: the pitch ahead itself past sag_tilt; it was
   // sag_tilt=0.33 with sag_lead=0.15, off by default: the 0.45 m/s walk's
   // own pitching reached it). Caught, for this step and sag_steps - 1
-  // more (pitched back, a push from the front: sag_steps_back - 1), the swing foot lands at the capture point (the landing -A minus
+  // more (pitched back, a push from the front: sag_steps_back - 1), the
+  // swing foot lands at the capture point (the landing -A minus
   // sag_gain x (theta_s' - 2A/T) / omega_0, at most sag_max either way) in
   // the world's frame (sag_pitch of the trunk's pitch taken off), the
   // stance leg follows the measured stance angle by sag_hold (0 = the
